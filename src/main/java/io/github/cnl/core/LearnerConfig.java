@@ -1,0 +1,228 @@
+package io.github.cnl.core;
+
+import java.util.Objects;
+
+/**
+ * The parameters of a {@link ContextLearner} (ALGORITHM.md §2): immutable, validated by
+ * {@link #builder()} and by the canonical constructor alike.
+ *
+ * @param perceptions number of perceptions n, at least 1
+ * @param errorMargin ε &gt; 0: a prediction is good when its error is at most ε
+ * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
+ * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
+ *     cooperation off
+ * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
+ * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+ * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
+ *     and updates its model whatever its judgement; 0 or 1 turns that off
+ * @param predictionError how the error of a prediction is measured
+ * @param seed the only source of randomness
+ */
+public record LearnerConfig(
+        int perceptions,
+        double errorMargin,
+        double precisionRange,
+        double neighborhoodMultiplier,
+        double endogenousWeight,
+        double learningWeight,
+        int youngSituations,
+        PredictionError predictionError,
+        long seed) {
+
+    /** The paper's error margin in the arm study. */
+    public static final double DEFAULT_ERROR_MARGIN = 1.0;
+    /** The paper's larger precision range. */
+    public static final double DEFAULT_PRECISION_RANGE = 0.03;
+    /** The paper's endogenous weight. */
+    public static final double DEFAULT_ENDOGENOUS_WEIGHT = 0.1;
+    /** The original implementation's weight of an exogenous situation. */
+    public static final double DEFAULT_LEARNING_WEIGHT = 0.1;
+
+    /** Validates every parameter; the messages name the parameter and the accepted range. */
+    public LearnerConfig {
+        if (perceptions < 1) {
+            throw new IllegalArgumentException("perceptions must be >= 1, got " + perceptions);
+        }
+        if (!(errorMargin > 0) || !Double.isFinite(errorMargin)) {
+            throw new IllegalArgumentException("errorMargin must be finite and > 0, got " + errorMargin);
+        }
+        if (!(precisionRange > 0 && precisionRange <= 1)) {
+            throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + precisionRange);
+        }
+        if (!(neighborhoodMultiplier >= 0) || !Double.isFinite(neighborhoodMultiplier)) {
+            throw new IllegalArgumentException(
+                    "neighborhoodMultiplier must be finite and >= 0, got " + neighborhoodMultiplier);
+        }
+        if (!(endogenousWeight > 0 && endogenousWeight < 1)) {
+            throw new IllegalArgumentException("endogenousWeight must be in (0, 1), got " + endogenousWeight);
+        }
+        if (!(learningWeight > 0 && learningWeight <= 1)) {
+            throw new IllegalArgumentException("learningWeight must be in (0, 1], got " + learningWeight);
+        }
+        if (youngSituations < 0) {
+            throw new IllegalArgumentException("youngSituations must be >= 0, got " + youngSituations);
+        }
+        Objects.requireNonNull(predictionError, "predictionError");
+    }
+
+    /** @return a builder with the paper's defaults and no number of perceptions yet */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** @return a builder holding this configuration's values */
+    public Builder toBuilder() {
+        Builder b = new Builder();
+        b.perceptions = perceptions;
+        b.errorMargin = errorMargin;
+        b.precisionRange = precisionRange;
+        b.neighborhoodMultiplier = neighborhoodMultiplier;
+        b.endogenousWeight = endogenousWeight;
+        b.learningWeight = learningWeight;
+        b.youngSituations = youngSituations;
+        b.predictionError = predictionError;
+        b.seed = seed;
+        return b;
+    }
+
+    /** @return whether cooperative neighbourhood learning is on ({@code neighborhoodMultiplier > 0}) */
+    public boolean cooperative() {
+        return neighborhoodMultiplier > 0;
+    }
+
+    /**
+     * Builds a {@link LearnerConfig}. Each setter checks its argument at once and throws
+     * {@link IllegalArgumentException} naming it; {@link #build()} requires the number of
+     * perceptions. Defaults: ε = 1, ρ = 0.03, k_N = 0, w_endo = 0.1, w_exo = 0.1,
+     * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0.
+     */
+    public static final class Builder {
+        private int perceptions = -1;
+        private double errorMargin = DEFAULT_ERROR_MARGIN;
+        private double precisionRange = DEFAULT_PRECISION_RANGE;
+        private double neighborhoodMultiplier = 0;
+        private double endogenousWeight = DEFAULT_ENDOGENOUS_WEIGHT;
+        private double learningWeight = DEFAULT_LEARNING_WEIGHT;
+        private int youngSituations = -1;
+        private PredictionError predictionError = PredictionError.ABSOLUTE;
+        private long seed;
+
+        private Builder() {
+        }
+
+        /**
+         * @param n number of perceptions, at least 1
+         * @return this builder
+         */
+        public Builder perceptions(int n) {
+            if (n < 1) {
+                throw new IllegalArgumentException("perceptions must be >= 1, got " + n);
+            }
+            this.perceptions = n;
+            return this;
+        }
+
+        /**
+         * @param margin ε, finite and &gt; 0
+         * @return this builder
+         */
+        public Builder errorMargin(double margin) {
+            if (!(margin > 0) || !Double.isFinite(margin)) {
+                throw new IllegalArgumentException("errorMargin must be finite and > 0, got " + margin);
+            }
+            this.errorMargin = margin;
+            return this;
+        }
+
+        /**
+         * @param rho ρ in (0, 1]
+         * @return this builder
+         */
+        public Builder precisionRange(double rho) {
+            if (!(rho > 0 && rho <= 1)) {
+                throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + rho);
+            }
+            this.precisionRange = rho;
+            return this;
+        }
+
+        /**
+         * @param kN k_N, finite and &ge; 0; 0 turns cooperation off
+         * @return this builder
+         */
+        public Builder neighborhoodMultiplier(double kN) {
+            if (!(kN >= 0) || !Double.isFinite(kN)) {
+                throw new IllegalArgumentException("neighborhoodMultiplier must be finite and >= 0, got " + kN);
+            }
+            this.neighborhoodMultiplier = kN;
+            return this;
+        }
+
+        /**
+         * @param w w_endo in (0, 1)
+         * @return this builder
+         */
+        public Builder endogenousWeight(double w) {
+            if (!(w > 0 && w < 1)) {
+                throw new IllegalArgumentException("endogenousWeight must be in (0, 1), got " + w);
+            }
+            this.endogenousWeight = w;
+            return this;
+        }
+
+        /**
+         * @param w w_exo in (0, 1]
+         * @return this builder
+         */
+        public Builder learningWeight(double w) {
+            if (!(w > 0 && w <= 1)) {
+                throw new IllegalArgumentException("learningWeight must be in (0, 1], got " + w);
+            }
+            this.learningWeight = w;
+            return this;
+        }
+
+        /**
+         * @param count the number of absorbed situations below which a context is young, &ge; 0
+         * @return this builder
+         */
+        public Builder youngSituations(int count) {
+            if (count < 0) {
+                throw new IllegalArgumentException("youngSituations must be >= 0, got " + count);
+            }
+            this.youngSituations = count;
+            return this;
+        }
+
+        /**
+         * @param kind how prediction errors are measured
+         * @return this builder
+         */
+        public Builder predictionError(PredictionError kind) {
+            this.predictionError = Objects.requireNonNull(kind, "predictionError");
+            return this;
+        }
+
+        /**
+         * @param seed the seed of the learner's random generator
+         * @return this builder
+         */
+        public Builder seed(long seed) {
+            this.seed = seed;
+            return this;
+        }
+
+        /**
+         * @return the configuration
+         * @throws IllegalStateException if the number of perceptions was not set
+         */
+        public LearnerConfig build() {
+            if (perceptions < 1) {
+                throw new IllegalStateException("perceptions must be set (>= 1) before build()");
+            }
+            int young = youngSituations >= 0 ? youngSituations : perceptions + 3;
+            return new LearnerConfig(perceptions, errorMargin, precisionRange, neighborhoodMultiplier,
+                    endogenousWeight, learningWeight, young, predictionError, seed);
+        }
+    }
+}
