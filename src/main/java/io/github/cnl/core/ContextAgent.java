@@ -1,0 +1,168 @@
+package io.github.cnl.core;
+
+import io.github.cnl.amas.Agent;
+import io.github.cnl.core.model.MillerLocalModel;
+
+/**
+ * A context agent {@code C = {R, f, c}}: validity ranges, a local affine model and an integer
+ * confidence (ALGORITHM.md §1). In a learning cycle it is activated only if it is valid for the
+ * situation or in its neighbourhood; then it notes its half-widths ({@link #onPerceive()}), is
+ * judged if valid ({@link #onDecide()}), applies its judgement and destroys itself if it became
+ * useless ({@link #onAct()}). The learner's system-level rules (best context, extension, creation,
+ * cooperation) use the package-private methods.
+ */
+public final class ContextAgent extends Agent<ContextLearner, LearningEnvironment> {
+
+    private final ValidityBox box;
+    private final MillerLocalModel model;
+    private int confidence;
+    private int absorbed;
+    private final double[] notedHalfWidths;
+    private Judgement judgement = Judgement.NONE;
+    private long judgedInCycle = -1;
+    private double error;
+    private int[] indexCells;
+    private int visitStamp;
+
+    ContextAgent(ContextLearner learner, ValidityBox box, MillerLocalModel model) {
+        super(learner);
+        this.box = box;
+        this.model = model;
+        this.notedHalfWidths = new double[box.dimension()];
+    }
+
+    ContextAgent(ContextLearner learner, ContextState state) {
+        super(learner, state.id());
+        this.box = new ValidityBox(state.start(), state.end());
+        this.model = new MillerLocalModel(state.coefficients());
+        this.confidence = state.confidence();
+        this.absorbed = state.absorbed();
+        this.notedHalfWidths = new double[box.dimension()];
+    }
+
+    @Override
+    protected void onPerceive() {
+        judgement = Judgement.NONE;
+        for (int i = 0; i < notedHalfWidths.length; i++) {
+            notedHalfWidths[i] = box.halfWidth(i);
+        }
+    }
+
+    @Override
+    protected void onDecide() {
+        double[] p = environment().perceptions();
+        if (box.contains(p)) {
+            error = amas().errorOf(model, p, environment().oracle());
+            judgement = error <= amas().config().errorMargin() ? Judgement.GOOD : Judgement.BAD;
+            judgedInCycle = amas().cycles();
+        }
+    }
+
+    @Override
+    protected void onAct() {
+        ContextLearner learner = amas();
+        if (judgement != Judgement.NONE) {
+            double[] p = environment().perceptions();
+            boolean updated = false;
+            if (isYoung()) {
+                learner.learnExogenous(this);
+                updated = true;
+            }
+            if (judgement == Judgement.GOOD) {
+                confidence++;
+                if (!updated) {
+                    learner.learnExogenous(this);
+                }
+                learner.judged(this, true, error);
+            } else {
+                confidence--;
+                learner.judged(this, false, error);
+                int moved = BorderMove.exclude(box, p);
+                if (moved < 0) {
+                    learner.destroyUseless(this);
+                    return;
+                }
+                learner.shrunk(this, moved);
+            }
+        }
+        if (isUseless(amas().scales().aed())) {
+            learner.destroyUseless(this);
+        }
+    }
+
+    boolean isUseless(double[] aed) {
+        for (int i = 0; i < aed.length; i++) {
+            if (box.length(i) < aed[i]) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    boolean isYoung() {
+        return absorbed < amas().config().youngSituations();
+    }
+
+    void absorbed() {
+        absorbed++;
+    }
+
+    void incrementConfidence() {
+        confidence++;
+    }
+
+    void markDestroyed() {
+        destroy();
+    }
+
+    ValidityBox box() {
+        return box;
+    }
+
+    MillerLocalModel model() {
+        return model;
+    }
+
+    /** @return the judgement of the current cycle ({@link Judgement#NONE} if not judged in it) */
+    Judgement judgement() {
+        return judgedInCycle == amas().cycles() ? judgement : Judgement.NONE;
+    }
+
+    double error() {
+        return error;
+    }
+
+    double[] notedHalfWidths() {
+        return notedHalfWidths;
+    }
+
+    int[] indexCells() {
+        return indexCells;
+    }
+
+    void setIndexCells(int[] cells) {
+        this.indexCells = cells;
+    }
+
+    int visitStamp() {
+        return visitStamp;
+    }
+
+    void setVisitStamp(int stamp) {
+        this.visitStamp = stamp;
+    }
+
+    /** @return the confidence */
+    public int confidence() {
+        return confidence;
+    }
+
+    /** @return an immutable view of this context */
+    public ContextSnapshot snapshot() {
+        return new ContextSnapshot(id(), box.starts(), box.ends(), confidence, model.coefficients());
+    }
+
+    ContextState state() {
+        return new ContextState(id(), box.starts(), box.ends(), confidence, model.coefficients(), absorbed);
+    }
+}

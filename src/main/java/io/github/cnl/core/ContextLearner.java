@@ -1,0 +1,399 @@
+package io.github.cnl.core;
+
+import io.github.cnl.amas.Agent;
+import io.github.cnl.amas.Amas;
+import io.github.cnl.amas.ExecutionPolicy;
+import io.github.cnl.core.model.MillerLocalModel;
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.Collections;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * A context learner with cooperative neighbourhood learning: an AMAS of {@link ContextAgent}s that
+ * learns a function of n perceptions from exogenous learning situations (ALGORITHM.md §1-6; the
+ * paper's §2.3-3.4).
+ *
+ * <p>Each {@link #learn} is one AMAS cycle that activates only the contexts the situation concerns:
+ * the valid ones and the neighbourhood, found through a spatial index. Step 1 (perceive, scales,
+ * full uselessness pass when a span doubles) runs in {@link #onSystemCycleBegin()}; the agents judge
+ * themselves and apply the bad-prediction and uselessness rules in their own hooks (step 2-3); the
+ * best context, the unproductive situation (extension or creation) and cooperative neighbourhood
+ * learning (step 4-6) run in {@link #onSystemCycleEnd()}; creations and destructions take effect at
+ * the end of the cycle.
+ *
+ * <pre>{@code
+ * ContextLearner learner = new ContextLearner(LearnerConfig.builder().perceptions(2).seed(7).build());
+ * learner.learn(new double[] {0.1, 0.2}, 3.0);
+ * double y = learner.predict(new double[] {0.1, 0.2});
+ * }</pre>
+ *
+ * <p>Every public method validates its arguments before touching anything: a rejected call leaves
+ * the learner exactly as it was. The same configuration (seed included) and the same calls give
+ * bit-identical results. Not thread-safe; exploitation reads but never changes what was learnt.
+ */
+public final class ContextLearner extends Amas<ContextLearner, LearningEnvironment> {
+
+    private final LearnerConfig config;
+    private final int n;
+    private final Scales scales;
+    private final ContextIndex index;
+    private final Counters counters = new Counters();
+    private final List<LearnerListener> listeners = new ArrayList<>();
+    private final UnproductiveSituation unproductive;
+    private final CooperativeNeighborhood cooperation;
+    private final Exploiter exploiter;
+    private final List<ContextAgent> valid = new ArrayList<>();
+    private final List<ContextAgent> neighbours = new ArrayList<>();
+    private final double[] lo;
+    private final double[] hi;
+    private final double[][] oneX = new double[1][];
+    private final double[] oneY = new double[1];
+
+    /**
+     * A learner with no context yet.
+     *
+     * @param config the parameters
+     */
+    public ContextLearner(LearnerConfig config) {
+        this(Objects.requireNonNull(config, "config"), new SeededRandom(config.seed()));
+    }
+
+    private ContextLearner(LearnerConfig config, SeededRandom random) {
+        super(new LearningEnvironment(random), ExecutionPolicy.TWO_PHASES);
+        this.config = config;
+        this.n = config.perceptions();
+        this.scales = new Scales(config);
+        this.index = new ContextIndex(n);
+        this.unproductive = new UnproductiveSituation(this, n);
+        this.cooperation = new CooperativeNeighborhood(this);
+        this.exploiter = new Exploiter(this, n);
+        this.lo = new double[n];
+        this.hi = new double[n];
+        index.rebuild(List.of(), scales.maxLength());
+    }
+
+    /** @return the configuration */
+    public LearnerConfig config() {
+        return config;
+    }
+
+    /** @return the number of perceptions */
+    public int perceptions() {
+        return n;
+    }
+
+    /**
+     * Learns one exogenous learning situation {@code (P, O)}: one learning cycle.
+     *
+     * @param perceptions the perception vector P, n finite values (not modified)
+     * @param oracle the oracle value O, finite
+     * @throws IllegalArgumentException if P has the wrong length or a value that is not finite, or O
+     *     is not finite; the learner is then unchanged
+     */
+    public void learn(double[] perceptions, double oracle) {
+        Inputs.perceptions(perceptions, n, "perceptions");
+        Inputs.finite(oracle, "oracle");
+        environment().present(perceptions.clone(), oracle);
+        cycle();
+        if (!listeners.isEmpty()) {
+            for (LearnerListener l : listeners) {
+                l.onCycleEnd(cycles());
+            }
+        }
+    }
+
+    /**
+     * Predicts the output for a full perception vector (ALGORITHM.md §5).
+     *
+     * @param perceptions n finite values (not modified)
+     * @return the prediction of the answering context
+     * @throws IllegalArgumentException if the vector is malformed
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    public double predict(double[] perceptions) {
+        return exploitFull(perceptions).prediction();
+    }
+
+    /**
+     * Exploits the learnt contexts with every perception given.
+     *
+     * @param perceptions n finite values (not modified)
+     * @return the prediction, the (unchanged) perceptions and the answering context
+     * @throws IllegalArgumentException if the vector is malformed
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    public Exploitation exploitFull(double[] perceptions) {
+        Inputs.perceptions(perceptions, n, "perceptions");
+        requireContexts("predict");
+        int[] all = new int[n];
+        for (int i = 0; i < n; i++) {
+            all[i] = i;
+        }
+        return exploiter.exploit(all, perceptions.clone());
+    }
+
+    /**
+     * Exploits the learnt contexts with only some perceptions given (sub-perceptions, ALGORITHM.md
+     * §5): the others are completed with the centres of the answering context's ranges.
+     *
+     * @param givenIndices the perceptions given, each in [0, n), none repeated (not modified)
+     * @param givenValues their finite values, in the same order (not modified)
+     * @return the completed perceptions, the prediction and the answering context
+     * @throws IllegalArgumentException if an index is out of range or repeated, the lengths differ or
+     *     a value is not finite
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    public Exploitation exploit(int[] givenIndices, double[] givenValues) {
+        Inputs.subPerceptions(givenIndices, givenValues, n);
+        requireContexts("exploit");
+        return exploiter.exploit(givenIndices.clone(), givenValues.clone());
+    }
+
+    private void requireContexts(String what) {
+        if (agentCount() == 0) {
+            throw new IllegalStateException(what + " needs at least one learnt situation; the learner has no context yet");
+        }
+    }
+
+    /** @return an immutable view of every context, in creation order, and the counters */
+    public LearnerSnapshot snapshot() {
+        List<ContextSnapshot> list = new ArrayList<>(agentCount());
+        for (ContextAgent c : contexts()) {
+            list.add(c.snapshot());
+        }
+        return new LearnerSnapshot(list, statistics());
+    }
+
+    /** @return the counters of the rules so far */
+    public LearnerStatistics statistics() {
+        return counters.toStatistics(cycles(), agentCount());
+    }
+
+    /**
+     * Adds a listener; it is called synchronously from the learning cycles.
+     *
+     * @param listener the listener
+     */
+    public void addListener(LearnerListener listener) {
+        listeners.add(Objects.requireNonNull(listener, "listener"));
+    }
+
+    /**
+     * @param listener a listener added before
+     * @return whether it was removed
+     */
+    public boolean removeListener(LearnerListener listener) {
+        return listeners.remove(listener);
+    }
+
+    /** @return the complete state, from which {@link #fromState(LearnerState)} continues exactly */
+    public LearnerState exportState() {
+        List<ContextState> states = new ArrayList<>(agentCount());
+        for (ContextAgent c : contexts()) {
+            states.add(c.state());
+        }
+        return new LearnerState(config, nextAgentId(), environment().seededRandom().state(), scales.min(),
+                scales.max(), scales.oracleMin(), scales.oracleMax(), scales.reference(), statistics(), states);
+    }
+
+    /**
+     * A learner that continues exactly from a state given by {@link #exportState()}.
+     *
+     * @param state the state
+     * @return the restored learner
+     * @throws IllegalArgumentException if the state is inconsistent
+     */
+    public static ContextLearner fromState(LearnerState state) {
+        Objects.requireNonNull(state, "state");
+        ContextLearner learner = new ContextLearner(state.config(), SeededRandom.fromState(state.randomState()));
+        LearnerStatistics s = state.statistics();
+        learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.oracleMin(), state.oracleMax(),
+                state.referenceSpans(), s.learningCycles() > 0);
+        learner.restoreCounters(state.nextContextId(), s.learningCycles());
+        learner.counters.restore(s);
+        for (ContextState c : state.contexts()) {
+            learner.addAgent(new ContextAgent(learner, c));
+        }
+        learner.applyPendingChanges();
+        learner.index.rebuild(learner.contexts(), learner.scales.maxLength());
+        return learner;
+    }
+
+    // ---- the learning cycle -------------------------------------------------------------------
+
+    @Override
+    protected void onSystemCycleBegin() {
+        double[] p = environment().perceptions();
+        boolean pass = scales.observe(p, environment().oracle());
+        if (pass) {
+            double[] aed = scales.aed();
+            for (ContextAgent c : contexts()) {
+                if (c.isUseless(aed)) {
+                    destroyUseless(c);
+                }
+            }
+        }
+        if (pass || index.outgrown(agentCount())) {
+            List<ContextAgent> living = new ArrayList<>(agentCount());
+            for (ContextAgent c : contexts()) {
+                if (!c.isDestroyed()) {
+                    living.add(c);
+                }
+            }
+            index.rebuild(living, scales.maxLength());
+        }
+        neighbours.clear();
+        valid.clear();
+        double[] radius = scales.neighborhoodRadius();
+        for (int i = 0; i < n; i++) {
+            lo[i] = p[i] - radius[i];
+            hi[i] = p[i] + radius[i];
+        }
+        index.query(lo, hi, neighbours);
+        for (ContextAgent c : neighbours) {
+            if (c.box().contains(p)) {
+                valid.add(c);
+            }
+        }
+    }
+
+    @Override
+    protected List<ContextAgent> agentsToActivate() {
+        return neighbours;
+    }
+
+    @Override
+    protected void onSystemCycleEnd() {
+        double[] p = environment().perceptions();
+        double oracle = environment().oracle();
+        ContextAgent best = null;
+        for (ContextAgent c : valid) {
+            if (c.judgement() == Judgement.GOOD && !c.isDestroyed() && (best == null
+                    || c.confidence() > best.confidence()
+                    || (c.confidence() == best.confidence() && c.error() < best.error()))) {
+                best = c;
+            }
+        }
+        if (best == null) {
+            best = unproductive.extend(p, oracle);
+        }
+        if (best == null) {
+            best = unproductive.create(p, oracle, neighbours);
+        }
+        boolean bestIsNeighbour = Collections.binarySearch(neighbours, best,
+                (a, b) -> Long.compare(a.id(), b.id())) >= 0;
+        counters.neighborhoodSizeSum += neighbours.size() - (bestIsNeighbour ? 1 : 0);
+        if (config.cooperative()) {
+            cooperation.cooperate(best, neighbours, p, best.model().predict(p));
+        }
+    }
+
+    @Override
+    protected void onAgentAdded(Agent<ContextLearner, LearningEnvironment> agent) {
+        index.add((ContextAgent) agent);
+    }
+
+    @Override
+    protected void onAgentRemoved(Agent<ContextLearner, LearningEnvironment> agent) {
+        index.remove((ContextAgent) agent);
+    }
+
+    // ---- services for the agents and the rules ---------------------------------------------------
+
+    @SuppressWarnings("unchecked")
+    Collection<ContextAgent> contexts() {
+        return (Collection<ContextAgent>) (Collection<?>) agents();
+    }
+
+    Scales scales() {
+        return scales;
+    }
+
+    ContextIndex index() {
+        return index;
+    }
+
+    double errorOf(MillerLocalModel model, double[] p, double oracle) {
+        double e = Math.abs(model.predict(p) - oracle);
+        return config.predictionError() == PredictionError.ORTHOGONAL ? e / model.slopeNorm() : e;
+    }
+
+    boolean isGoodAt(MillerLocalModel model, double[] p, double oracle) {
+        return errorOf(model, p, oracle) <= config.errorMargin();
+    }
+
+    /** Updates a context's model with the current exogenous situation at the learning weight. */
+    void learnExogenous(ContextAgent c) {
+        oneX[0] = environment().perceptions();
+        oneY[0] = environment().oracle();
+        ValidityBox box = c.box();
+        if (!c.model().update(oneX, oneY, 1, config.learningWeight(), box.startsView(), box.endsView(),
+                environment().random())) {
+            counters.failedFits++;
+        }
+        c.absorbed();
+    }
+
+    void learnEndogenous(ContextAgent best, double[][] xs, double[] ys, int count) {
+        ValidityBox box = best.box();
+        if (!best.model().update(xs, ys, count, config.endogenousWeight(), box.startsView(), box.endsView(),
+                environment().random())) {
+            counters.failedFits++;
+        }
+    }
+
+    void judged(ContextAgent c, boolean good, double error) {
+        if (good) {
+            counters.good++;
+        } else {
+            counters.bad++;
+        }
+        for (LearnerListener l : listeners) {
+            l.onJudged(c.id(), good, error);
+        }
+    }
+
+    void shrunk(ContextAgent c, int perception) {
+        index.moved(c);
+        for (LearnerListener l : listeners) {
+            l.onContextShrunk(c.id(), perception);
+        }
+    }
+
+    void destroyUseless(ContextAgent c) {
+        if (!c.isDestroyed()) {
+            c.markDestroyed();
+            counters.destroyed++;
+            for (LearnerListener l : listeners) {
+                l.onContextDestroyed(c.id());
+            }
+        }
+    }
+
+    void extended(ContextAgent c) {
+        counters.extensions++;
+        for (LearnerListener l : listeners) {
+            l.onContextExtended(c.id());
+        }
+    }
+
+    void created(ContextAgent c) {
+        counters.created++;
+        if (!listeners.isEmpty()) {
+            ContextSnapshot s = c.snapshot();
+            for (LearnerListener l : listeners) {
+                l.onContextCreated(s);
+            }
+        }
+    }
+
+    void cooperated(ContextAgent best, int proposed, int kept) {
+        counters.endogenousProposed += proposed;
+        counters.endogenousKept += kept;
+        for (LearnerListener l : listeners) {
+            l.onEndogenousSituations(best.id(), proposed, kept);
+        }
+    }
+}

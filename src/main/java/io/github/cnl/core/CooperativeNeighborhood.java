@@ -1,0 +1,82 @@
+package io.github.cnl.core;
+
+import java.util.List;
+import java.util.random.RandomGenerator;
+
+/**
+ * Cooperative neighbourhood learning (ALGORITHM.md §4, step 6; the paper's §3.3): the best context
+ * asks each of its neighbours for an endogenous learning situation, drawn uniformly in the
+ * intersection of the neighbourhood box and the neighbour's box and labelled by the neighbour's
+ * model; those within the prediction neighbourhood radius of the best context's last prediction
+ * are kept and learnt together at the endogenous weight.
+ */
+final class CooperativeNeighborhood {
+
+    private final ContextLearner learner;
+    private double[][] xs = new double[8][];
+    private double[] ys = new double[8];
+
+    CooperativeNeighborhood(ContextLearner learner) {
+        this.learner = learner;
+    }
+
+    /**
+     * @param best the best context of the cycle
+     * @param neighbours the neighbourhood found at step 1, in id order
+     * @param p the situation's perceptions
+     * @param lastPrediction the best context's prediction at {@code p}
+     */
+    void cooperate(ContextAgent best, List<ContextAgent> neighbours, double[] p, double lastPrediction) {
+        int n = p.length;
+        double[] radius = learner.scales().neighborhoodRadius();
+        double predictionRadius = learner.scales().predictionNeighborhoodRadius();
+        RandomGenerator random = learner.environment().random();
+        int proposed = 0;
+        int kept = 0;
+        for (ContextAgent c : neighbours) {
+            if (c == best || c.isDestroyed()) {
+                continue;
+            }
+            if (kept == xs.length) {
+                grow();
+            }
+            double[] x = xs[kept] == null ? new double[n] : xs[kept];
+            ValidityBox box = c.box();
+            boolean empty = false;
+            for (int i = 0; i < n; i++) {
+                double lo = Math.max(p[i] - radius[i], box.start(i));
+                double hi = Math.min(p[i] + radius[i], box.end(i));
+                if (lo > hi) {
+                    empty = true;
+                    break;
+                }
+                x[i] = lo + (hi - lo) * random.nextDouble();
+            }
+            if (empty) {
+                continue;
+            }
+            proposed++;
+            double y = c.model().predict(x);
+            if (Math.abs(y - lastPrediction) < predictionRadius) {
+                xs[kept] = x;
+                ys[kept] = y;
+                kept++;
+            } else {
+                xs[kept] = x;
+            }
+        }
+        if (kept > 0) {
+            learner.learnEndogenous(best, xs, ys, kept);
+        }
+        learner.cooperated(best, proposed, kept);
+    }
+
+    private void grow() {
+        double[][] x = new double[xs.length * 2][];
+        System.arraycopy(xs, 0, x, 0, xs.length);
+        xs = x;
+        double[] y = new double[ys.length * 2];
+        System.arraycopy(ys, 0, y, 0, ys.length);
+        ys = y;
+    }
+}

@@ -1,0 +1,56 @@
+package io.github.cnl.core;
+
+/** Argument checks at the learner's boundary; each message names the argument and what is accepted. */
+final class Inputs {
+
+    private Inputs() {
+    }
+
+    static void perceptions(double[] p, int n, String name) {
+        if (p == null) {
+            throw new IllegalArgumentException(name + " must not be null");
+        }
+        if (p.length != n) {
+            throw new IllegalArgumentException("expected " + n + " " + name + ", got " + p.length);
+        }
+        for (int i = 0; i < n; i++) {
+            finite(p[i], name.replaceAll("s$", "") + " " + i);
+        }
+    }
+
+    static void finite(double v, String name) {
+        if (Double.isNaN(v)) {
+            throw new IllegalArgumentException(name + " is NaN; it must be a finite number");
+        }
+        if (Double.isInfinite(v)) {
+            throw new IllegalArgumentException(name + " is " + v + "; it must be a finite number");
+        }
+    }
+
+    static void subPerceptions(int[] indices, double[] values, int n) {
+        if (indices == null || values == null) {
+            throw new IllegalArgumentException("givenIndices and givenValues must not be null");
+        }
+        if (indices.length != values.length) {
+            throw new IllegalArgumentException("givenIndices and givenValues must have the same length, got "
+                    + indices.length + " and " + values.length);
+        }
+        if (indices.length == 0) {
+            throw new IllegalArgumentException("givenIndices must name at least one perception, in [0, " + n + ")");
+        }
+        boolean[] seen = new boolean[n];
+        for (int k = 0; k < indices.length; k++) {
+            int i = indices[k];
+            if (i < 0 || i >= n) {
+                throw new IllegalArgumentException("givenIndices[" + k + "] = " + i + " is out of range [0, " + n
+                        + ")");
+            }
+            if (seen[i]) {
+                throw new IllegalArgumentException("givenIndices names perception " + i
+                        + " twice; each index may appear once");
+            }
+            seen[i] = true;
+            finite(values[k], "givenValues[" + k + "]");
+        }
+    }
+}

@@ -1,0 +1,36 @@
+package io.github.cnl.core;
+
+import io.github.cnl.amas.Environment;
+
+/**
+ * What the context agents of a {@link ContextLearner} perceive in a learning cycle: the current
+ * exogenous learning situation {@code (P, O)}, and the learner's random generator.
+ */
+public final class LearningEnvironment extends Environment {
+
+    private double[] perceptions;
+    private double oracle;
+
+    LearningEnvironment(SeededRandom random) {
+        super(random);
+    }
+
+    void present(double[] p, double o) {
+        this.perceptions = p;
+        this.oracle = o;
+    }
+
+    /** @return the perceptions of the current situation (not to be modified) */
+    double[] perceptions() {
+        return perceptions;
+    }
+
+    /** @return the oracle value of the current situation */
+    double oracle() {
+        return oracle;
+    }
+
+    SeededRandom seededRandom() {
+        return (SeededRandom) random();
+    }
+}

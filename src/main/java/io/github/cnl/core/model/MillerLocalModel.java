@@ -1,0 +1,180 @@
+package io.github.cnl.core.model;
+
+import java.util.Arrays;
+import java.util.random.RandomGenerator;
+import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
+
+/**
+ * The affine local model {@code f(P) = a_0 + sum a_i p_i} of a context agent, updated with a weight
+ * by least squares with Miller's AS 274 algorithm (A. J. Miller, "Algorithm AS 274: Least squares
+ * routines to supplement those of Gentleman", JRSS C 41(2), 1992), through Commons Math's
+ * {@link MillerUpdatingRegression}, as ALGORITHM.md §6 and the paper's §3.3 describe:
+ *
+ * <ul>
+ *   <li>for {@code m} situations of weight {@code w}, {@code N_a = max(ceil(m (1 - w) / w), n + 2)}
+ *       artificial situations are drawn, each coordinate from a normal law centred on the range
+ *       centre with standard deviation {@code sqrt((end_i - start_i) / 10)}, and labelled by the
+ *       current model;</li>
+ *   <li>each real situation is repeated {@code max(1, round(N_a w / (m (1 - w))))} times, so that
+ *       the real situations make up the fraction {@code w} of the rows (capped at
+ *       {@value #MAX_REPETITIONS} repetitions, which only matters for {@code w} close to 1);</li>
+ *   <li>the new coefficients are the least-squares fit, with intercept, of all those rows.</li>
+ * </ul>
+ *
+ * A fit that Commons Math refuses, or whose estimates are not all finite, keeps the previous
+ * coefficients: {@link #update} returns {@code false} and never throws.
+ */
+public final class MillerLocalModel implements LocalModel {
+
+    /** Upper bound on the repetitions of one real situation. */
+    public static final int MAX_REPETITIONS = 1000;
+
+    private final double[] coefficients;
+    private final double[] scratch;
+
+    /**
+     * @param coefficients {@code a_0, ..., a_n}, all finite (copied)
+     */
+    public MillerLocalModel(double[] coefficients) {
+        if (coefficients.length < 2) {
+            throw new IllegalArgumentException("coefficients must hold a_0 and at least one slope, got "
+                    + coefficients.length);
+        }
+        for (int i = 0; i < coefficients.length; i++) {
+            if (!Double.isFinite(coefficients[i])) {
+                throw new IllegalArgumentException("coefficient " + i + " must be finite, got " + coefficients[i]);
+            }
+        }
+        this.coefficients = coefficients.clone();
+        this.scratch = new double[coefficients.length - 1];
+    }
+
+    /**
+     * @param dimension the number of perceptions n &ge; 1
+     * @param value the constant value
+     * @return the model {@code f(P) = value}
+     */
+    public static MillerLocalModel constant(int dimension, double value) {
+        double[] a = new double[dimension + 1];
+        a[0] = value;
+        return new MillerLocalModel(a);
+    }
+
+    @Override
+    public int dimension() {
+        return coefficients.length - 1;
+    }
+
+    @Override
+    public double predict(double[] perceptions) {
+        double y = coefficients[0];
+        for (int i = 0; i < scratch.length; i++) {
+            y += coefficients[i + 1] * perceptions[i];
+        }
+        return y;
+    }
+
+    /**
+     * @return {@code sqrt(1 + sum a_i^2)}, the factor between the vertical and the orthogonal
+     *     distance of a point to the model's hyperplane
+     */
+    public double slopeNorm() {
+        double s = 1;
+        for (int i = 1; i < coefficients.length; i++) {
+            s += coefficients[i] * coefficients[i];
+        }
+        return Math.sqrt(s);
+    }
+
+    /**
+     * The number of artificial situations for {@code m} real ones of weight {@code w}.
+     *
+     * @param m real situations
+     * @param w their weight
+     * @param n number of perceptions
+     * @return {@code max(ceil(m (1 - w) / w), n + 2)}; the ceiling forgives rounding noise of 1e-9
+     */
+    public static int artificialCount(int m, double w, int n) {
+        double exact = m * (1 - w) / w;
+        long ceil = (long) Math.ceil(exact - 1e-9);
+        return (int) Math.max(Math.min(ceil, Integer.MAX_VALUE / 2), n + 2L);
+    }
+
+    /**
+     * The repetitions of each real situation.
+     *
+     * @param artificial the number of artificial situations
+     * @param m real situations
+     * @param w their weight
+     * @return {@code max(1, round(N_a w / (m (1 - w))))}, at most {@value #MAX_REPETITIONS}
+     */
+    public static int repetitions(int artificial, int m, double w) {
+        if (w >= 1) {
+            return MAX_REPETITIONS;
+        }
+        double exact = artificial * w / (m * (1 - w));
+        return (int) Math.max(1, Math.min(MAX_REPETITIONS, Math.round(exact)));
+    }
+
+    @Override
+    public boolean update(double[][] xs, double[] ys, int count, double weight, double[] start, double[] end,
+            RandomGenerator random) {
+        int n = dimension();
+        int artificial = artificialCount(count, weight, n);
+        int repetitions = repetitions(artificial, count, weight);
+        MillerUpdatingRegression regression = new MillerUpdatingRegression(n, true);
+        double[] x = scratch;
+        for (int k = 0; k < artificial; k++) {
+            for (int i = 0; i < n; i++) {
+                double centre = (start[i] + end[i]) / 2;
+                double sd = Math.sqrt((end[i] - start[i]) / 10);
+                x[i] = centre + sd * random.nextGaussian();
+            }
+            regression.addObservation(x, predict(x));
+        }
+        for (int s = 0; s < count; s++) {
+            for (int r = 0; r < repetitions; r++) {
+                regression.addObservation(xs[s], ys[s]);
+            }
+        }
+        double[] estimates;
+        try {
+            estimates = regression.regress().getParameterEstimates();
+        } catch (RuntimeException refused) {
+            return false;
+        }
+        if (estimates.length != coefficients.length) {
+            return false;
+        }
+        for (double a : estimates) {
+            if (!Double.isFinite(a)) {
+                return false;
+            }
+        }
+        System.arraycopy(estimates, 0, coefficients, 0, coefficients.length);
+        return true;
+    }
+
+    @Override
+    public double[] coefficients() {
+        return coefficients.clone();
+    }
+
+    /**
+     * @param i a coefficient index, 0 for the intercept
+     * @return coefficient {@code a_i}
+     */
+    public double coefficient(int i) {
+        return coefficients[i];
+    }
+
+    /** @return a new model with the same coefficients */
+    public MillerLocalModel copy() {
+        return new MillerLocalModel(coefficients);
+    }
+
+    @Override
+    public String toString() {
+        return "MillerLocalModel" + Arrays.toString(coefficients);
+    }
+}
