@@ -105,8 +105,16 @@ final class ContextIndex {
         return (int) c;
     }
 
+    /**
+     * The map key of cell (a, b): the packed pair through the SplitMix64 finaliser, a bijection of
+     * longs, so keys stay unique and {@link Long#hashCode()} spreads them (the packed pair alone
+     * hashes to {@code a ^ b}, which collides along diagonals).
+     */
     private static long key(int a, int b) {
-        return ((long) a << 32) ^ (b & 0xFFFFFFFFL);
+        long z = ((long) a << 32) | (b & 0xFFFFFFFFL);
+        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
+        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
+        return z ^ (z >>> 31);
     }
 
     void add(ContextAgent c) {

@@ -14,7 +14,9 @@ final class Inputs {
             throw new IllegalArgumentException("expected " + n + " " + name + ", got " + p.length);
         }
         for (int i = 0; i < n; i++) {
-            finite(p[i], name.replaceAll("s$", "") + " " + i);
+            if (!Double.isFinite(p[i])) {
+                finite(p[i], name.substring(0, name.length() - 1) + " " + i);
+            }
         }
     }
 
