@@ -1,0 +1,46 @@
+package io.github.cnl;
+
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+
+import com.tngtech.archunit.core.domain.JavaClasses;
+import com.tngtech.archunit.core.importer.ClassFileImporter;
+import com.tngtech.archunit.core.importer.ImportOption;
+import org.junit.jupiter.api.Test;
+
+/** The package boundaries the library promises. */
+class ArchitectureTest {
+
+    private static final JavaClasses CLASSES = new ClassFileImporter()
+            .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+            .importPackages("io.github.cnl");
+
+    @Test
+    void kernel_dependsOnNothingOfTheLearner() {
+        noClasses().that().resideInAPackage("io.github.cnl.amas..")
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.core..", "io.github.cnl.arm..",
+                        "io.github.cnl.experiment..", "io.github.cnl.persist..")
+                .check(CLASSES);
+    }
+
+    @Test
+    void core_dependsNeitherOnTheArmNorOnTheExperiments() {
+        noClasses().that().resideInAPackage("io.github.cnl.core..")
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.arm..", "io.github.cnl.experiment..")
+                .check(CLASSES);
+    }
+
+    @Test
+    void libraryPackages_useNoOptionalDependency() {
+        noClasses().that().resideInAnyPackage("io.github.cnl.amas..", "io.github.cnl.core..", "io.github.cnl.arm..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.jfree..", "picocli..",
+                        "com.fasterxml.jackson..")
+                .check(CLASSES);
+    }
+
+    @Test
+    void arm_doesNotDependOnTheExperiments() {
+        noClasses().that().resideInAPackage("io.github.cnl.arm..")
+                .should().dependOnClassesThat().resideInAPackage("io.github.cnl.experiment..")
+                .check(CLASSES);
+    }
+}
