@@ -1,0 +1,113 @@
+package io.github.cnl.experiment.figures;
+
+import java.io.IOException;
+import java.lang.System.Logger.Level;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+
+/**
+ * The paper's Figures 5 to 9 (ALGORITHM.md §8) drawn from any sweep's {@code episodes.csv}: the
+ * per-cell means and sample standard deviations are computed here from the episodes, so a sweep
+ * with fewer cells or episodes than the paper's still gives the figures it can.
+ *
+ * <ul>
+ *   <li>{@code fig5-error-vs-joints.png}: mean goal error against joints at k_N = 0, one series per
+ *       precision range (1 % and 3 %);</li>
+ *   <li>{@code fig6-error-vs-neighborhood-2-3-6.png}, {@code fig7-error-vs-neighborhood-10-20-30.png}:
+ *       at &rho; = 3 %, mean error against the cell's mean neighbourhood size, one series per
+ *       number of joints, points in the order of k_N;</li>
+ *   <li>{@code fig8-error-vs-endogenous-2-3-6.png}, {@code fig9-error-vs-endogenous-10-20-30.png}:
+ *       the same against the mean number of endogenous learning situations kept.</li>
+ * </ul>
+ * Error bars are one sample standard deviation over the cell's experiences.
+ */
+public final class PaperFigures {
+
+    private static final System.Logger LOG = System.getLogger(PaperFigures.class.getName());
+
+    /** One figure of the paper: its file name and how to draw it. */
+    record Spec(String fileName, String cells, SweepFigure figure) {
+    }
+
+    private PaperFigures() {
+    }
+
+    /**
+     * Writes every paper figure whose cells the sweep has; a figure without any of its cells is
+     * skipped with a logged note.
+     *
+     * @param sweepDir the sweep's folder, holding {@code episodes.csv}
+     * @param outDir the folder for the PNG files (created if needed)
+     * @return the files written, in figure order
+     * @throws IllegalArgumentException if {@code episodes.csv} does not exist, is malformed or lacks
+     *     a column the figures need
+     * @throws IOException if reading or writing fails
+     */
+    public static List<Path> writeAll(Path sweepDir, Path outDir) throws IOException {
+        Objects.requireNonNull(sweepDir, "sweepDir");
+        Objects.requireNonNull(outDir, "outDir");
+        CsvTable episodes = CsvTable.read(sweepDir.resolve("episodes.csv"));
+        List<Path> written = new ArrayList<>();
+        for (Spec spec : specs()) {
+            Optional<Path> png = spec.figure().write(episodes, outDir.resolve(spec.fileName()));
+            if (png.isPresent()) {
+                written.add(png.get());
+            } else {
+                LOG.log(Level.INFO, "{0} skipped: {1} has no cell with {2}",
+                        spec.fileName(), episodes.name(), spec.cells());
+            }
+        }
+        return List.copyOf(written);
+    }
+
+    /** @return the five figures, in order */
+    static List<Spec> specs() {
+        return List.of(
+                new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03",
+                        SweepFigure.builder("joints", "precision")
+                                .where("neighborhood", 0)
+                                .where("precision", 0.01, 0.03)
+                                .dodge(0.3)
+                                .title("Goal error against arm size, without cooperation (k_N = 0)")
+                                .build()),
+                neighbourhood("fig6-error-vs-neighborhood-2-3-6.png", 2, 3, 6),
+                neighbourhood("fig7-error-vs-neighborhood-10-20-30.png", 10, 20, 30),
+                endogenous("fig8-error-vs-endogenous-2-3-6.png", 2, 3, 6),
+                endogenous("fig9-error-vs-endogenous-10-20-30.png", 10, 20, 30));
+    }
+
+    private static Spec neighbourhood(String file, double... joints) {
+        return new Spec(file, cells(joints), at3Percent("mean_neighborhood", joints)
+                .title("Goal error against neighbourhood size, " + jointList(joints) + " joints")
+                .build());
+    }
+
+    private static Spec endogenous(String file, double... joints) {
+        return new Spec(file, cells(joints), at3Percent("endogenous_kept", joints)
+                .title("Goal error against endogenous learning situations, " + jointList(joints) + " joints")
+                .xLabel("mean endogenous learning situations kept per experience")
+                .build());
+    }
+
+    private static SweepFigure.Builder at3Percent(String x, double... joints) {
+        return SweepFigure.builder(x, "joints").orderBy("neighborhood").where("precision", 0.03).where("joints", joints);
+    }
+
+    private static String cells(double... joints) {
+        return "precision 0.03 and joints in " + jointList(joints).replace(" and", ",");
+    }
+
+    private static String jointList(double... joints) {
+        StringBuilder s = new StringBuilder();
+        for (int i = 0; i < joints.length; i++) {
+            if (i > 0) {
+                s.append(i == joints.length - 1 ? " and " : ", ");
+            }
+            s.append(Columns.number(joints[i]));
+        }
+        return s.toString();
+    }
+}
