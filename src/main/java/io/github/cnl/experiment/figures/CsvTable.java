@@ -100,6 +100,14 @@ final class CsvTable {
     }
 
     /**
+     * @param row a row index in [0, size())
+     * @return the row's line number in the file (the header is line 1)
+     */
+    int line(int row) {
+        return lineNumbers.get(row);
+    }
+
+    /**
      * @param column a column name
      * @return whether the header has it
      */
@@ -144,7 +152,7 @@ final class CsvTable {
         try {
             return Double.parseDouble(text);
         } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(name + " line " + lineNumbers.get(row) + ", column " + column
+            throw new IllegalArgumentException(name + " line " + line(row) + ", column " + column
                     + ": expected a number, got '" + text + "'", e);
         }
     }
