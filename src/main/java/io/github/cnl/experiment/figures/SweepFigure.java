@@ -45,6 +45,9 @@ public final class SweepFigure {
     /** Default picture height in pixels. */
     public static final int DEFAULT_HEIGHT = 600;
 
+    /** A parameter on x with at most this many values gets a tick at each value. */
+    private static final int MAX_VALUE_TICKS = 12;
+
     private final String x;
     private final String series;
     private final String y;
@@ -65,7 +68,7 @@ public final class SweepFigure {
         y = b.y;
         order = b.order == null ? b.x : b.order;
         filters = Map.copyOf(b.filters);
-        title = b.title == null ? Columns.axisLabel(y).replaceFirst(" \\(.*", "") + " against " + x : b.title;
+        title = b.title == null ? defaultTitle(y, x) : b.title;
         subtitle = b.subtitle;
         xLabel = b.xLabel == null ? Columns.axisLabel(x) : b.xLabel;
         yLabel = b.yLabel == null ? Columns.axisLabel(y) : b.yLabel;
@@ -73,6 +76,16 @@ public final class SweepFigure {
         dodge = b.dodge;
         width = b.width;
         height = b.height;
+    }
+
+    private static String defaultTitle(String yColumn, String xColumn) {
+        String yWords = words(yColumn);
+        return Character.toUpperCase(yWords.charAt(0)) + yWords.substring(1) + " against " + words(xColumn);
+    }
+
+    /** A column's axis label without its unit in parentheses. */
+    private static String words(String column) {
+        return Columns.axisLabel(column).replaceFirst(" \\(.*\\)$", "");
     }
 
     /**
@@ -142,7 +155,8 @@ public final class SweepFigure {
             data.addSeries(series(e.getKey(), e.getValue(), offset));
             index++;
         }
-        return Optional.of(render(data, subtitle == null ? automaticSubtitle(cells) : subtitle));
+        double[] xValues = cells.stream().mapToDouble(c -> value(c, x)).distinct().sorted().toArray();
+        return Optional.of(render(data, xValues, subtitle == null ? automaticSubtitle(cells) : subtitle));
     }
 
     private List<SweepCells.Cell> selected(CsvTable table) {
@@ -232,10 +246,12 @@ public final class SweepFigure {
         return text.toString();
     }
 
-    private JFreeChart render(YIntervalSeriesCollection data, String sub) {
-        NumberAxis xAxis = new NumberAxis(xLabel);
+    private JFreeChart render(YIntervalSeriesCollection data, double[] xValues, String sub) {
+        boolean parameter = SweepCells.CELL_COLUMNS.contains(x);
+        NumberAxis xAxis = parameter && xValues.length <= MAX_VALUE_TICKS ? new ValueTicksAxis(xLabel, xValues)
+                : new NumberAxis(xLabel);
         xAxis.setAutoRangeIncludesZero(false);
-        if (SweepCells.CELL_COLUMNS.contains(x) && integral(data)) {
+        if (parameter && integral(data)) {
             xAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         }
         NumberAxis yAxis = new NumberAxis(yLabel);

@@ -113,6 +113,14 @@ class SweepFigureTest {
     }
 
     @Test
+    void chart_defaultTitle_namesBothAxesInWords() throws IOException {
+        CsvTable t = table("2,0.03,0,area,0,0.05,9\n");
+        JFreeChart chart = SweepFigure.builder("neighborhood", "joints").build().chart(t).orElseThrow();
+        assertEquals("Mean goal error against neighbourhood multiplier k_N", chart.getTitle().getText());
+        assertEquals("mean goal error (% of reachable diameter)", chart.getXYPlot().getRangeAxis().getLabel());
+    }
+
+    @Test
     void chart_missingColumn_namesIt() throws IOException {
         CsvTable t = table("2,0.03,0,area,0,0.05,9\n");
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
