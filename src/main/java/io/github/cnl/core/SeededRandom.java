@@ -7,8 +7,9 @@ import java.util.random.RandomGenerator;
  * The one source of randomness of cnl: a xoshiro256** generator whose whole state is four
  * {@code long}s, seeded through SplitMix64, so that a learner can be saved and continue exactly.
  *
- * <p>Gaussian deviates use Marsaglia's polar method and keep no cached value, so the state is
- * exactly {@link #state()}; the sequence depends on nothing but the seed, not on the JDK.
+ * <p>Doubles are {@code (nextLong() >>> 11) * 2^-53}; Gaussian deviates are the
+ * {@link RandomGenerator} default (McFarland's modified ziggurat), which draws from
+ * {@link #nextLong()} only and caches nothing, so the whole state is {@link #state()}.
  * Not thread-safe: each learner, exploration or experience owns its own instance.
  */
 public final class SeededRandom implements RandomGenerator {
@@ -102,24 +103,6 @@ public final class SeededRandom implements RandomGenerator {
     @Override
     public double nextDouble() {
         return (nextLong() >>> 11) * 0x1.0p-53;
-    }
-
-    @Override
-    public double nextGaussian() {
-        double u;
-        double v;
-        double s;
-        do {
-            u = 2 * nextDouble() - 1;
-            v = 2 * nextDouble() - 1;
-            s = u * u + v * v;
-        } while (s >= 1 || s == 0);
-        return u * Math.sqrt(-2 * Math.log(s) / s);
-    }
-
-    @Override
-    public double nextGaussian(double mean, double stddev) {
-        return mean + stddev * nextGaussian();
     }
 
     private static long mix(long z) {
