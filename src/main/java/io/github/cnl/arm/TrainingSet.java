@@ -16,9 +16,6 @@ import java.util.Objects;
  */
 public final class TrainingSet {
 
-    /** The index of the exploration stream under an experience seed, as in {@link LearningExperience}. */
-    public static final long EXPLORATION_STREAM = 1;
-
     private final PlanarArm arm;
     private final double[][] postures;
     private final double[] xs;
@@ -97,7 +94,7 @@ public final class TrainingSet {
      */
     public static TrainingSet forExperience(PlanarArm arm, int size, long experienceSeed) {
         Objects.requireNonNull(arm, "arm");
-        SeededRandom rng = new SeededRandom(SeededRandom.derive(experienceSeed, EXPLORATION_STREAM));
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(experienceSeed, LearningExperience.EXPLORATION_STREAM));
         return explore(arm, new Exploration(arm.joints(), rng), size);
     }
 
