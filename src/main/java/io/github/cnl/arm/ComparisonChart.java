@@ -30,6 +30,10 @@ public final class ComparisonChart {
     /** The default image height in pixels. */
     public static final int HEIGHT = 560;
 
+    /** Line colours, one per method in order, repeated past the last. */
+    private static final Color[] PALETTE = {new Color(0x1f77b4), new Color(0xd62728), new Color(0x2ca02c),
+        new Color(0xff7f0e), new Color(0x9467bd), new Color(0x8c564b), new Color(0x17becf)};
+
     private ComparisonChart() {
     }
 
@@ -60,6 +64,9 @@ public final class ComparisonChart {
         });
         NumberAxis x = new NumberAxis("joints");
         x.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        x.setAutoRangeIncludesZero(false);
+        x.setLowerMargin(0.05);
+        x.setUpperMargin(0.05);
         NumberAxis y = new NumberAxis("goal error E_T (% of the reachable diameter)");
         y.setAutoRangeIncludesZero(true);
         XYErrorRenderer renderer = new XYErrorRenderer();
@@ -69,6 +76,7 @@ public final class ComparisonChart {
         renderer.setCapLength(6);
         for (int s = 0; s < data.getSeriesCount(); s++) {
             renderer.setSeriesStroke(s, new BasicStroke(2f));
+            renderer.setSeriesPaint(s, PALETTE[s % PALETTE.length]);
             renderer.setSeriesLinesVisible(s, true);
         }
         XYPlot plot = new XYPlot(data, x, y, renderer);

@@ -89,12 +89,10 @@ public final class InverseModelComparison {
         Map<Integer, Double> best = new TreeMap<>(bestNeighborhood);
         LearnerInverseModel.Parameters parameters = new LearnerInverseModel.Parameters(precisionRange, 0,
                 LearnerConfig.DEFAULT_ERROR_MARGIN, LearnerConfig.DEFAULT_ENDOGENOUS_WEIGHT, 0);
-        best.forEach((n, kN) -> {
-            if (n == null || kN == null) {
-                throw new IllegalArgumentException("bestNeighborhood must not hold null, got " + best);
-            }
-            parameters.withNeighborhoodMultiplier(kN);
-        });
+        for (Map.Entry<Integer, Double> e : best.entrySet()) {
+            parameters.withNeighborhoodMultiplier(
+                    Objects.requireNonNull(e.getValue(), "bestNeighborhood of " + e.getKey() + " joints"));
+        }
         return List.of(ComparisonMethod.nearestNeighbor(), ComparisonMethod.dampedLeastSquares(),
                 ComparisonMethod.learner(LEARNER_WITHOUT_COOPERATION, parameters, n -> 0),
                 ComparisonMethod.learner(LEARNER_BEST_NEIGHBORHOOD, parameters,
