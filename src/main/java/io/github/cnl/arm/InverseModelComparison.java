@@ -154,19 +154,21 @@ public final class InverseModelComparison {
     }
 
     /**
-     * Runs the comparison and writes {@value #CSV_FILE} and {@value #CHART_FILE} into a directory,
-     * creating it if needed.
+     * Runs the comparison and writes {@value #CSV_FILE} ({@link ComparisonCsv}) and, with
+     * {@code plot}, {@value #CHART_FILE} into a directory, creating it if needed.
      *
      * @param directory the output directory
+     * @param plot draws the rows into {@value #CHART_FILE}
      * @return the rows written
      * @throws IOException if a file cannot be written
      */
-    public List<ComparisonResult> writeOutputs(Path directory) throws IOException {
+    public List<ComparisonResult> writeOutputs(Path directory, ComparisonPlot plot) throws IOException {
         Objects.requireNonNull(directory, "directory");
+        Objects.requireNonNull(plot, "plot");
         List<ComparisonResult> results = run();
         Files.createDirectories(directory);
         ComparisonCsv.write(results, directory.resolve(CSV_FILE));
-        ComparisonChart.write(results, directory.resolve(CHART_FILE));
+        plot.write(results, directory.resolve(CHART_FILE));
         return results;
     }
 

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.experiment.cli.CompareCommand;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -91,7 +92,7 @@ class InverseModelComparisonTest {
 
     @Test
     void writeOutputs_tinyGrid_writesSortedCsvAndANonBlankChart(@TempDir Path dir) throws IOException {
-        List<ComparisonResult> rows = tiny().build().writeOutputs(dir.resolve("out"));
+        List<ComparisonResult> rows = tiny().build().writeOutputs(dir.resolve("out"), CompareCommand::writeChart);
         List<String> lines = Files.readAllLines(dir.resolve("out").resolve("compare.csv"));
         assertEquals("method,joints,episode,seed,mean_error,median_error,std_error,train_s,query_ms", lines.get(0));
         assertEquals(9, lines.size());
@@ -115,8 +116,8 @@ class InverseModelComparisonTest {
         }
 
         BufferedImage image = ImageIO.read(dir.resolve("out").resolve("compare.png").toFile());
-        assertEquals(ComparisonChart.WIDTH, image.getWidth());
-        assertEquals(ComparisonChart.HEIGHT, image.getHeight());
+        assertEquals(CompareCommand.CHART_WIDTH, image.getWidth());
+        assertEquals(CompareCommand.CHART_HEIGHT, image.getHeight());
         Set<Integer> colours = new HashSet<>();
         for (int x = 0; x < image.getWidth(); x += 3) {
             for (int y = 0; y < image.getHeight(); y += 3) {
@@ -128,12 +129,14 @@ class InverseModelComparisonTest {
 
     @Test
     void sameSeed_sameCsvApartFromTheTimes_whateverTheThreads(@TempDir Path dir) throws IOException {
-        tiny().build().writeOutputs(dir.resolve("one"));
-        tiny().threads(2).build().writeOutputs(dir.resolve("two"));
+        ComparisonPlot none = (rows, file) -> { };
+        tiny().build().writeOutputs(dir.resolve("one"), none);
+        tiny().threads(2).build().writeOutputs(dir.resolve("two"), none);
         List<String> one = withoutTimes(Files.readAllLines(dir.resolve("one").resolve("compare.csv")));
         List<String> two = withoutTimes(Files.readAllLines(dir.resolve("two").resolve("compare.csv")));
         assertEquals(one, two);
-        tiny().seed(8).build().writeOutputs(dir.resolve("other"));
+        tiny().seed(8).build().writeOutputs(dir.resolve("other"), none);
+        assertTrue(Files.notExists(dir.resolve("one").resolve("compare.png")));
         assertNotEquals(one, withoutTimes(Files.readAllLines(dir.resolve("other").resolve("compare.csv"))));
     }
 

@@ -3,14 +3,26 @@ package io.github.cnl.experiment.cli;
 import io.github.cnl.arm.ComparisonResult;
 import io.github.cnl.arm.GoalSampling;
 import io.github.cnl.arm.InverseModelComparison;
+import java.awt.BasicStroke;
+import java.awt.Color;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Objects;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.data.xy.YIntervalSeries;
+import org.jfree.data.xy.YIntervalSeriesCollection;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.ITypeConverter;
 import picocli.CommandLine.Model.CommandSpec;
@@ -24,11 +36,23 @@ import picocli.CommandLine.TypeConversionException;
  * same postures and goals ({@link InverseModelComparison}); writes {@code compare.csv} and
  * {@code compare.png} into the output directory. A bad option is reported on one line of stderr
  * with exit code 2.
+ *
+ * <p>The chart ({@link #chart}) shows the mean goal error E_T in percent of the reachable diameter
+ * against the number of joints, one line per method, with error bars of one sample standard
+ * deviation of the experiences' mean errors.
  */
 @Command(name = "compare", mixinStandardHelpOptions = true,
         description = "Compare the learner with nearest neighbour and damped least squares on the same data;"
                 + " writes compare.csv and compare.png.")
 public final class CompareCommand implements Callable<Integer> {
+
+    /** The chart's width in pixels. */
+    public static final int CHART_WIDTH = 900;
+    /** The chart's height in pixels. */
+    public static final int CHART_HEIGHT = 560;
+    /** Line colours, one per method in order, repeated past the last. */
+    private static final Color[] PALETTE = {new Color(0x1f77b4), new Color(0xd62728), new Color(0x2ca02c),
+        new Color(0xff7f0e), new Color(0x9467bd), new Color(0x8c564b), new Color(0x17becf)};
 
     @Spec
     private CommandSpec spec;
@@ -105,7 +129,7 @@ public final class CompareCommand implements Callable<Integer> {
         PrintWriter outWriter = spec.commandLine().getOut();
         List<ComparisonResult> rows;
         try {
-            rows = comparison.writeOutputs(out);
+            rows = comparison.writeOutputs(out, CompareCommand::writeChart);
         } catch (IOException e) {
             err.println("compare: cannot write to " + out + ": " + e.getMessage());
             err.flush();
@@ -134,5 +158,83 @@ public final class CompareCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage(), e);
         }
+    }
+
+    /**
+     * Writes {@link #chart} as a PNG of {@value #CHART_WIDTH}×{@value #CHART_HEIGHT} pixels,
+     * replacing the file; works headless.
+     *
+     * @param rows the rows of a comparison, at least one
+     * @param file the PNG file
+     * @throws IOException if the file cannot be written
+     */
+    public static void writeChart(List<ComparisonResult> rows, Path file) throws IOException {
+        Objects.requireNonNull(file, "file");
+        ChartUtils.saveChartAsPNG(file.toFile(), chart(rows), CHART_WIDTH, CHART_HEIGHT);
+    }
+
+    /**
+     * @param rows the rows of a comparison, at least one
+     * @return mean E_T (%) against joints, one line per method in order of first appearance, with
+     *     error bars of one sample standard deviation over the experiences
+     * @throws IllegalArgumentException if there is no row
+     */
+    public static JFreeChart chart(List<ComparisonResult> rows) {
+        Objects.requireNonNull(rows, "rows");
+        if (rows.isEmpty()) {
+            throw new IllegalArgumentException("rows must hold >= 1 row, got 0");
+        }
+        Map<String, Map<Integer, List<Double>>> byMethod = new LinkedHashMap<>();
+        for (ComparisonResult r : rows) {
+            byMethod.computeIfAbsent(r.method(), m -> new TreeMap<>())
+                    .computeIfAbsent(r.joints(), n -> new ArrayList<>()).add(r.meanError() * 100);
+        }
+        YIntervalSeriesCollection data = new YIntervalSeriesCollection();
+        byMethod.forEach((method, byJoints) -> {
+            YIntervalSeries series = new YIntervalSeries(method);
+            byJoints.forEach((n, errors) -> {
+                double mean = errors.stream().mapToDouble(Double::doubleValue).average().orElseThrow();
+                double std = sampleStd(errors, mean);
+                series.add(n, mean, mean - std, mean + std);
+            });
+            data.addSeries(series);
+        });
+        NumberAxis x = new NumberAxis("joints");
+        x.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        x.setAutoRangeIncludesZero(false);
+        x.setLowerMargin(0.05);
+        x.setUpperMargin(0.05);
+        NumberAxis y = new NumberAxis("goal error E_T (% of the reachable diameter)");
+        y.setAutoRangeIncludesZero(true);
+        XYErrorRenderer renderer = new XYErrorRenderer();
+        renderer.setDrawXError(false);
+        renderer.setDefaultLinesVisible(true);
+        renderer.setDefaultShapesVisible(true);
+        renderer.setCapLength(6);
+        for (int s = 0; s < data.getSeriesCount(); s++) {
+            renderer.setSeriesStroke(s, new BasicStroke(2f));
+            renderer.setSeriesPaint(s, PALETTE[s % PALETTE.length]);
+            renderer.setSeriesLinesVisible(s, true);
+        }
+        XYPlot plot = new XYPlot(data, x, y, renderer);
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
+        plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
+        JFreeChart chart = new JFreeChart("Inverse kinematics: goal error by method",
+                JFreeChart.DEFAULT_TITLE_FONT, plot, true);
+        chart.setBackgroundPaint(Color.WHITE);
+        return chart;
+    }
+
+    /** The sample standard deviation (divisor n − 1), 0 for one value. */
+    private static double sampleStd(List<Double> values, double mean) {
+        if (values.size() < 2) {
+            return 0;
+        }
+        double squares = 0;
+        for (double v : values) {
+            squares += (v - mean) * (v - mean);
+        }
+        return Math.sqrt(squares / (values.size() - 1));
     }
 }
