@@ -1,0 +1,103 @@
+package io.github.cnl.experiment;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.CompletionService;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorCompletionService;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ThreadFactory;
+import java.util.concurrent.atomic.AtomicInteger;
+
+/**
+ * Runs experiences on a fixed pool of threads and hands each finished row to one sink, always from
+ * the calling thread, in the order they finish. If an experience fails, the others are cancelled
+ * and an {@link ExperienceFailure} is thrown; the rows handed over until then stay handed over.
+ */
+public final class SweepRunner {
+
+    /** Receives finished rows, from one thread at a time. */
+    @FunctionalInterface
+    public interface RowSink {
+        /**
+         * @param row a finished experience
+         * @throws IOException if the row cannot be stored
+         */
+        void accept(EpisodeRow row) throws IOException;
+    }
+
+    private final ExperienceRunner runner;
+    private final int threads;
+
+    /**
+     * @param runner runs one experience
+     * @param threads pool size, at least 1
+     * @throws IllegalArgumentException if threads &lt; 1
+     */
+    public SweepRunner(ExperienceRunner runner, int threads) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be >= 1, got " + threads);
+        }
+        this.threads = threads;
+    }
+
+    /**
+     * Runs the experiences.
+     *
+     * @param experiences what to run, submitted in this order
+     * @param sink receives each finished row
+     * @param progress counts them
+     * @throws IOException if the sink fails
+     * @throws ExperienceFailure if an experience fails
+     * @throws InterruptedException if the calling thread is interrupted while waiting
+     */
+    public void run(List<PlannedExperience> experiences, RowSink sink, Progress progress)
+            throws IOException, InterruptedException {
+        progress.start(experiences.size());
+        if (experiences.isEmpty()) {
+            progress.finish();
+            return;
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, experiences.size()), daemons());
+        try {
+            CompletionService<EpisodeRow> done = new ExecutorCompletionService<>(pool);
+            List<PlannedExperience> order = new ArrayList<>(experiences);
+            for (PlannedExperience planned : order) {
+                done.submit(() -> {
+                    try {
+                        return EpisodeRow.of(planned, runner.run(planned.parameters()));
+                    } catch (RuntimeException | Error e) {
+                        throw new ExperienceFailure(planned, e);
+                    }
+                });
+            }
+            for (int i = 0; i < order.size(); i++) {
+                EpisodeRow row;
+                try {
+                    row = done.take().get();
+                } catch (ExecutionException e) {
+                    Throwable cause = e.getCause();
+                    throw cause instanceof ExperienceFailure f ? f : new IllegalStateException(cause);
+                }
+                sink.accept(row);
+                progress.completed();
+            }
+        } finally {
+            pool.shutdownNow();
+            progress.finish();
+        }
+    }
+
+    private static ThreadFactory daemons() {
+        AtomicInteger count = new AtomicInteger();
+        return task -> {
+            Thread t = new Thread(task, "cnl-sweep-" + count.incrementAndGet());
+            t.setDaemon(true);
+            return t;
+        };
+    }
+}

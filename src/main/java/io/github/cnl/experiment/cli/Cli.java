@@ -1,0 +1,65 @@
+package io.github.cnl.experiment.cli;
+
+import io.github.cnl.experiment.Progress;
+import java.io.PrintWriter;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.ParameterException;
+
+/** Helpers shared by the commands. */
+final class Cli {
+
+    private Cli() {
+    }
+
+    /** A usage error for a rejected value: picocli prints it on one line and exits with 2. */
+    static ParameterException usage(CommandSpec spec, IllegalArgumentException e) {
+        return new ParameterException(spec.commandLine(), e.getMessage(), e);
+    }
+
+    /** A usage error with a message. */
+    static ParameterException usage(CommandSpec spec, String message) {
+        return new ParameterException(spec.commandLine(), message);
+    }
+
+    /**
+     * Checks that a required output directory was given. Checked here rather than by picocli so that an
+     * unknown option is reported before a missing one.
+     */
+    static java.nio.file.Path requireOut(CommandSpec spec, java.nio.file.Path out) {
+        if (out == null) {
+            throw usage(spec, "missing required option --out=DIR");
+        }
+        return out;
+    }
+
+    /** Checks a thread count. */
+    static void checkThreads(CommandSpec spec, int threads) {
+        if (threads < 1) {
+            throw usage(spec, "--threads must be >= 1, got " + threads);
+        }
+    }
+
+    /** A progress bar on the command's error stream, drawn only on a terminal and when not quiet. */
+    static Progress progress(CommandSpec spec, boolean quiet) {
+        PrintWriter err = spec.commandLine().getErr();
+        return new Progress(err, !quiet && Progress.terminalAttached(), System::nanoTime);
+    }
+
+    /** A note on the error stream unless quiet. */
+    static void note(CommandSpec spec, boolean quiet, String message) {
+        if (!quiet) {
+            PrintWriter err = spec.commandLine().getErr();
+            err.println(message);
+            err.flush();
+        }
+    }
+
+    /** The first line of a message, so that every error takes one line. */
+    static String firstLine(String message) {
+        if (message == null || message.isBlank()) {
+            return "failed";
+        }
+        int newline = message.indexOf('\n');
+        return (newline < 0 ? message : message.substring(0, newline)).strip();
+    }
+}

@@ -1,0 +1,68 @@
+package io.github.cnl.experiment.cli;
+
+import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.OutputDirectory;
+import io.github.cnl.experiment.ParameterGrid;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.SweepSpec;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code cnl demo}: a short arm study, without and with cooperation. */
+@Command(name = "demo", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation",
+            "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. Prints",
+            "the goal error table and writes OUT/episodes.csv and OUT/summary.csv afresh (and the figures)."})
+public final class DemoCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: ${DEFAULT-VALUE}).")
+    Path out = Path.of("target", "demo");
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+    private final Optional<FigureWriter> figures;
+
+    /**
+     * @param runner runs one experience
+     * @param figures draws the figures, if the figures are available
+     */
+    public DemoCommand(ExperienceRunner runner, Optional<FigureWriter> figures) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+        this.figures = Objects.requireNonNull(figures, "figures");
+    }
+
+    /** @return the demo's sweep: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0 */
+    public static SweepSpec demoSweep() {
+        ParameterGrid grid = ParameterGrid.builder().joints(List.of(3)).precisions(List.of(0.03))
+                .neighborhoods(List.of(0.0, 8.0)).build();
+        return new SweepSpec(grid, new SeedPlan(0, 3), ShardSpec.WHOLE);
+    }
+
+    /** Runs the demo; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        SweepExecution.run(spec, demoSweep(), out, true, execution, runner);
+        if (figures.isPresent()) {
+            Path target = out.resolve("figures");
+            OutputDirectory.create(target);
+            figures.get().write(out, target);
+            spec.commandLine().getOut().println("figures:  " + target);
+            spec.commandLine().getOut().flush();
+        }
+        return 0;
+    }
+}

@@ -1,0 +1,18 @@
+package io.github.cnl.experiment.cli;
+
+import java.io.IOException;
+import java.nio.file.Path;
+
+/** Draws the figures of a sweep from the CSV files in one directory into another. */
+@FunctionalInterface
+public interface FigureWriter {
+
+    /**
+     * Writes the figures.
+     *
+     * @param episodesCsvDir the directory holding {@code episodes.csv} (and {@code summary.csv})
+     * @param outDir where to write the pictures
+     * @throws IOException if a file cannot be read or written
+     */
+    void write(Path episodesCsvDir, Path outDir) throws IOException;
+}

@@ -1,0 +1,79 @@
+package io.github.cnl.experiment.cli;
+
+import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.OutputDirectory;
+import io.github.cnl.experiment.ParameterGrid;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.SweepSpec;
+import java.nio.file.Path;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code cnl reproduce}: the paper's whole grid, then its figures. */
+@Command(name = "reproduce", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Runs the paper's grid: joints 2,3,6,10,20,30; precision 0.01 and 0.03; neighbourhood",
+            "0,2,...,16; 15 experiences per cell of 1000 learning and 200 exploitation cycles; error margin 1,",
+            "endogenous weight 0.1; goals uniform over the area; seed 0. Resumable like 'cnl sweep';",
+            "then draws the figures into OUT/figures."})
+public final class ReproduceCommand implements Callable<Integer> {
+
+    /** Experiences per cell in the paper. */
+    public static final int EPISODES = 15;
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: ${DEFAULT-VALUE}).")
+    Path out = Path.of("experiments", "paper");
+
+    @Option(names = "--shard", paramLabel = "i/N",
+            description = "Run only part i of N (figures are then left to 'cnl merge' and 'cnl figures').")
+    String shard = "1/1";
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+    private final Optional<FigureWriter> figures;
+
+    /**
+     * @param runner runs one experience
+     * @param figures draws the figures, if the figures are available
+     */
+    public ReproduceCommand(ExperienceRunner runner, Optional<FigureWriter> figures) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+        this.figures = Objects.requireNonNull(figures, "figures");
+    }
+
+    /** @return the paper's sweep */
+    public static SweepSpec paperSweep(ShardSpec shard) {
+        return new SweepSpec(ParameterGrid.paper(), new SeedPlan(0, EPISODES), shard);
+    }
+
+    /** Runs the grid and draws; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        ShardSpec part;
+        try {
+            part = ShardSpec.parse(shard);
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, "--" + e.getMessage());
+        }
+        SweepExecution.run(spec, paperSweep(part), out, false, execution, runner);
+        if (part.isWhole() && figures.isPresent()) {
+            Path target = out.resolve("figures");
+            OutputDirectory.create(target);
+            figures.get().write(out, target);
+            spec.commandLine().getOut().println("figures:  " + target);
+            spec.commandLine().getOut().flush();
+        }
+        return 0;
+    }
+}

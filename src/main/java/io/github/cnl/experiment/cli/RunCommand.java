@@ -1,0 +1,105 @@
+package io.github.cnl.experiment.cli;
+
+import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.experiment.EpisodeRow;
+import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.GridCell;
+import io.github.cnl.experiment.PlannedExperience;
+import io.github.cnl.experiment.ResultTable;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.SweepRunner;
+import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code cnl run}: the experiences of one configuration, printed as a table. */
+@Command(name = "run", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Runs --episodes learning experiences of one configuration and prints one line per",
+            "experience and their mean and standard deviation. Errors are in percent of the reachable",
+            "zone's diameter. Seeds are those 'cnl sweep' gives the same cell."})
+public final class RunCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--joints", paramLabel = "N", description = "Joints (default: ${DEFAULT-VALUE}).")
+    int joints = 3;
+
+    @Option(names = "--arm-length", paramLabel = "L", description = "Total arm length (default: ${DEFAULT-VALUE}).")
+    double armLength = 50;
+
+    @Option(names = "--precision", paramLabel = "RHO",
+            description = "Precision range ρ, in (0, 1] (default: ${DEFAULT-VALUE}).")
+    double precision = 0.03;
+
+    @Option(names = "--neighborhood", paramLabel = "K",
+            description = "Neighbourhood multiplier k_N >= 0, 0 = no cooperation (default: ${DEFAULT-VALUE}).")
+    double neighborhood = 0;
+
+    @Option(names = "--error-margin", paramLabel = "E", description = "Error margin ε > 0 (default: ${DEFAULT-VALUE}).")
+    double errorMargin = 1;
+
+    @Option(names = "--endogenous-weight", paramLabel = "W",
+            description = "Weight of endogenous situations, in (0, 1) (default: ${DEFAULT-VALUE}).")
+    double endogenousWeight = 0.1;
+
+    @Option(names = "--train", paramLabel = "N", description = "Learning cycles (default: ${DEFAULT-VALUE}).")
+    int train = 1000;
+
+    @Option(names = "--exploit", paramLabel = "N", description = "Exploitation cycles (default: ${DEFAULT-VALUE}).")
+    int exploit = 200;
+
+    @Option(names = "--goals", paramLabel = "area|radius",
+            description = "Goals uniform over the reachable area or in radius (default: area).")
+    GoalSampling goals = GoalSampling.AREA;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Experiences (default: ${DEFAULT-VALUE}).")
+    int episodes = 15;
+
+    @Option(names = "--seed", paramLabel = "SEED", description = "Base seed (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+
+    /** @param runner runs one experience */
+    public RunCommand(ExperienceRunner runner) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+    }
+
+    /** Runs the experiences; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        List<PlannedExperience> planned;
+        try {
+            GridCell cell = new GridCell(joints, armLength, precision, neighborhood, errorMargin, endogenousWeight,
+                    train, exploit, goals);
+            if (episodes < 1) {
+                throw new IllegalArgumentException("--episodes must be >= 1, got " + episodes);
+            }
+            planned = new SeedPlan(seed, episodes).experiences(List.of(cell));
+            planned.forEach(PlannedExperience::parameters);
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        Cli.checkThreads(spec, execution.threads);
+        List<EpisodeRow> rows = new ArrayList<>();
+        new SweepRunner(runner, execution.threads).run(planned, rows::add, Cli.progress(spec, execution.quiet));
+        rows.sort(Comparator.comparing(EpisodeRow::key));
+        PrintWriter out = spec.commandLine().getOut();
+        out.println(planned.get(0).cell());
+        out.print(ResultTable.episodes(rows));
+        out.flush();
+        return 0;
+    }
+}
