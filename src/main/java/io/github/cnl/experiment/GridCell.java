@@ -14,7 +14,7 @@ import java.util.Objects;
  * goals last), which is the order of the rows of the CSV files. A cell's {@link #key()} is made of
  * its values only, so the seeds derived from it do not depend on where the cell sits in a grid.
  *
- * @param joints number of joints, at least 1
+ * @param joints number of joints, at least 2 (a redundant arm)
  * @param armLength total arm length, finite and &gt; 0
  * @param precision precision range ρ, in (0, 1]
  * @param neighborhood neighbourhood multiplier k_N, finite and &gt;= 0 (0 = no cooperation)
@@ -49,8 +49,8 @@ public record GridCell(int joints, double armLength, double precision, double ne
      */
     public GridCell {
         Objects.requireNonNull(goals, "goals");
-        if (joints < 1) {
-            throw new IllegalArgumentException("joints must be >= 1, got " + joints);
+        if (joints < 2) {
+            throw new IllegalArgumentException("joints must be >= 2, got " + joints);
         }
         require(armLength > 0 && Double.isFinite(armLength), "arm length must be > 0", armLength);
         require(precision > 0 && precision <= 1, "precision must be in (0, 1]", precision);

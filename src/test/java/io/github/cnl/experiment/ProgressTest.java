@@ -1,0 +1,74 @@
+package io.github.cnl.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.util.concurrent.atomic.AtomicLong;
+import org.junit.jupiter.api.Test;
+
+class ProgressTest {
+
+    private static final long SECOND = 1_000_000_000L;
+
+    @Test
+    void line_showsCountPercentSpentAndEstimate() {
+        AtomicLong now = new AtomicLong();
+        Progress p = new Progress(new PrintWriter(new StringWriter()), true, now::get);
+        p.start(4);
+        now.set(30 * SECOND);
+        p.completed();
+        // one of four done in 30 s: three left at 30 s each
+        assertEquals("[#######.......................] 1/4   25%  0:30 spent, ~1:30 left", p.line());
+    }
+
+    @Test
+    void line_whenDone_hasNoEstimate() {
+        AtomicLong now = new AtomicLong();
+        Progress p = new Progress(new PrintWriter(new StringWriter()), true, now::get);
+        p.start(2);
+        p.completed();
+        now.set(3725 * SECOND);
+        p.completed();
+        assertEquals("[##############################] 2/2  100%  1:02:05 spent", p.line());
+    }
+
+    @Test
+    void enabled_drawsWithCarriageReturnsAndEndsTheLine() {
+        StringWriter out = new StringWriter();
+        AtomicLong now = new AtomicLong();
+        Progress p = new Progress(new PrintWriter(out), true, now::get);
+        p.start(2);
+        now.set(SECOND);
+        p.completed();
+        now.set(2 * SECOND);
+        p.completed();
+        p.finish();
+        String text = out.toString();
+        assertTrue(text.startsWith("\r["), text);
+        assertTrue(text.endsWith("2/2  100%  0:02 spent" + System.lineSeparator()), text);
+    }
+
+    @Test
+    void disabled_printsNothing() {
+        StringWriter out = new StringWriter();
+        Progress p = new Progress(new PrintWriter(out), false, System::nanoTime);
+        p.start(3);
+        p.completed();
+        p.finish();
+        assertEquals("", out.toString());
+    }
+
+    @Test
+    void redraw_isThrottled() {
+        StringWriter out = new StringWriter();
+        AtomicLong now = new AtomicLong();
+        Progress p = new Progress(new PrintWriter(out), true, now::get);
+        p.start(100);
+        for (int i = 0; i < 50; i++) {
+            p.completed();
+        }
+        assertEquals(1, out.toString().chars().filter(c -> c == '\r').count());
+    }
+}

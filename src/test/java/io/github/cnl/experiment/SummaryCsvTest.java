@@ -1,0 +1,39 @@
+package io.github.cnl.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SummaryCsvTest {
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void header_isCellColumnsEpisodesThenMeanAndStdOfEachMetric() {
+        assertEquals("joints,arm_length,precision,neighborhood,error_margin,endogenous_weight,train,exploit,goals,"
+                + "episodes,mean_error_mean,mean_error_std,median_error_mean,median_error_std,std_error_mean,"
+                + "std_error_std,contexts_mean,contexts_std,endogenous_kept_mean,endogenous_kept_std,"
+                + "endogenous_proposed_mean,endogenous_proposed_std,mean_neighborhood_mean,mean_neighborhood_std,"
+                + "created_mean,created_std,destroyed_mean,destroyed_std,extensions_mean,extensions_std,good_mean,"
+                + "good_std,bad_mean,bad_std,failed_fits_mean,failed_fits_std,learning_s_mean,learning_s_std,"
+                + "exploitation_s_mean,exploitation_s_std", SummaryCsv.HEADER);
+    }
+
+    @Test
+    void write_oneLinePerCell() throws IOException {
+        Path file = dir.resolve("summary.csv");
+        SummaryCsv.write(file, CellSummary.byCell(List.of(Rows.row(0, 0.02), Rows.row(1, 0.04))));
+        List<String> lines = Files.readAllLines(file);
+        assertEquals(2, lines.size());
+        String[] f = lines.get(1).split(",");
+        assertEquals(SummaryCsv.COLUMNS.size(), f.length);
+        assertEquals("2", f[9]);
+        assertEquals(0.03, Double.parseDouble(f[10]), 1e-15);
+    }
+}

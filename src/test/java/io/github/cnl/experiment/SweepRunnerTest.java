@@ -1,0 +1,44 @@
+package io.github.cnl.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.cnl.arm.LearningExperience;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class SweepRunnerTest {
+
+    private static List<PlannedExperience> tiny() {
+        return new SeedPlan(3, 2).experiences(TinySweeps.grid(List.of(2), List.of(0.0, 4.0)).cells());
+    }
+
+    @Test
+    void run_handsEveryRowToTheSinkOnce() throws Exception {
+        List<EpisodeRow> rows = new ArrayList<>();
+        new SweepRunner(ExperienceRunner.learning(), 2).run(tiny(), rows::add, Progress.silent());
+        assertEquals(tiny().stream().map(PlannedExperience::key).toList(),
+                rows.stream().map(EpisodeRow::key).sorted().toList());
+    }
+
+    @Test
+    void run_failure_namesTheExperience() {
+        PlannedExperience second = tiny().get(1);
+        ExperienceRunner failing = p -> {
+            if (p.seed() == second.seed()) {
+                throw new IllegalStateException("boom");
+            }
+            return LearningExperience.run(p);
+        };
+        ExperienceFailure e = assertThrows(ExperienceFailure.class,
+                () -> new SweepRunner(failing, 1).run(tiny(), row -> { }, Progress.silent()));
+        assertTrue(e.getMessage().contains("episode=1") && e.getMessage().contains("boom"), e.getMessage());
+    }
+
+    @Test
+    void threadsBelowOne_throws() {
+        assertThrows(IllegalArgumentException.class, () -> new SweepRunner(ExperienceRunner.learning(), 0));
+    }
+}
