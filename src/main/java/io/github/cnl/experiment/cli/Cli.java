@@ -1,7 +1,11 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Progress;
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.ParameterException;
 
@@ -25,7 +29,7 @@ final class Cli {
      * Checks that a required output directory was given. Checked here rather than by picocli so that an
      * unknown option is reported before a missing one.
      */
-    static java.nio.file.Path requireOut(CommandSpec spec, java.nio.file.Path out) {
+    static Path requireOut(CommandSpec spec, Path out) {
         if (out == null) {
             throw usage(spec, "missing required option --out=DIR");
         }
@@ -43,6 +47,16 @@ final class Cli {
     static Progress progress(CommandSpec spec, boolean quiet) {
         PrintWriter err = spec.commandLine().getErr();
         return new Progress(err, !quiet && Progress.terminalAttached(), System::nanoTime);
+    }
+
+    /** Draws the figures of the sweep in {@code in} into {@code target} and prints where they are. */
+    static void drawFigures(CommandSpec spec, FigureWriter figures, Path in, Path target)
+            throws IOException {
+        OutputDirectory.create(target);
+        List<Path> files = figures.write(in, target);
+        PrintWriter out = spec.commandLine().getOut();
+        out.println("figures:  " + target + " (" + files.size() + " files)");
+        out.flush();
     }
 
     /** A note on the error stream unless quiet. */

@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.figures.PaperFigures;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -48,9 +49,9 @@ public final class CnlCommand implements Callable<Integer> {
         return commandLine(ExperienceRunner.learning(), figures());
     }
 
-    /** @return the paper's figures, if the figures package is part of this build */
+    /** @return the paper's figures ({@link PaperFigures#writeAll(java.nio.file.Path, java.nio.file.Path)}) */
     static Optional<FigureWriter> figures() {
-        return Optional.empty();
+        return Optional.of(PaperFigures::writeAll);
     }
 
     /**

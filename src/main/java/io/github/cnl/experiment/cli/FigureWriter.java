@@ -2,6 +2,7 @@ package io.github.cnl.experiment.cli;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 
 /** Draws the figures of a sweep from the CSV files in one directory into another. */
 @FunctionalInterface
@@ -12,7 +13,8 @@ public interface FigureWriter {
      *
      * @param episodesCsvDir the directory holding {@code episodes.csv} (and {@code summary.csv})
      * @param outDir where to write the pictures
+     * @return the files written
      * @throws IOException if a file cannot be read or written
      */
-    void write(Path episodesCsvDir, Path outDir) throws IOException;
+    List<Path> write(Path episodesCsvDir, Path outDir) throws IOException;
 }

@@ -45,10 +45,7 @@ public final class FiguresCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        OutputDirectory.create(target);
-        figures.write(in, target);
-        spec.commandLine().getOut().println("figures: " + target);
-        spec.commandLine().getOut().flush();
+        Cli.drawFigures(spec, figures, in, target);
         return 0;
     }
 

@@ -1,7 +1,6 @@
 package io.github.cnl.experiment.cli;
 
 import io.github.cnl.experiment.ExperienceRunner;
-import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.ParameterGrid;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
@@ -68,11 +67,7 @@ public final class ReproduceCommand implements Callable<Integer> {
         }
         SweepExecution.run(spec, paperSweep(part), out, false, execution, runner);
         if (part.isWhole() && figures.isPresent()) {
-            Path target = out.resolve("figures");
-            OutputDirectory.create(target);
-            figures.get().write(out, target);
-            spec.commandLine().getOut().println("figures:  " + target);
-            spec.commandLine().getOut().flush();
+            Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
         }
         return 0;
     }

@@ -43,7 +43,7 @@ class CnlCommandTest {
     private static Result cnl(String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
-        CommandLine cl = CnlCommand.commandLine(ExperienceRunner.learning(), Optional.empty());
+        CommandLine cl = CnlCommand.commandLine();
         cl.setOut(new PrintWriter(out, true));
         cl.setErr(new PrintWriter(err, true));
         int code = cl.execute(args);
@@ -83,6 +83,9 @@ class CnlCommandTest {
         "merge --out OUT",
         "merge --out OUT nowhere",
         "figures --in OUT",
+        "figures",
+        "demo --out OUT --threads 0",
+        "reproduce --out OUT --threads 0",
         "reproduce --out OUT --shard 1/0",
         "nosuchcommand",
     })
@@ -203,17 +206,42 @@ class CnlCommandTest {
     }
 
     @Test
-    void figures_unregisteredWhileTheFiguresPackageIsAbsent_registeredWithAWriter() throws IOException {
-        assertEquals(CnlCommand.USAGE, cnl("figures --in " + out()).code());
+    void figures_unregisteredWithoutAWriter_callsTheWriterWithOne() throws IOException {
+        CommandLine without = CnlCommand.commandLine(ExperienceRunner.learning(), Optional.empty());
+        without.setErr(new PrintWriter(new StringWriter()));
+        assertEquals(CnlCommand.USAGE, without.execute("figures", "--in", out()));
         List<Path[]> calls = new ArrayList<>();
         CommandLine cl = CnlCommand.commandLine(ExperienceRunner.learning(),
-                Optional.of((in, outDir) -> calls.add(new Path[] {in, outDir})));
+                Optional.of((in, outDir) -> {
+                    calls.add(new Path[] {in, outDir});
+                    return List.of();
+                }));
         cl.setOut(new PrintWriter(new StringWriter()));
         cl.setErr(new PrintWriter(new StringWriter()));
         assertEquals(0, cl.execute(("sweep --quiet --joints 2 --episodes 1 " + TINY + " --out " + out()).split(" ")));
         assertEquals(0, cl.execute("figures", "--in", out()));
         assertEquals(1, calls.size());
         assertEquals(dir.resolve("out").resolve("figures"), calls.get(0)[1]);
+    }
+
+    @Test
+    void figures_paperFigures_drawTheTinySweepsPngs() throws IOException {
+        CommandLine cl = CnlCommand.commandLine();
+        StringWriter out = new StringWriter();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(new StringWriter(), true));
+        assertEquals(0, cl.execute(("sweep --quiet --joints 2,3 --neighborhood 0,4 --episodes 2 " + TINY + " --out "
+                + out()).split(" ")));
+        Path figures = dir.resolve("figs");
+        assertEquals(0, cl.execute("figures", "--in", out(), "--out", figures.toString()), out.toString());
+        try (var files = Files.list(figures)) {
+            List<Path> pngs = files.filter(f -> f.toString().endsWith(".png")).toList();
+            assertTrue(pngs.size() >= 2, pngs.toString());
+            for (Path png : pngs) {
+                assertTrue(Files.size(png) > 1000, png.toString());
+            }
+        }
+        assertTrue(out.toString().contains("figures:  " + figures), out.toString());
     }
 
     private static List<String> outcomes(Path d) throws IOException {
