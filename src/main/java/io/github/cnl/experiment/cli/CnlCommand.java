@@ -41,8 +41,14 @@ public final class CnlCommand implements Callable<Integer> {
      * @param args the arguments
      */
     public static void main(String[] args) {
+        if (System.getProperty(LOG_FORMAT) == null) {
+            // the library's notes (System.Logger, to java.util.logging by default) on one line each
+            System.setProperty(LOG_FORMAT, "%4$s: %5$s%6$s%n");
+        }
         System.exit(commandLine().execute(args));
     }
+
+    private static final String LOG_FORMAT = "java.util.logging.SimpleFormatter.format";
 
     /** @return the command line with the arm study's experience and the figures, when available */
     public static CommandLine commandLine() {

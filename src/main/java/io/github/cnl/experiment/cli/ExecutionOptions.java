@@ -9,6 +9,6 @@ final class ExecutionOptions {
             description = "Experiences run at once (default: the available processors, ${DEFAULT-VALUE}).")
     int threads = Runtime.getRuntime().availableProcessors();
 
-    @Option(names = {"-q", "--quiet"}, description = "No progress bar and no notes on standard error.")
+    @Option(names = {"-q", "--quiet"}, description = "No progress bar and no progress notes on standard error.")
     boolean quiet;
 }
