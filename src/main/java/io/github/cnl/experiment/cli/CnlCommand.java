@@ -74,6 +74,7 @@ public final class CnlCommand implements Callable<Integer> {
         commands.add(new MergeCommand());
         figures.ifPresent(f -> commands.add(new FiguresCommand(f)));
         commands.add(new ReproduceCommand(runner, figures));
+        commands.add(new CompareCommand());
         commands.add(new DemoCommand(runner, figures));
         return commands;
     }

@@ -88,6 +88,7 @@ class CnlCommandTest {
         "reproduce --out OUT --threads 0",
         "reproduce --out OUT --shard 1/0",
         "nosuchcommand",
+        "compare --joints 1,3",
     })
     void badOptions_oneLineOnStderr_exitTwo_nothingCreated(String args) {
         Result r = cnl(args.replace("OUT", out()));
@@ -133,7 +134,7 @@ class CnlCommandTest {
     void help_listsTheSubcommands() {
         Result r = cnl("--help");
         assertEquals(0, r.code());
-        for (String sub : List.of("run", "sweep", "merge", "reproduce", "demo")) {
+        for (String sub : List.of("run", "sweep", "merge", "figures", "reproduce", "compare", "demo")) {
             assertTrue(r.out().contains(sub), r.out());
         }
     }
