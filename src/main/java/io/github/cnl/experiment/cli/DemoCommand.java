@@ -17,10 +17,12 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl demo}: a short arm study, without and with cooperation. */
-@Command(name = "demo", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation",
-            "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. Prints",
-            "the goal error table and writes OUT/episodes.csv and OUT/summary.csv afresh (and the figures)."})
+@Command(name = "demo", header = "A short arm demo: 3 joints without and with cooperation, in a few seconds.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation "
+                + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. "
+                + "Prints the goal error table and writes OUT/episodes.csv and OUT/summary.csv afresh (and "
+                + "the figures).")
 public final class DemoCommand implements Callable<Integer> {
 
     @Spec

@@ -12,7 +12,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl figures}: the paper's figures from a sweep's CSV files. */
-@Command(name = "figures", mixinStandardHelpOptions = true, sortOptions = false,
+@Command(name = "figures", header = "Draw the paper's figures from a sweep's episodes.csv.",
+        mixinStandardHelpOptions = true, sortOptions = false,
         description = "Draws the paper's figures from DIR/episodes.csv.")
 public final class FiguresCommand implements Callable<Integer> {
 

@@ -13,10 +13,12 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl merge}: joins the episodes files of a sweep's shards. */
-@Command(name = "merge", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Joins the episodes.csv of several shards (or any sweeps) into DIR/episodes.csv and",
-            "writes DIR/summary.csv. Identical rows are kept once (wall times aside); two rows of the same",
-            "experience with different results are refused. An episodes.csv already in DIR is merged too."})
+@Command(name = "merge", header = "Join shards' episodes.csv files into one, with its summary.csv.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Joins the episodes.csv of several shards (or any sweeps) into DIR/episodes.csv and "
+                + "writes DIR/summary.csv. Identical rows are kept once (wall times aside); two rows of the "
+                + "same experience with different results are refused. An episodes.csv already in DIR is "
+                + "merged too.")
 public final class MergeCommand implements Callable<Integer> {
 
     @Spec

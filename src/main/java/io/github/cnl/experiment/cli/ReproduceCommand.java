@@ -16,11 +16,12 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl reproduce}: the paper's whole grid, then its figures. */
-@Command(name = "reproduce", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Runs the paper's grid: joints 2,3,6,10,20,30; precision 0.01 and 0.03; neighbourhood",
-            "0,2,...,16; 15 experiences per cell of 1000 learning and 200 exploitation cycles; error margin 1,",
-            "endogenous weight 0.1; goals uniform over the area; seed 0. Resumable like 'cnl sweep';",
-            "then draws the figures into OUT/figures."})
+@Command(name = "reproduce", header = "Run the paper's whole grid (resumable), then its figures.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Runs the paper's grid: joints 2,3,6,10,20,30; precision 0.01 and 0.03; neighbourhood "
+                + "0,2,...,16; 15 experiences per cell of 1000 learning and 200 exploitation cycles; error "
+                + "margin 1, endogenous weight 0.1; goals uniform over the area; seed 0. Resumable like "
+                + "'cnl sweep'; then draws the figures into OUT/figures.")
 public final class ReproduceCommand implements Callable<Integer> {
 
     /** Experiences per cell in the paper. */

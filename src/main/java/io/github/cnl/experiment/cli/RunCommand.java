@@ -21,10 +21,11 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl run}: the experiences of one configuration, printed as a table. */
-@Command(name = "run", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Runs --episodes learning experiences of one configuration and prints one line per",
-            "experience and their mean and standard deviation. Errors are in percent of the reachable",
-            "zone's diameter. Seeds are those 'cnl sweep' gives the same cell."})
+@Command(name = "run", header = "Run the experiences of one configuration and print a table.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Runs --episodes learning experiences of one configuration and prints one line per "
+                + "experience and their mean and standard deviation. Errors are in percent of the reachable "
+                + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
 public final class RunCommand implements Callable<Integer> {
 
     @Spec

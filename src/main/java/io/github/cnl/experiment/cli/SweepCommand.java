@@ -15,7 +15,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** {@code cnl sweep}: every cell of a grid, several experiences each, in parallel, resumable. */
-@Command(name = "sweep", mixinStandardHelpOptions = true, sortOptions = false,
+@Command(name = "sweep", header = "Run a parameter grid in parallel into episodes.csv and summary.csv (resumable).",
+        mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Runs every cell of a parameter grid, --episodes experiences each, in parallel.",
             "Writes DIR/episodes.csv (one row per experience, appended as they finish) and DIR/summary.csv.",
             "Rerun with the same --out to resume: finished experiences are kept, only missing ones run.",
