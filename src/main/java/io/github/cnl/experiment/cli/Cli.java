@@ -1,5 +1,8 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.arm.ExperienceParameters;
+import io.github.cnl.experiment.ArmPictures;
+
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Progress;
 import java.io.IOException;
@@ -56,6 +59,23 @@ final class Cli {
         List<Path> files = figures.write(in, target);
         PrintWriter out = spec.commandLine().getOut();
         out.println("figures:  " + target + " (" + files.size() + " files)");
+        out.flush();
+    }
+
+    /**
+     * Draws one learnt arm of the given experience into {@code target} (see {@link ArmPictures}).
+     *
+     * @param spec the command, for its output stream
+     * @param parameters the experience to draw
+     * @param target the directory
+     * @param prefix the files' name prefix
+     * @throws IOException if a file cannot be written
+     */
+    static void drawArm(CommandSpec spec, ExperienceParameters parameters, Path target, String prefix)
+            throws IOException {
+        List<Path> files = ArmPictures.write(parameters, target, prefix);
+        PrintWriter out = spec.commandLine().getOut();
+        out.println("arm:      " + target.resolve(prefix + "-*") + " (" + files.size() + " files)");
         out.flush();
     }
 

@@ -1,5 +1,6 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.arm.ExperienceParameters;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.ParameterGrid;
 import io.github.cnl.experiment.SeedPlan;
@@ -22,7 +23,7 @@ import picocli.CommandLine.Spec;
         description = "A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation "
                 + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. "
                 + "Prints the goal error table and writes OUT/episodes.csv and OUT/summary.csv afresh (and "
-                + "the figures).")
+                + "the figures, with a picture of one learnt arm).")
 public final class DemoCommand implements Callable<Integer> {
 
     @Spec
@@ -59,6 +60,8 @@ public final class DemoCommand implements Callable<Integer> {
         SweepExecution.run(spec, demoSweep(), out, true, execution, runner);
         if (figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
+            Cli.drawArm(spec, ExperienceParameters.builder().joints(3).precisionRange(0.03).neighborhoodMultiplier(8)
+                    .seed(0).build(), out.resolve("figures"), "arm-3-joints-kN8");
         }
         return 0;
     }

@@ -1,5 +1,6 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.arm.ExperienceParameters;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.ParameterGrid;
 import io.github.cnl.experiment.SeedPlan;
@@ -69,6 +70,11 @@ public final class ReproduceCommand implements Callable<Integer> {
         SweepExecution.run(spec, paperSweep(part), out, false, execution, runner);
         if (part.isWhole() && figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
+            for (double kN : new double[] {0, 8}) {
+                Cli.drawArm(spec, ExperienceParameters.builder().joints(3).precisionRange(0.03)
+                        .neighborhoodMultiplier(kN).seed(0).build(), out.resolve("figures"),
+                        "fig4-arm-3-joints-kN" + (int) kN);
+            }
         }
         return 0;
     }
