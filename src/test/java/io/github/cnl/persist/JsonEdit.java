@@ -1,0 +1,71 @@
+package io.github.cnl.persist;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import io.github.cnl.persist.JsonInput.JsonNumber;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+
+/** Reads a JSON file into plain values, lets a test change them, and writes them back. */
+final class JsonEdit {
+
+    private JsonEdit() {
+    }
+
+    @SuppressWarnings("unchecked")
+    static Map<String, Object> load(Path file) throws IOException {
+        try (InputStream in = Files.newInputStream(file)) {
+            return (Map<String, Object>) JsonInput.parse(in, file.toString());
+        }
+    }
+
+    @SuppressWarnings("unchecked")
+    static Map<String, Object> object(Map<String, Object> parent, String name) {
+        return (Map<String, Object>) parent.get(name);
+    }
+
+    @SuppressWarnings("unchecked")
+    static List<Object> array(Map<String, Object> parent, String name) {
+        return (List<Object>) parent.get(name);
+    }
+
+    static JsonNumber number(String text) {
+        return new JsonNumber(text, !text.contains(".") && !text.contains("e") && !text.contains("E"));
+    }
+
+    static void save(Object root, Path file) throws IOException {
+        try (OutputStream out = Files.newOutputStream(file); JsonGenerator g = JsonOutput.open(out)) {
+            write(g, root);
+        }
+    }
+
+    @SuppressWarnings("unchecked")
+    private static void write(JsonGenerator g, Object v) throws IOException {
+        if (v instanceof Map<?, ?> m) {
+            g.writeStartObject();
+            for (Map.Entry<String, Object> e : ((Map<String, Object>) m).entrySet()) {
+                g.writeFieldName(e.getKey());
+                write(g, e.getValue());
+            }
+            g.writeEndObject();
+        } else if (v instanceof List<?> l) {
+            g.writeStartArray();
+            for (Object item : l) {
+                write(g, item);
+            }
+            g.writeEndArray();
+        } else if (v instanceof String s) {
+            g.writeString(s);
+        } else if (v instanceof JsonNumber n) {
+            g.writeNumber(n.text());
+        } else if (v instanceof Boolean b) {
+            g.writeBoolean(b);
+        } else {
+            g.writeNull();
+        }
+    }
+}
