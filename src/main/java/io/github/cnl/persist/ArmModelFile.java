@@ -69,6 +69,7 @@ public final class ArmModelFile {
     public static void write(Path model, ArmModel armModel) throws IOException {
         Objects.requireNonNull(armModel, "armModel");
         Path sidecar = sidecar(model);
+        JacksonCheck.require();
         LearnerFile.write(armModel.learner().exportState(), model);
         try {
             AtomicFile.write(sidecar, out -> ArmSidecarWriter.write(armModel, out));
@@ -89,6 +90,7 @@ public final class ArmModelFile {
      */
     public static ArmModel read(Path model) throws IOException {
         Path sidecar = sidecar(model);
+        JacksonCheck.require();
         try {
             JsonObject root = LearnerFile.readRoot(sidecar, "a cnl arm sidecar");
             LearnerJsonDecoder.checkFormat(root, FORMAT, VERSION);

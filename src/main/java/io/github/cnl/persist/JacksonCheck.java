@@ -2,8 +2,9 @@ package io.github.cnl.persist;
 
 /**
  * Turns the absence of jackson-core, an optional dependency of cnl, into a clear error. Only the
- * package-private JSON classes refer to Jackson, so the public entry points load without it and
- * catch the {@link NoClassDefFoundError} that the first use of those classes raises.
+ * package-private JSON classes refer to Jackson, so the public entry points load without it; they
+ * call {@link #require()} before touching any file, and also catch the {@link NoClassDefFoundError}
+ * that a use of those classes would raise.
  */
 final class JacksonCheck {
 
@@ -11,6 +12,17 @@ final class JacksonCheck {
     static final String ARTIFACT = "com.fasterxml.jackson.core:jackson-core";
 
     private JacksonCheck() {
+    }
+
+    /** @throws IllegalStateException naming the artifact to add if jackson-core cannot be loaded */
+    static void require() {
+        try {
+            Class.forName("com.fasterxml.jackson.core.JsonFactory", false, JacksonCheck.class.getClassLoader());
+        } catch (ClassNotFoundException | LinkageError e) {
+            NoClassDefFoundError missing = new NoClassDefFoundError(e.getMessage());
+            missing.initCause(e);
+            throw missing(missing);
+        }
     }
 
     /**

@@ -50,6 +50,7 @@ public final class LearnerFile {
     public static void write(LearnerState state, Path file) throws IOException {
         Objects.requireNonNull(state, "state");
         Objects.requireNonNull(file, "file");
+        JacksonCheck.require();
         try {
             AtomicFile.write(file, out -> LearnerJsonWriter.write(state, out));
         } catch (NoClassDefFoundError e) {
@@ -94,6 +95,7 @@ public final class LearnerFile {
     }
 
     private static LearnerState decode(Path file, int expectedPerceptions) throws IOException {
+        JacksonCheck.require();
         try {
             return LearnerJsonDecoder.decode(readRoot(file, "a cnl learner file"), expectedPerceptions);
         } catch (NoClassDefFoundError e) {
