@@ -4,6 +4,8 @@ import io.github.cnl.amas.Agent;
 import io.github.cnl.amas.Amas;
 import io.github.cnl.amas.ExecutionPolicy;
 import io.github.cnl.core.model.MillerLocalModel;
+import java.io.IOException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.Collections;
@@ -211,6 +213,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         LearnerStatistics s = state.statistics();
         learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.oracleMin(), state.oracleMax(),
                 state.referenceSpans(), s.learningCycles() > 0);
+        learner.index.rebuild(List.of(), learner.scales.maxLength());
         learner.restoreCounters(state.nextContextId(), s.learningCycles());
         learner.counters.restore(s);
         for (ContextState c : state.contexts()) {
@@ -219,6 +222,33 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         learner.applyPendingChanges();
         learner.index.rebuild(learner.contexts(), learner.scales.maxLength());
         return learner;
+    }
+
+    /**
+     * Saves this learner to a file in the versioned JSON format of
+     * {@link io.github.cnl.persist.LearnerFile}, atomically: a crash during the save leaves any
+     * previous file intact. Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
+     *
+     * @param file the target file
+     * @throws IOException if the file cannot be written
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public void save(Path file) throws IOException {
+        io.github.cnl.persist.LearnerFile.write(exportState(), file);
+    }
+
+    /**
+     * Loads a learner saved by {@link #save(Path)}; it continues exactly as the saved one would have.
+     * Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
+     *
+     * @param file the file
+     * @return the learner
+     * @throws IOException if the file cannot be read, or is truncated, corrupted, of another version
+     *     or not a cnl learner ({@link io.github.cnl.persist.InvalidLearnerFileException} says which)
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public static ContextLearner load(Path file) throws IOException {
+        return fromState(io.github.cnl.persist.LearnerFile.read(file));
     }
 
     // ---- the learning cycle -------------------------------------------------------------------

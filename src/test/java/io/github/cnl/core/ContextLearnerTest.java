@@ -63,6 +63,19 @@ class ContextLearnerTest {
         }
 
         @Test
+        void savedAndLoaded_continuesExactly(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+                throws java.io.IOException {
+            ContextLearner whole = new ContextLearner(config(4, 9));
+            learn(whole, 1, 400);
+            java.nio.file.Path file = dir.resolve("learner.json");
+            whole.save(file);
+            ContextLearner loaded = ContextLearner.load(file);
+            learn(whole, 2, 400);
+            learn(loaded, 2, 400);
+            assertEquals(whole.snapshot(), loaded.snapshot());
+        }
+
+        @Test
         void exportedState_continuesExactly() {
             ContextLearner whole = new ContextLearner(config(4, 9));
             learn(whole, 1, 600);
