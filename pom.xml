@@ -165,7 +165,7 @@
         <version>3.11.2</version>
         <configuration>
           <quiet>true</quiet>
-          <doclint>all,-missing</doclint>
+          <doclint>all</doclint>
           <source>17</source>
         </configuration>
         <executions>

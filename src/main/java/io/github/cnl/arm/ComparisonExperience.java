@@ -18,7 +18,15 @@ import java.util.Objects;
  */
 public record ComparisonExperience(int episode, long seed, TrainingSet training, List<Point2> goals) {
 
-    /** Checks and copies. */
+    /**
+     * Checks and copies.
+     *
+     * @param episode the experience's index within its number of joints, from 0
+     * @param seed the experience's seed
+     * @param training the training postures and their end points
+     * @param goals the goals, at least one (copied)
+     * @throws IllegalArgumentException if episode &lt; 0 or there is no goal
+     */
     public ComparisonExperience {
         if (episode < 0) {
             throw new IllegalArgumentException("episode must be >= 0, got " + episode);

@@ -27,6 +27,8 @@ public record ComparisonMethod(String name, Factory factory) {
     /**
      * Checks the name.
      *
+     * @param name the method's name in {@code compare.csv}: not blank, without comma, quote or line break
+     * @param factory makes a fresh model for an arm and an experience seed
      * @throws IllegalArgumentException if the name is blank or holds a comma, quote or line break
      */
     public ComparisonMethod {

@@ -19,7 +19,20 @@ import java.util.Objects;
 public record ComparisonResult(String method, int joints, int episode, long seed, double meanError,
         double medianError, double stdError, double trainSeconds, double queryMillis) {
 
-    /** Checks the values. */
+    /**
+     * Checks the values.
+     *
+     * @param method the method's name
+     * @param joints the arm's number of joints
+     * @param episode the experience's index within its number of joints, from 0
+     * @param seed the experience's seed
+     * @param meanError the mean goal error over the experience's goals
+     * @param medianError the median goal error (the mean of the two middle ones for an even count)
+     * @param stdError the sample standard deviation of the goal errors, 0 for one goal
+     * @param trainSeconds the time {@link InverseModel#train} took, in seconds
+     * @param queryMillis the mean time of one {@link InverseModel#solve}, in milliseconds
+     * @throws IllegalArgumentException if joints &lt; 1 or episode &lt; 0
+     */
     public ComparisonResult {
         Objects.requireNonNull(method, "method");
         if (joints < 1) {

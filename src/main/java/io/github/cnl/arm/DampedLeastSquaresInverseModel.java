@@ -80,11 +80,18 @@ public final class DampedLeastSquaresInverseModel implements InverseModel {
      */
     public record Solution(double[] angles, double distance, int iterations) {
 
-        /** Copies the angles. */
+        /**
+         * Copies the angles.
+         *
+         * @param angles the joint angles reached, in radians (copied)
+         * @param distance the distance from the end effector to the goal at those angles
+         * @param iterations the number of trial steps made
+         */
         public Solution {
             angles = angles.clone();
         }
 
+        /** @return the joint angles reached, in radians (a copy) */
         @Override
         public double[] angles() {
             return angles.clone();

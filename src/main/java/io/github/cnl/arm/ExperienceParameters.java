@@ -30,7 +30,21 @@ public record ExperienceParameters(
         GoalSampling goals,
         long seed) {
 
-    /** Validates every parameter; the messages name the parameter and the accepted range. */
+    /**
+     * Validates every parameter; the messages name the parameter and the accepted range.
+     *
+     * @param joints the number of joints n of an arm of equal segments, at least 2
+     * @param armLength the stretched length L of the arm, finite and &gt; 0
+     * @param precisionRange the learner's ρ, in (0, 1]
+     * @param neighborhoodMultiplier the learner's k<sub>N</sub>, finite and &ge; 0 (0: no cooperation)
+     * @param errorMargin the learner's ε, finite and &gt; 0, in hundredths of a radian
+     * @param endogenousWeight the learner's w<sub>endo</sub>, in (0, 1)
+     * @param trainingCycles the number of exogenous learning situations, at least 1
+     * @param exploitationCycles the number of goals asked for, at least 1
+     * @param goals how the goals are drawn in the reachable zone
+     * @param seed the seed from which every random stream of the experience is derived
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
     public ExperienceParameters {
         checkJoints(joints);
         checkArmLength(armLength);

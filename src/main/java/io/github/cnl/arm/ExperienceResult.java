@@ -43,7 +43,27 @@ public record ExperienceResult(
         double learningSeconds,
         double exploitationSeconds) {
 
-    /** Requires the parameters. */
+    /**
+     * Requires the parameters.
+     *
+     * @param parameters the parameters of the experience
+     * @param meanError the mean of E<sub>T</sub> over the goals
+     * @param medianError the median of E<sub>T</sub> over the goals
+     * @param stdError the sample standard deviation of E<sub>T</sub> over the goals (0 for one goal)
+     * @param contexts contexts alive at the end
+     * @param endogenousKept endogenous learning situations kept
+     * @param endogenousProposed endogenous learning situations proposed
+     * @param meanNeighborhoodSize mean over the learning cycles of the neighbourhood size, the best
+     *     context excluded
+     * @param contextsCreated contexts created
+     * @param contextsDestroyed contexts destroyed as useless
+     * @param extensions extensions towards an unproductive situation
+     * @param goodPredictions good judgements (extensions not counted)
+     * @param badPredictions bad judgements
+     * @param failedFits model updates whose fit failed
+     * @param learningSeconds wall time of the training phase, in seconds
+     * @param exploitationSeconds wall time of the exploitation phase, in seconds
+     */
     public ExperienceResult {
         Objects.requireNonNull(parameters, "parameters");
     }

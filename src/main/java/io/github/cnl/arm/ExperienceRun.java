@@ -31,6 +31,12 @@ public record ExperienceRun(
     /**
      * Copies the lists and the postures.
      *
+     * @param result the measures of the experience
+     * @param learner the trained learner
+     * @param arm the arm of the experience
+     * @param trainingEndPoints the end point of each training posture, in training order (copied)
+     * @param goals the goals, in exploitation order (copied)
+     * @param reachedPostures the posture answered for each goal, in radians (deep-copied)
      * @throws IllegalArgumentException if there are not as many postures as goals
      */
     public ExperienceRun {

@@ -34,7 +34,16 @@ public final class LearnerInverseModel implements InverseModel {
     public record Parameters(double precisionRange, double neighborhoodMultiplier, double errorMargin,
             double endogenousWeight, long seed) {
 
-        /** Validates the values as {@link LearnerConfig} does. */
+        /**
+         * Validates the values as {@link LearnerConfig} does.
+         *
+         * @param precisionRange ρ in (0, 1]
+         * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
+         * @param errorMargin ε, finite and &gt; 0, in centiradians
+         * @param endogenousWeight w_endo in (0, 1)
+         * @param seed the learner's seed
+         * @throws IllegalArgumentException naming the first value out of its range
+         */
         public Parameters {
             LearnerConfig.builder().perceptions(1).precisionRange(precisionRange)
                     .neighborhoodMultiplier(neighborhoodMultiplier).errorMargin(errorMargin)

@@ -14,6 +14,8 @@ public record Point2(double x, double y) {
     /**
      * Validates the coordinates.
      *
+     * @param x the abscissa, finite
+     * @param y the ordinate, finite
      * @throws IllegalArgumentException if a coordinate is NaN or infinite
      */
     public Point2 {

@@ -14,23 +14,34 @@ import java.util.Arrays;
  */
 public record ContextSnapshot(long id, double[] start, double[] end, int confidence, double[] coefficients) {
 
-    /** Copies the arrays. */
+    /**
+     * Copies the arrays.
+     *
+     * @param id the context's id, counted per learner in creation order
+     * @param start the start of each validity range (copied)
+     * @param end the end of each validity range (copied)
+     * @param confidence the context's confidence
+     * @param coefficients {@code a_0, a_1, ..., a_n} (copied)
+     */
     public ContextSnapshot {
         start = start.clone();
         end = end.clone();
         coefficients = coefficients.clone();
     }
 
+    /** @return the start of each validity range (a copy) */
     @Override
     public double[] start() {
         return start.clone();
     }
 
+    /** @return the end of each validity range (a copy) */
     @Override
     public double[] end() {
         return end.clone();
     }
 
+    /** @return {@code a_0, a_1, ..., a_n} (a copy) */
     @Override
     public double[] coefficients() {
         return coefficients.clone();

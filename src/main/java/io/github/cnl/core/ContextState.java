@@ -16,7 +16,19 @@ import java.util.Arrays;
 public record ContextState(long id, double[] start, double[] end, int confidence, double[] coefficients,
         int absorbed) {
 
-    /** Copies the arrays and checks their consistency. */
+    /**
+     * Copies the arrays and checks their consistency.
+     *
+     * @param id the context's id
+     * @param start the start of each validity range
+     * @param end the end of each validity range
+     * @param confidence the confidence
+     * @param coefficients {@code a_0, ..., a_n} of the local model
+     * @param absorbed exogenous situations absorbed by the model (creation, good judgements, young
+     *     updates, extensions)
+     * @throws IllegalArgumentException if the lengths do not fit one dimension, a range is not finite
+     *     with start &lt; end, a coefficient is not finite or absorbed &lt; 0
+     */
     public ContextState {
         start = start.clone();
         end = end.clone();
@@ -41,16 +53,19 @@ public record ContextState(long id, double[] start, double[] end, int confidence
         }
     }
 
+    /** @return the start of each validity range (a copy) */
     @Override
     public double[] start() {
         return start.clone();
     }
 
+    /** @return the end of each validity range (a copy) */
     @Override
     public double[] end() {
         return end.clone();
     }
 
+    /** @return {@code a_0, ..., a_n} of the local model (a copy) */
     @Override
     public double[] coefficients() {
         return coefficients.clone();

@@ -38,7 +38,22 @@ public record LearnerConfig(
     /** The original implementation's weight of an exogenous situation. */
     public static final double DEFAULT_LEARNING_WEIGHT = 0.1;
 
-    /** Validates every parameter; the messages name the parameter and the accepted range. */
+    /**
+     * Validates every parameter; the messages name the parameter and the accepted range.
+     *
+     * @param perceptions number of perceptions n, at least 1
+     * @param errorMargin ε &gt; 0: a prediction is good when its error is at most ε
+     * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
+     * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
+     *     cooperation off
+     * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
+     * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+     * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
+     *     and updates its model whatever its judgement; 0 or 1 turns that off
+     * @param predictionError how the error of a prediction is measured
+     * @param seed the only source of randomness
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
     public LearnerConfig {
         if (perceptions < 1) {
             throw new IllegalArgumentException("perceptions must be >= 1, got " + perceptions);

@@ -11,7 +11,12 @@ import java.util.List;
  */
 public record LearnerSnapshot(List<ContextSnapshot> contexts, LearnerStatistics statistics) {
 
-    /** Copies the list. */
+    /**
+     * Copies the list.
+     *
+     * @param contexts the contexts in creation order (copied)
+     * @param statistics the counters at the moment of the snapshot
+     */
     public LearnerSnapshot {
         contexts = List.copyOf(contexts);
     }

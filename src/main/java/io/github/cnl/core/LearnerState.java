@@ -32,7 +32,23 @@ public record LearnerState(
         LearnerStatistics statistics,
         List<ContextState> contexts) {
 
-    /** Copies the arrays and checks that every part has the configuration's dimension. */
+    /**
+     * Copies the arrays and checks that every part has the configuration's dimension.
+     *
+     * @param config the configuration
+     * @param nextContextId the id the next created context will take
+     * @param randomState the state of the learner's {@link SeededRandom}
+     * @param perceptionMin minimum seen of each perception (meaningless before the first situation)
+     * @param perceptionMax maximum seen of each perception
+     * @param oracleMin minimum oracle value seen
+     * @param oracleMax maximum oracle value seen
+     * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
+     * @param statistics the counters
+     * @param contexts every living context, in creation order
+     * @throws IllegalArgumentException if a part has not the configuration's number of perceptions,
+     *     the context ids do not increase below {@code nextContextId}, or the statistics do not count
+     *     as many living contexts as the state holds
+     */
     public LearnerState {
         Objects.requireNonNull(config, "config");
         Objects.requireNonNull(statistics, "statistics");
@@ -64,21 +80,25 @@ public record LearnerState(
         }
     }
 
+    /** @return the state of the learner's {@link SeededRandom} (a copy) */
     @Override
     public long[] randomState() {
         return randomState.clone();
     }
 
+    /** @return the minimum seen of each perception (a copy) */
     @Override
     public double[] perceptionMin() {
         return perceptionMin.clone();
     }
 
+    /** @return the maximum seen of each perception (a copy) */
     @Override
     public double[] perceptionMax() {
         return perceptionMax.clone();
     }
 
+    /** @return the spans at the last full uselessness pass (a copy) */
     @Override
     public double[] referenceSpans() {
         return referenceSpans.clone();

@@ -20,6 +20,9 @@ public record CellSummary(GridCell cell, int episodes, List<MeanStd> metrics) {
     /**
      * Validates and copies.
      *
+     * @param cell the configuration
+     * @param episodes how many experiences were averaged
+     * @param metrics one entry per {@link EpisodeMetric}, in its order
      * @throws IllegalArgumentException if episodes &lt; 1 or metrics does not hold one entry per metric
      */
     public CellSummary {

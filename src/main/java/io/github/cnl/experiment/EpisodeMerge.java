@@ -32,7 +32,16 @@ public final class EpisodeMerge {
     public record Outcome(List<Path> inputs, int rows, int duplicates, Path episodesFile, Path summaryFile,
             List<CellSummary> summaries) {
 
-        /** Copies the lists. */
+        /**
+         * Copies the lists.
+         *
+         * @param inputs the files read
+         * @param rows the rows written
+         * @param duplicates rows dropped as duplicates
+         * @param episodesFile the merged episodes file
+         * @param summaryFile its summary
+         * @param summaries the summary by cell
+         */
         public Outcome {
             inputs = List.copyOf(inputs);
             summaries = List.copyOf(summaries);

@@ -52,6 +52,24 @@ public record EpisodeRow(GridCell cell, int episode, long seed, double meanError
     /**
      * Validates the row.
      *
+     * @param cell the configuration
+     * @param episode the episode number within the cell, from 0
+     * @param seed the experience's seed
+     * @param meanError mean goal error
+     * @param medianError median goal error
+     * @param stdError standard deviation of the goal error over the exploitation cycles
+     * @param contexts contexts alive at the end
+     * @param endogenousKept endogenous situations kept
+     * @param endogenousProposed endogenous situations proposed
+     * @param meanNeighborhood mean neighbourhood size over the learning cycles
+     * @param created contexts created
+     * @param destroyed contexts destroyed
+     * @param extensions range extensions
+     * @param good good judgements (extensions not counted)
+     * @param bad bad judgements
+     * @param failedFits local model fits that failed
+     * @param learningSeconds wall time of the learning cycles
+     * @param exploitationSeconds wall time of the exploitation cycles
      * @throws IllegalArgumentException if episode is negative
      */
     public EpisodeRow {

@@ -42,7 +42,14 @@ public final class EpisodesCsv {
      */
     public record Contents(List<EpisodeRow> rows, long completeLength, boolean partialTail) {
 
-        /** Copies the rows. */
+        /**
+         * Copies the rows.
+         *
+         * @param rows the complete rows, sorted by key, one per key
+         * @param completeLength the byte length of the header and the complete lines, 0 when not even
+         *        the header is complete
+         * @param partialTail whether an unterminated line follows them
+         */
         public Contents {
             rows = List.copyOf(rows);
         }

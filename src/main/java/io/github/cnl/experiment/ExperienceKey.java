@@ -17,6 +17,8 @@ public record ExperienceKey(GridCell cell, int episode) implements Comparable<Ex
     /**
      * Validates the key.
      *
+     * @param cell the configuration
+     * @param episode the experience's number within the cell, from 0
      * @throws IllegalArgumentException if episode is negative
      */
     public ExperienceKey {

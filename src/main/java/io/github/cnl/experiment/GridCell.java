@@ -45,6 +45,15 @@ public record GridCell(int joints, double armLength, double precision, double ne
     /**
      * Validates the values.
      *
+     * @param joints number of joints, at least 2 (a redundant arm)
+     * @param armLength total arm length, finite and &gt; 0
+     * @param precision precision range ρ, in (0, 1]
+     * @param neighborhood neighbourhood multiplier k_N, finite and &gt;= 0 (0 = no cooperation)
+     * @param errorMargin error margin ε, finite and &gt; 0
+     * @param endogenousWeight weight of endogenous situations, in (0, 1)
+     * @param train learning cycles, at least 1
+     * @param exploit exploitation cycles, at least 1
+     * @param goals how the exploitation goals are drawn
      * @throws IllegalArgumentException naming the first value out of its range
      */
     public GridCell {

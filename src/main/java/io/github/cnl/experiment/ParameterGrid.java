@@ -29,6 +29,15 @@ public record ParameterGrid(List<Integer> joints, List<Double> armLengths, List<
     /**
      * Copies the lists and checks that none is empty and that the grid is not too large.
      *
+     * @param joints joint counts
+     * @param armLengths total arm lengths
+     * @param precisions precision ranges ρ
+     * @param neighborhoods neighbourhood multipliers k_N
+     * @param errorMargins error margins ε
+     * @param endogenousWeights endogenous weights
+     * @param trains learning cycle counts
+     * @param exploits exploitation cycle counts
+     * @param goals goal samplings
      * @throws IllegalArgumentException if a list is empty or the grid exceeds {@link #MAX_CELLS}
      */
     public ParameterGrid {
@@ -121,55 +130,82 @@ public record ParameterGrid(List<Integer> joints, List<Double> armLengths, List<
         private Builder() {
         }
 
-        /** @param v joint counts @return this */
+        /**
+         * @param v joint counts, at least one
+         * @return this builder
+         */
         public Builder joints(List<Integer> v) {
             joints = copy(v, "joints");
             return this;
         }
 
-        /** @param v total arm lengths @return this */
+        /**
+         * @param v total arm lengths, at least one
+         * @return this builder
+         */
         public Builder armLengths(List<Double> v) {
             armLengths = copy(v, "arm lengths");
             return this;
         }
 
-        /** @param v precision ranges @return this */
+        /**
+         * @param v precision ranges, at least one
+         * @return this builder
+         */
         public Builder precisions(List<Double> v) {
             precisions = copy(v, "precisions");
             return this;
         }
 
-        /** @param v neighbourhood multipliers @return this */
+        /**
+         * @param v neighbourhood multipliers, at least one
+         * @return this builder
+         */
         public Builder neighborhoods(List<Double> v) {
             neighborhoods = copy(v, "neighborhoods");
             return this;
         }
 
-        /** @param v error margins @return this */
+        /**
+         * @param v error margins, at least one
+         * @return this builder
+         */
         public Builder errorMargins(List<Double> v) {
             errorMargins = copy(v, "error margins");
             return this;
         }
 
-        /** @param v endogenous weights @return this */
+        /**
+         * @param v endogenous weights, at least one
+         * @return this builder
+         */
         public Builder endogenousWeights(List<Double> v) {
             endogenousWeights = copy(v, "endogenous weights");
             return this;
         }
 
-        /** @param v learning cycle counts @return this */
+        /**
+         * @param v learning cycle counts, at least one
+         * @return this builder
+         */
         public Builder trains(List<Integer> v) {
             trains = copy(v, "trains");
             return this;
         }
 
-        /** @param v exploitation cycle counts @return this */
+        /**
+         * @param v exploitation cycle counts, at least one
+         * @return this builder
+         */
         public Builder exploits(List<Integer> v) {
             exploits = copy(v, "exploits");
             return this;
         }
 
-        /** @param v goal samplings @return this */
+        /**
+         * @param v goal samplings, at least one
+         * @return this builder
+         */
         public Builder goals(List<GoalSampling> v) {
             goals = copy(v, "goals");
             return this;

@@ -11,7 +11,12 @@ import java.util.Objects;
  */
 public record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
 
-    /** Checks that the key is there. */
+    /**
+     * Checks that the key is there.
+     *
+     * @param key its cell and episode
+     * @param seed its seed, derived by a {@link SeedPlan}
+     */
     public PlannedExperience {
         Objects.requireNonNull(key, "key");
     }

@@ -19,6 +19,8 @@ public record SeedPlan(long baseSeed, int episodes) {
     /**
      * Validates the plan.
      *
+     * @param baseSeed the sweep's seed
+     * @param episodes experiences per cell, at least 1
      * @throws IllegalArgumentException if episodes &lt; 1
      */
     public SeedPlan {

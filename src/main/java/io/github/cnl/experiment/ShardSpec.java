@@ -20,6 +20,8 @@ public record ShardSpec(int index, int count) {
     /**
      * Validates the part.
      *
+     * @param index the part, from 1 to count
+     * @param count the number of parts, at least 1
      * @throws IllegalArgumentException if count &lt; 1 or index is not in [1, count]
      */
     public ShardSpec {

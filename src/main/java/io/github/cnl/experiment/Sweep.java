@@ -33,7 +33,16 @@ public final class Sweep {
     public record Outcome(int requested, int reused, int ran, Path episodesFile, Path summaryFile,
             List<CellSummary> summaries) {
 
-        /** Copies the summaries. */
+        /**
+         * Copies the summaries.
+         *
+         * @param requested experiences requested (in this shard)
+         * @param reused of those, how many were already in the file
+         * @param ran how many were run now
+         * @param episodesFile the episodes file
+         * @param summaryFile the summary file
+         * @param summaries the summary of the requested experiences, by cell
+         */
         public Outcome {
             summaries = List.copyOf(summaries);
         }

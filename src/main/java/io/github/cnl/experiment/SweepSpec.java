@@ -12,7 +12,13 @@ import java.util.Objects;
  */
 public record SweepSpec(ParameterGrid grid, SeedPlan seeds, ShardSpec shard) {
 
-    /** Checks that nothing is missing. */
+    /**
+     * Checks that nothing is missing.
+     *
+     * @param grid the parameter grid
+     * @param seeds episodes per cell and the base seed
+     * @param shard the part to run, {@link ShardSpec#WHOLE} for all
+     */
     public SweepSpec {
         Objects.requireNonNull(grid, "grid");
         Objects.requireNonNull(seeds, "seeds");

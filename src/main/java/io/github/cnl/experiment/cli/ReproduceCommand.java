@@ -53,7 +53,10 @@ public final class ReproduceCommand implements Callable<Integer> {
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
-    /** @return the paper's sweep */
+    /**
+     * @param shard the part of the sweep to run
+     * @return the paper's sweep: its grid, {@value #EPISODES} episodes per cell from seed 0
+     */
     public static SweepSpec paperSweep(ShardSpec shard) {
         return new SweepSpec(ParameterGrid.paper(), new SeedPlan(0, EPISODES), shard);
     }
