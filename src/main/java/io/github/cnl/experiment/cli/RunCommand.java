@@ -1,17 +1,26 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.arm.ExperienceRun;
 import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.arm.LearningExperience;
 import io.github.cnl.experiment.EpisodeRow;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.GridCell;
+import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.PlannedExperience;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.SweepRunner;
+import io.github.cnl.persist.ArmModelFile;
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -68,6 +77,11 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--seed", paramLabel = "SEED", description = "Base seed (default: ${DEFAULT-VALUE}).")
     long seed;
 
+    @Option(names = "--save-model", paramLabel = "DIR",
+            description = "Save each experience's learnt arm model into DIR as model-<joints>j-e<episode>.json "
+                    + "(with its .arm.json sidecar), for 'cnl predict --model'.")
+    Path saveModel;
+
     @Mixin
     ExecutionOptions execution;
 
@@ -94,13 +108,44 @@ public final class RunCommand implements Callable<Integer> {
             throw Cli.usage(spec, e);
         }
         Cli.checkThreads(spec, execution.threads);
+        ExperienceRunner effective = runner;
+        if (saveModel != null) {
+            try {
+                OutputDirectory.checkWritable(saveModel);
+            } catch (IllegalArgumentException e) {
+                throw Cli.usage(spec, "--save-model: " + e.getMessage());
+            }
+            OutputDirectory.create(saveModel);
+            effective = savingModels(planned);
+        }
         List<EpisodeRow> rows = new ArrayList<>();
-        new SweepRunner(runner, execution.threads).run(planned, rows::add, Cli.progress(spec, execution.quiet));
+        new SweepRunner(effective, execution.threads).run(planned, rows::add, Cli.progress(spec, execution.quiet));
         rows.sort(Comparator.comparing(EpisodeRow::key));
         PrintWriter out = spec.commandLine().getOut();
         out.println(planned.get(0).cell());
         out.print(ResultTable.episodes(rows));
+        if (saveModel != null) {
+            out.println("models:   " + saveModel + " (" + planned.size() + " models)");
+        }
         out.flush();
         return 0;
+    }
+
+    /** A runner that also saves each experience's learner, named by its episode. */
+    private ExperienceRunner savingModels(List<PlannedExperience> planned) {
+        Map<Long, Integer> episodeOfSeed = new HashMap<>();
+        for (PlannedExperience e : planned) {
+            episodeOfSeed.put(e.seed(), e.episode());
+        }
+        return p -> {
+            ExperienceRun run = LearningExperience.runDetailed(p);
+            Path file = saveModel.resolve("model-" + p.joints() + "j-e" + episodeOfSeed.get(p.seed()) + ".json");
+            try {
+                ArmModelFile.write(file, run.learner(), p.joints(), p.armLength());
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
+            }
+            return run.result();
+        };
     }
 }
