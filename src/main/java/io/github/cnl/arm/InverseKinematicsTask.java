@@ -8,16 +8,10 @@ import java.util.Objects;
  * θ<sub>1</sub>..θ<sub>n</sub> gives the perceptions (x, y, θ<sub>1</sub>, ..., θ<sub>n−1</sub>),
  * (x, y) being the end effector, and the oracle θ<sub>n</sub>. Angles enter the learner wrapped to
  * [−π, π) and expressed in the task's {@link AngleUnit}; the positions stay in the arm's length
- * unit. To reach a goal the learner is given (x, y), at {@link #GOAL_INDICES}, and its completed
+ * unit. To reach a goal the learner is given (x, y), at {@link #goalIndices()}, and its completed
  * perceptions and prediction are read back as a posture. Needs a redundant arm, n ≥ 2. Immutable.
  */
 public final class InverseKinematicsTask {
-
-    /**
-     * Indices of the goal's x and y among the perceptions: the sub-perceptions of an exploitation.
-     * Do not modify the array; {@link #goalIndices()} returns a copy.
-     */
-    public static final int[] GOAL_INDICES = {0, 1};
 
     private final PlanarArm arm;
     private final AngleUnit unit;
@@ -50,7 +44,7 @@ public final class InverseKinematicsTask {
         this.unit = unit;
     }
 
-    /** @return a new copy of {@link #GOAL_INDICES}, {0, 1} */
+    /** @return the indices of the goal's x and y among the perceptions, {0, 1} (a new array) */
     public static int[] goalIndices() {
         return new int[] {0, 1};
     }
@@ -107,7 +101,7 @@ public final class InverseKinematicsTask {
      * The sub-perceptions that ask the learner for a posture reaching a goal.
      *
      * @param goal the point to reach
-     * @return a new array {x, y}, the values at {@link #GOAL_INDICES}
+     * @return a new array {x, y}, the values at {@link #goalIndices()}
      */
     public double[] goal(Point2 goal) {
         Objects.requireNonNull(goal, "goal");

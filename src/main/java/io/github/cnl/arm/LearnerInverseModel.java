@@ -160,7 +160,7 @@ public final class LearnerInverseModel implements InverseModel {
         if (!trained) {
             throw new IllegalStateException(name + " must be trained before it solves");
         }
-        Exploitation e = learner.exploit(InverseKinematicsTask.GOAL_INDICES, new double[] {goal.x(), goal.y()});
+        Exploitation e = learner.exploit(InverseKinematicsTask.goalIndices(), new double[] {goal.x(), goal.y()});
         return task.posture(e);
     }
 

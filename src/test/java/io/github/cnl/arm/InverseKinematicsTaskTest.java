@@ -2,7 +2,6 @@ package io.github.cnl.arm;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -87,10 +86,10 @@ class InverseKinematicsTaskTest {
     @Test
     void goal_isTheSubPerceptionsAtTheGoalIndices() {
         assertArrayEquals(new double[] {1.5, -2}, task.goal(new Point2(1.5, -2)));
-        assertArrayEquals(new int[] {0, 1}, InverseKinematicsTask.GOAL_INDICES);
         int[] copy = InverseKinematicsTask.goalIndices();
-        assertArrayEquals(InverseKinematicsTask.GOAL_INDICES, copy);
-        assertNotSame(InverseKinematicsTask.GOAL_INDICES, copy);
+        assertArrayEquals(new int[] {0, 1}, copy);
+        copy[0] = 7;
+        assertArrayEquals(new int[] {0, 1}, InverseKinematicsTask.goalIndices(), "a fresh array each time");
     }
 
     @Test
