@@ -21,7 +21,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     private Judgement judgement = Judgement.NONE;
     private long judgedInCycle = -1;
     private double error;
-    private int[] indexCells;
+    private final int[][] indexCells = new int[ContextIndex.slots()][];
     private int visitStamp;
 
     ContextAgent(ContextLearner learner, ValidityBox box, MillerLocalModel model) {
@@ -136,12 +136,12 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
         return notedHalfWidths;
     }
 
-    int[] indexCells() {
-        return indexCells;
+    int[] indexCells(int slot) {
+        return indexCells[slot];
     }
 
-    void setIndexCells(int[] cells) {
-        this.indexCells = cells;
+    void setIndexCells(int slot, int[] cells) {
+        indexCells[slot] = cells;
     }
 
     int visitStamp() {

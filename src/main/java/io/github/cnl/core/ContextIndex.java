@@ -11,40 +11,69 @@ import java.util.Map;
  * A spatial index of the contexts' boxes, so that a cycle finds the valid contexts and the
  * neighbourhood without visiting the whole population.
  *
- * <p>A uniform grid over at most two perceptions: each context is registered in every cell its box
- * overlaps on those perceptions, and a query visits the cells the query box overlaps, then tests the
- * full box. The cell size is the maximum range length (two creation radii) at the last rebuild; the
- * perceptions indexed are those along which the contexts' centres spread most (the fewest
- * contexts per cell, by the sum of squared cell counts). The learner rebuilds the index when a span
- * doubles (the full uselessness pass) and when the population doubles, so both choices follow the
- * data. Query results are sorted by id: the index changes costs, never results.
+ * <p>Two uniform {@link Grid}s whose cell size is the maximum range length (two creation radii) at
+ * the last rebuild:
+ * <ul>
+ *   <li>a grid over two perceptions: the first ones, in perception order, whose contexts are at
+ *       most twice as crowded (sum of squared cell counts of the centres) as along the least
+ *       crowded perception, then the least crowded others. It serves wide queries (large
+ *       neighbourhoods) and exploitations with sub-perceptions, which are most likely to give the
+ *       first perceptions (the arm task gives x and y, its first two);</li>
+ *   <li>a grid over the (up to) four least crowded perceptions, which serves the small queries of
+ *       a learning cycle (the valid contexts, the extension candidates) in many dimensions.</li>
+ * </ul>
+ * Each query goes to the grid that estimates it cheaper, among those whose perceptions the query
+ * bounds. The learner rebuilds the index when a span doubles (the full uselessness pass) and when
+ * the population doubles, so the choices follow the data. Query results are sorted by id: the index
+ * changes costs, never results.
  */
 final class ContextIndex {
 
-    private static final int MAX_INDEXED = 2;
-    private static final int CELL_LIMIT = 1 << 29;
+    private static final int WIDE_DIMS = 2;
+    /** A perception goes into the wide grid if its contexts are at most this many times as crowded as the least. */
+    private static final double ACCEPTABLE_CROWDING = 2;
 
     private final int n;
-    private int[] dims = new int[0];
-    private double[] cellSize = new double[0];
-    private final Map<Long, List<ContextAgent>> cells = new HashMap<>();
+    private Grid[] grids = new Grid[0];
+    private double[] span;
     private int stamp;
     private int populationAtRebuild;
 
     ContextIndex(int n) {
         this.n = n;
+        this.span = new double[n];
+        Arrays.fill(span, 1);
     }
 
-    /** Rebuilds the grid for the given living contexts and the current maximum range lengths. */
-    void rebuild(Collection<ContextAgent> contexts, double[] maxLength) {
-        dims = chooseDimensions(contexts, maxLength);
-        cellSize = new double[dims.length];
-        for (int k = 0; k < dims.length; k++) {
-            cellSize[k] = maxLength[dims[k]];
+    /** The number of grids a context may be registered in (its registration slots). */
+    static int slots() {
+        return 2;
+    }
+
+    /**
+     * Rebuilds the grids for the current maximum range lengths and spans, registering the contexts
+     * not destroyed.
+     *
+     * @param population every context of the learner, destroyed ones pending removal included
+     */
+    void rebuild(Collection<ContextAgent> population, double[] maxLength, double[] spans) {
+        List<ContextAgent> contexts = new ArrayList<>(population.size());
+        for (ContextAgent c : population) {
+            for (int slot = 0; slot < slots(); slot++) {
+                c.setIndexCells(slot, null);
+            }
+            if (!c.isDestroyed()) {
+                contexts.add(c);
+            }
         }
-        cells.clear();
-        for (ContextAgent c : contexts) {
-            register(c);
+        this.span = spans.clone();
+        double[] crowding = crowding(contexts, maxLength);
+        int[] wide = wideDimensions(crowding);
+        int[] narrow = leastCrowded(crowding, Math.min(Grid.MAX_DIMS, n));
+        grids = Arrays.equals(wide, narrow) ? new Grid[] {new Grid(0, wide, maxLength)}
+                : new Grid[] {new Grid(0, wide, maxLength), new Grid(1, narrow, maxLength)};
+        for (Grid g : grids) {
+            g.addAll(contexts);
         }
         populationAtRebuild = contexts.size();
     }
@@ -54,25 +83,22 @@ final class ContextIndex {
         return population >= 64 && population >= 2 * populationAtRebuild;
     }
 
-    int[] indexedDimensions() {
-        return dims.clone();
+    /** @return the perceptions each grid indexes */
+    List<int[]> indexedDimensions() {
+        List<int[]> d = new ArrayList<>();
+        for (Grid g : grids) {
+            d.add(g.dims());
+        }
+        return d;
     }
 
-    private int[] chooseDimensions(Collection<ContextAgent> contexts, double[] maxLength) {
-        int count = Math.min(MAX_INDEXED, n);
-        if (contexts.isEmpty() || n <= count) {
-            int[] d = new int[count];
-            for (int k = 0; k < count; k++) {
-                d[k] = k;
-            }
-            return d;
-        }
+    private double[] crowding(Collection<ContextAgent> contexts, double[] maxLength) {
         double[] crowding = new double[n];
         Map<Integer, Integer> counts = new HashMap<>();
         for (int i = 0; i < n; i++) {
             counts.clear();
             for (ContextAgent c : contexts) {
-                counts.merge(cell(c.box().centre(i), maxLength[i]), 1, Integer::sum);
+                counts.merge(Grid.cell(c.box().centre(i), maxLength[i]), 1, Integer::sum);
             }
             double sum = 0;
             for (int v : counts.values()) {
@@ -80,6 +106,33 @@ final class ContextIndex {
             }
             crowding[i] = sum;
         }
+        return crowding;
+    }
+
+    private int[] wideDimensions(double[] crowding) {
+        int count = Math.min(WIDE_DIMS, n);
+        double least = Arrays.stream(crowding).min().orElse(0);
+        int[] d = new int[count];
+        int chosen = 0;
+        for (int i = 0; i < n && chosen < count; i++) {
+            if (crowding[i] <= ACCEPTABLE_CROWDING * least) {
+                d[chosen++] = i;
+            }
+        }
+        for (int candidate : leastCrowded(crowding, n)) {
+            if (chosen == count) {
+                break;
+            }
+            if (Arrays.stream(d, 0, chosen).noneMatch(v -> v == candidate)) {
+                d[chosen++] = candidate;
+            }
+        }
+        Arrays.sort(d);
+        return d;
+    }
+
+    /** The {@code count} least crowded perceptions (ties: lower index), in increasing order. */
+    private int[] leastCrowded(double[] crowding, int count) {
         Integer[] order = new Integer[n];
         for (int i = 0; i < n; i++) {
             order[i] = i;
@@ -94,86 +147,22 @@ final class ContextIndex {
         return d;
     }
 
-    private static int cell(double v, double size) {
-        double c = Math.floor(v / size);
-        if (c > CELL_LIMIT) {
-            return CELL_LIMIT;
-        }
-        if (c < -CELL_LIMIT) {
-            return -CELL_LIMIT;
-        }
-        return (int) c;
-    }
-
-    /**
-     * The map key of cell (a, b): the packed pair through the SplitMix64 finaliser, a bijection of
-     * longs, so keys stay unique and {@link Long#hashCode()} spreads them (the packed pair alone
-     * hashes to {@code a ^ b}, which collides along diagonals).
-     */
-    private static long key(int a, int b) {
-        long z = ((long) a << 32) | (b & 0xFFFFFFFFL);
-        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
-        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
-        return z ^ (z >>> 31);
-    }
-
     void add(ContextAgent c) {
-        register(c);
+        for (Grid g : grids) {
+            g.add(c);
+        }
     }
 
     void remove(ContextAgent c) {
-        int[] span = c.indexCells();
-        forEachCell(span, (k) -> {
-            List<ContextAgent> list = cells.get(k);
-            if (list != null) {
-                list.remove(c);
-                if (list.isEmpty()) {
-                    cells.remove(k);
-                }
-            }
-        });
+        for (Grid g : grids) {
+            g.remove(c);
+        }
     }
 
-    /** Re-registers {@code c} if its box now overlaps other cells. */
+    /** Re-registers {@code c} where its box now overlaps other cells. */
     void moved(ContextAgent c) {
-        int[] now = cellSpan(c.box());
-        if (!Arrays.equals(now, c.indexCells())) {
-            remove(c);
-            register(c, now);
-        }
-    }
-
-    private void register(ContextAgent c) {
-        register(c, cellSpan(c.box()));
-    }
-
-    private void register(ContextAgent c, int[] span) {
-        c.setIndexCells(span);
-        forEachCell(span, (k) -> cells.computeIfAbsent(k, x -> new ArrayList<>(4)).add(c));
-    }
-
-    private int[] cellSpan(ValidityBox box) {
-        int[] span = new int[2 * MAX_INDEXED];
-        for (int k = 0; k < dims.length; k++) {
-            span[2 * k] = cell(box.start(dims[k]), cellSize[k]);
-            span[2 * k + 1] = cell(box.end(dims[k]), cellSize[k]);
-        }
-        return span;
-    }
-
-    private interface CellVisitor {
-        void visit(long key);
-    }
-
-    private void forEachCell(int[] span, CellVisitor visitor) {
-        int a0 = span[0];
-        int a1 = dims.length > 0 ? span[1] : 0;
-        int b0 = dims.length > 1 ? span[2] : 0;
-        int b1 = dims.length > 1 ? span[3] : 0;
-        for (int a = a0; a <= a1; a++) {
-            for (int b = b0; b <= b1; b++) {
-                visitor.visit(key(a, b));
-            }
+        for (Grid g : grids) {
+            g.moved(c);
         }
     }
 
@@ -183,42 +172,18 @@ final class ContextIndex {
      */
     void query(double[] lo, double[] hi, List<ContextAgent> out) {
         int start = out.size();
-        int mark = ++stamp;
-        long cellCount = 1;
-        int[] range = new int[2 * MAX_INDEXED];
-        for (int k = 0; k < dims.length; k++) {
-            int d = dims[k];
-            range[2 * k] = Double.isInfinite(lo[d]) ? -CELL_LIMIT : cell(lo[d], cellSize[k]);
-            range[2 * k + 1] = Double.isInfinite(hi[d]) ? CELL_LIMIT : cell(hi[d], cellSize[k]);
-            cellCount *= (long) range[2 * k + 1] - range[2 * k] + 1;
-        }
-        if (cellCount > cells.size()) {
-            for (List<ContextAgent> list : cells.values()) {
-                collect(list, lo, hi, mark, out);
+        Grid best = grids[0];
+        double bestCost = best.cost(lo, hi, span);
+        for (int g = 1; g < grids.length; g++) {
+            double cost = grids[g].cost(lo, hi, span);
+            if (cost < bestCost) {
+                best = grids[g];
+                bestCost = cost;
             }
-        } else {
-            forEachCell(range, (k) -> {
-                List<ContextAgent> list = cells.get(k);
-                if (list != null) {
-                    collect(list, lo, hi, mark, out);
-                }
-            });
         }
+        best.collect(lo, hi, ++stamp, out);
         if (out.size() - start > 1) {
             out.subList(start, out.size()).sort((x, y) -> Long.compare(x.id(), y.id()));
-        }
-    }
-
-    private static void collect(List<ContextAgent> list, double[] lo, double[] hi, int mark,
-            List<ContextAgent> out) {
-        for (int j = 0, size = list.size(); j < size; j++) {
-            ContextAgent c = list.get(j);
-            if (c.visitStamp() != mark) {
-                c.setVisitStamp(mark);
-                if (!c.isDestroyed() && c.box().intersects(lo, hi)) {
-                    out.add(c);
-                }
-            }
         }
     }
 }

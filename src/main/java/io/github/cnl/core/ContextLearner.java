@@ -73,7 +73,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         this.exploiter = new Exploiter(this, n);
         this.lo = new double[n];
         this.hi = new double[n];
-        index.rebuild(List.of(), scales.maxLength());
+        index.rebuild(List.of(), scales.maxLength(), scales.span());
     }
 
     /** @return the configuration */
@@ -213,14 +213,14 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         LearnerStatistics s = state.statistics();
         learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.oracleMin(), state.oracleMax(),
                 state.referenceSpans(), s.learningCycles() > 0);
-        learner.index.rebuild(List.of(), learner.scales.maxLength());
+        learner.index.rebuild(List.of(), learner.scales.maxLength(), learner.scales.span());
         learner.restoreCounters(state.nextContextId(), s.learningCycles());
         learner.counters.restore(s);
         for (ContextState c : state.contexts()) {
             learner.addAgent(new ContextAgent(learner, c));
         }
         learner.applyPendingChanges();
-        learner.index.rebuild(learner.contexts(), learner.scales.maxLength());
+        learner.index.rebuild(learner.contexts(), learner.scales.maxLength(), learner.scales.span());
         return learner;
     }
 
@@ -266,13 +266,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             }
         }
         if (pass || index.outgrown(agentCount())) {
-            List<ContextAgent> living = new ArrayList<>(agentCount());
-            for (ContextAgent c : contexts()) {
-                if (!c.isDestroyed()) {
-                    living.add(c);
-                }
-            }
-            index.rebuild(living, scales.maxLength());
+            index.rebuild(contexts(), scales.maxLength(), scales.span());
         }
         neighbours.clear();
         valid.clear();

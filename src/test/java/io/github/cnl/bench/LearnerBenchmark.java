@@ -16,7 +16,7 @@ import java.util.Locale;
  * (2 and 30 joints) and k_N = 0 and 8, ρ = 3 %.
  *
  * <p>Run with {@code mvn -q -DskipTests test-compile exec:java@bench}; options as system properties:
- * {@code -Dbench.joints=2,30 -Dbench.kn=0,8 -Dbench.long=100000 -Dbench.window=2000}. Each measure
+ * {@code -Dbench.joints=2,30 -Dbench.kn=0,8 -Dbench.long=100000 -Dbench.window=500}. Each measure
  * times a window of cycles after the learner has seen the given number of situations, on one
  * thread, after a warm-up run that lets the JIT compile the hot path.
  */
@@ -32,7 +32,7 @@ public final class LearnerBenchmark {
         int[] joints = ints(System.getProperty("bench.joints", "2,30"));
         int[] kns = ints(System.getProperty("bench.kn", "0,8"));
         int longRun = Integer.parseInt(System.getProperty("bench.long", "100000"));
-        int window = Integer.parseInt(System.getProperty("bench.window", "2000"));
+        int window = Integer.parseInt(System.getProperty("bench.window", "500"));
         warmUp(window);
         System.out.println("joints n  k_N  after    contexts  cycles/s   mean cycle (us)  exploit (us)");
         for (int j : joints) {

@@ -243,6 +243,9 @@ class CnlCommandTest {
             }
         }
         assertTrue(out.toString().contains("figures:  " + figures), out.toString());
+        assertTrue(Files.size(figures.resolve("arm-2-joints-e0-arm.png")) > 1000,
+                "the first experience replayed from its seed and drawn");
+        assertTrue(Files.isRegularFile(figures.resolve("arm-2-joints-e0-contexts-xy.png")));
     }
 
     private static List<String> outcomes(Path d) throws IOException {
