@@ -8,7 +8,9 @@ import java.util.random.RandomGenerator;
  * asks each of its neighbours for an endogenous learning situation, drawn uniformly in the
  * intersection of the neighbourhood box and the neighbour's box and labelled by the neighbour's
  * model; those within the prediction neighbourhood radius of the best context's last prediction
- * are kept and learnt together at the endogenous weight.
+ * are kept and learnt together at the endogenous weight. Neighbours destroyed as useless at step 3
+ * of the same cycle take no part (ALGORITHM.md does not say; a destroyed context has no say), and a
+ * neighbour whose box, moved by its judgement, no longer meets the neighbourhood box proposes nothing.
  */
 final class CooperativeNeighborhood {
 
