@@ -21,6 +21,10 @@ public record ArmModel(ContextLearner learner, int joints, double armLength, Ang
     /**
      * Checks that the learner fits the arm's task.
      *
+     * @param learner the learner (held, not copied)
+     * @param joints the number of joints, at least 2
+     * @param armLength the stretched length of the arm, finite and &gt; 0
+     * @param angleUnit the unit of the angles the learner sees
      * @throws IllegalArgumentException if the arm is invalid or the learner does not have
      *     {@code joints + 1} perceptions
      */

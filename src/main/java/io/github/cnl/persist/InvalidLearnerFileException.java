@@ -25,6 +25,7 @@ public final class InvalidLearnerFileException extends IOException {
         WRONG_PERCEPTIONS
     }
 
+    /** Why the file is refused. */
     private final Reason reason;
 
     /**
