@@ -16,7 +16,7 @@ final class ReadmeExample {
         LearnerConfig config = LearnerConfig.builder()
                 .perceptions(2)               // n: the learner sees (x, y)
                 .errorMargin(0.05)            // ε: a prediction within 0.05 is good
-                .precisionRange(0.05)         // ρ: a new context spans 5 % of each perception's range
+                .precisionRange(0.05)         // ρ: a new context reaches 5 % of each range either side
                 .neighborhoodMultiplier(4)    // k_N: cooperate with neighbours within 4 creation radii
                 .seed(42)                     // the only source of randomness
                 .build();
