@@ -1,5 +1,6 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.persist.AtomicFile;
 import java.io.Closeable;
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -153,7 +154,7 @@ public final class EpisodesCsv {
         for (EpisodeRow row : sorted.values()) {
             text.append(row.toCsvLine()).append('\n');
         }
-        AtomicFile.write(file, text.toString());
+        AtomicFile.writeString(file, text.toString());
     }
 
     /** Appends rows to an open file, one whole line per write; safe to call from several threads. */

@@ -1,5 +1,6 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.persist.AtomicFile;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -60,6 +61,6 @@ public final class SummaryCsv {
         StringBuilder text = new StringBuilder(HEADER).append('\n');
         summaries.stream().sorted((a, b) -> a.cell().compareTo(b.cell()))
                 .forEach(s -> text.append(toCsvLine(s)).append('\n'));
-        AtomicFile.write(file, text.toString());
+        AtomicFile.writeString(file, text.toString());
     }
 }

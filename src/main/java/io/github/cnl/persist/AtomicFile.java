@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -17,12 +18,13 @@ import java.nio.file.StandardOpenOption;
  * forced to the device and then renamed over the target. A failure at any point leaves the previous
  * target untouched and removes the temporary file, so a crash during a save never destroys the last
  * good save (at worst a stale {@code .<name>.<pid>-<k>.tmp} file remains after a crash of the JVM).
+ * Every file cnl writes (learners, CSV tables, pictures) goes through here.
  */
-final class AtomicFile {
+public final class AtomicFile {
 
     /** What to write into the temporary file. */
     @FunctionalInterface
-    interface Content {
+    public interface Content {
         /**
          * @param out the temporary file's stream (buffered; flushed and closed by the caller)
          * @throws IOException if writing fails
@@ -36,11 +38,22 @@ final class AtomicFile {
     }
 
     /**
+     * Writes a text file atomically, in UTF-8.
+     *
+     * @param target the file to create or replace
+     * @param text its content
+     * @throws IOException if writing, forcing or renaming fails; the target is then unchanged
+     */
+    public static void writeString(Path target, String text) throws IOException {
+        write(target, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
+    }
+
+    /**
      * @param target the file to create or replace
      * @param content what to write
      * @throws IOException if writing, forcing or renaming fails; the target is then unchanged
      */
-    static void write(Path target, Content content) throws IOException {
+    public static void write(Path target, Content content) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path dir = absolute.getParent();
         if (dir == null || absolute.getFileName() == null) {

@@ -92,9 +92,9 @@ public final class CompareCommand implements Callable<Integer> {
             description = "goals uniform over the area or over the radius (default: ${DEFAULT-VALUE})")
     private GoalSampling goals;
 
-    @Option(names = "--threads", paramLabel = "K", defaultValue = "1",
-            description = "worker threads (default: ${DEFAULT-VALUE})")
-    private int threads;
+    @Option(names = "--threads", paramLabel = "K",
+            description = "worker threads (default: the available processors, ${DEFAULT-VALUE})")
+    private int threads = Runtime.getRuntime().availableProcessors();
 
     @Option(names = "--out", paramLabel = "DIR", defaultValue = "experiments/baselines",
             description = "output directory (default: ${DEFAULT-VALUE})")

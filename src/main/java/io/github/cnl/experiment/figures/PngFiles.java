@@ -1,10 +1,9 @@
 package io.github.cnl.experiment.figures;
 
+import io.github.cnl.persist.AtomicFile;
 import java.io.IOException;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Objects;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
@@ -61,28 +60,7 @@ final class PngFiles {
         Path target = png.toAbsolutePath();
         Path dir = target.getParent();
         Files.createDirectories(dir);
-        Path temp = Files.createTempFile(dir, "." + target.getFileName(), ".tmp");
-        try {
-            ChartUtils.saveChartAsPNG(temp.toFile(), chart, width, height);
-            move(temp, target);
-        } finally {
-            Files.deleteIfExists(temp);
-        }
+        AtomicFile.write(target, out -> ChartUtils.writeChartAsPNG(out, chart, width, height));
         return png;
-    }
-
-    /**
-     * Moves a finished temporary file onto its target, atomically where the file system can.
-     *
-     * @param temp the finished file
-     * @param target where it goes
-     * @throws IOException if the move fails
-     */
-    static void move(Path temp, Path target) throws IOException {
-        try {
-            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-        } catch (AtomicMoveNotSupportedException e) {
-            Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
-        }
     }
 }

@@ -2,9 +2,8 @@ package io.github.cnl.experiment.figures;
 
 import io.github.cnl.core.ContextSnapshot;
 import io.github.cnl.core.LearnerSnapshot;
-import java.io.BufferedWriter;
+import io.github.cnl.persist.AtomicFile;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -69,20 +68,11 @@ public final class SnapshotCsv {
         }
         Path target = csv.toAbsolutePath();
         Files.createDirectories(target.getParent());
-        Path temp = Files.createTempFile(target.getParent(), "." + target.getFileName(), ".tmp");
-        try {
-            try (BufferedWriter out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
-                out.write(String.join(",", header));
-                out.newLine();
-                for (ContextSnapshot c : contexts) {
-                    out.write(row(c));
-                    out.newLine();
-                }
-            }
-            PngFiles.move(temp, target);
-        } finally {
-            Files.deleteIfExists(temp);
+        StringBuilder text = new StringBuilder(String.join(",", header)).append('\n');
+        for (ContextSnapshot c : contexts) {
+            text.append(row(c)).append('\n');
         }
+        AtomicFile.writeString(target, text.toString());
         return csv;
     }
 
