@@ -83,15 +83,6 @@ final class ContextIndex {
         return population >= 64 && population >= 2 * populationAtRebuild;
     }
 
-    /** @return the perceptions each grid indexes */
-    List<int[]> indexedDimensions() {
-        List<int[]> d = new ArrayList<>();
-        for (Grid g : grids) {
-            d.add(g.dims());
-        }
-        return d;
-    }
-
     private double[] crowding(Collection<ContextAgent> contexts, double[] maxLength) {
         double[] crowding = new double[n];
         Map<Integer, Integer> counts = new HashMap<>();

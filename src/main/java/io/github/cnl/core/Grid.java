@@ -39,10 +39,6 @@ final class Grid {
         }
     }
 
-    int[] dims() {
-        return dims.clone();
-    }
-
     void addAll(Collection<ContextAgent> contexts) {
         for (ContextAgent c : contexts) {
             add(c);
