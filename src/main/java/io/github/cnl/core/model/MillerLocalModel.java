@@ -123,12 +123,16 @@ public final class MillerLocalModel implements LocalModel {
         int artificial = artificialCount(count, weight, n);
         int repetitions = repetitions(artificial, count, weight);
         MillerUpdatingRegression regression = new MillerUpdatingRegression(n, true);
+        double[] centre = new double[n];
+        double[] sd = new double[n];
+        for (int i = 0; i < n; i++) {
+            centre[i] = (start[i] + end[i]) / 2;
+            sd[i] = Math.sqrt((end[i] - start[i]) / 10);
+        }
         double[] x = scratch;
         for (int k = 0; k < artificial; k++) {
             for (int i = 0; i < n; i++) {
-                double centre = (start[i] + end[i]) / 2;
-                double sd = Math.sqrt((end[i] - start[i]) / 10);
-                x[i] = centre + sd * random.nextGaussian();
+                x[i] = centre[i] + sd[i] * random.nextGaussian();
             }
             regression.addObservation(x, predict(x));
         }
