@@ -195,7 +195,7 @@ class PaperClaimsTest {
      * same in both, the seeds being paired).
      */
     @Test
-    void claim5_reproducesForTwoAndThreeJoints_cooperationSavesAboutAThirdOfTheExogenousSituations() {
+    void claim5_reproducesForTwoAndThreeJoints_cooperationWithAThousandSituationsBeatsFourteenHundredWithout() {
         double[] two = paired(cell(2, 0.03, 0, 1400, 6), cell(2, 0.03, 4, 1000, 6));
         double[] three = paired(cell(3, 0.03, 0, 1400, 6), cell(3, 0.03, 8, 1000, 6));
         assertTrue(mean(two) > 0.03, "2 joints: k_N 0 with 1400 minus k_N 4 with 1000 is " + fmt(mean(two)));
