@@ -3,6 +3,7 @@ package io.github.cnl.experiment.cli;
 import io.github.cnl.arm.ComparisonResult;
 import io.github.cnl.arm.GoalSampling;
 import io.github.cnl.arm.InverseModelComparison;
+import io.github.cnl.experiment.MeanStd;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.io.IOException;
@@ -193,9 +194,8 @@ public final class CompareCommand implements Callable<Integer> {
         byMethod.forEach((method, byJoints) -> {
             YIntervalSeries series = new YIntervalSeries(method);
             byJoints.forEach((n, errors) -> {
-                double mean = errors.stream().mapToDouble(Double::doubleValue).average().orElseThrow();
-                double std = sampleStd(errors, mean);
-                series.add(n, mean, mean - std, mean + std);
+                MeanStd m = MeanStd.of(errors.stream().mapToDouble(Double::doubleValue).toArray());
+                series.add(n, m.mean(), m.mean() - m.std(), m.mean() + m.std());
             });
             data.addSeries(series);
         });
@@ -224,17 +224,5 @@ public final class CompareCommand implements Callable<Integer> {
                 JFreeChart.DEFAULT_TITLE_FONT, plot, true);
         chart.setBackgroundPaint(Color.WHITE);
         return chart;
-    }
-
-    /** The sample standard deviation (divisor n − 1), 0 for one value. */
-    private static double sampleStd(List<Double> values, double mean) {
-        if (values.size() < 2) {
-            return 0;
-        }
-        double squares = 0;
-        for (double v : values) {
-            squares += (v - mean) * (v - mean);
-        }
-        return Math.sqrt(squares / (values.size() - 1));
     }
 }

@@ -1,5 +1,6 @@
 package io.github.cnl.experiment.figures;
 
+import io.github.cnl.experiment.MeanStd;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.Comparator;
@@ -111,7 +112,7 @@ final class SweepCells {
          * @return the mean of the column over the cell's episodes
          */
         double mean(String column) {
-            return Statistics.mean(values(column));
+            return MeanStd.of(values(column)).mean();
         }
 
         /**
@@ -119,7 +120,7 @@ final class SweepCells {
          * @return the sample standard deviation of the column over the cell's episodes (0 for one)
          */
         double std(String column) {
-            return Statistics.sampleStd(values(column));
+            return MeanStd.of(values(column)).std();
         }
 
         private double[] values(String column) {

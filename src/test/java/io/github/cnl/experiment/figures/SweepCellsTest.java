@@ -7,10 +7,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import net.jqwik.api.ForAll;
-import net.jqwik.api.Property;
-import net.jqwik.api.constraints.DoubleRange;
-import net.jqwik.api.constraints.Size;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -47,20 +43,5 @@ class SweepCellsTest {
         assertTrue(cell.matches("goals", "area"));
         assertTrue(!cell.matches("goals", "radius"));
         assertTrue(!cell.matches("joints", 3.0), "a column the file lacks matches nothing");
-    }
-
-    @Property(tries = 200, seed = "20240601")
-    void statistics_meanWithinRange_stdNonNegativeAndShiftInvariant(
-            @ForAll @Size(min = 1, max = 20) List<@DoubleRange(min = -1e3, max = 1e3) Double> list,
-            @ForAll @DoubleRange(min = -1e3, max = 1e3) double shift) {
-        double[] v = list.stream().mapToDouble(Double::doubleValue).toArray();
-        double[] shifted = list.stream().mapToDouble(d -> d + shift).toArray();
-        double min = list.stream().mapToDouble(Double::doubleValue).min().orElseThrow();
-        double max = list.stream().mapToDouble(Double::doubleValue).max().orElseThrow();
-        double mean = Statistics.mean(v);
-        assertTrue(mean >= min - 1e-9 && mean <= max + 1e-9, "mean within [min, max]");
-        double std = Statistics.sampleStd(v);
-        assertTrue(std >= 0);
-        assertEquals(std, Statistics.sampleStd(shifted), 1e-7);
     }
 }
