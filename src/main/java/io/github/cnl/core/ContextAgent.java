@@ -6,8 +6,8 @@ import io.github.cnl.core.model.MillerLocalModel;
 /**
  * A context agent {@code C = {R, f, c}}: validity ranges, a local affine model and an integer
  * confidence (ALGORITHM.md §1). In a learning cycle it is activated only if it is valid for the
- * situation or in its neighbourhood; then it notes its half-widths ({@link #onPerceive()}), is
- * judged if valid ({@link #onDecide()}), applies its judgement and destroys itself if it became
+ * situation or in its neighbourhood; then it is judged if valid ({@link #onDecide()}, which first
+ * notes its half-widths for a creation), applies its judgement and destroys itself if it became
  * useless ({@link #onAct()}). The learner's system-level rules (best context, extension, creation,
  * cooperation) use the package-private methods.
  */
@@ -43,15 +43,15 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     @Override
     protected void onPerceive() {
         judgement = Judgement.NONE;
-        for (int i = 0; i < notedHalfWidths.length; i++) {
-            notedHalfWidths[i] = box.halfWidth(i);
-        }
     }
 
     @Override
     protected void onDecide() {
         double[] p = environment().perceptions();
         if (box.contains(p)) {
+            for (int i = 0; i < notedHalfWidths.length; i++) {
+                notedHalfWidths[i] = box.halfWidth(i);
+            }
             error = amas().errorOf(model, p, environment().oracle());
             judgement = error <= amas().config().errorMargin() ? Judgement.GOOD : Judgement.BAD;
             judgedInCycle = amas().cycles();
@@ -132,8 +132,13 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
         return error;
     }
 
-    double[] notedHalfWidths() {
-        return notedHalfWidths;
+    /**
+     * The half-width of range {@code i} as it was at step 1 of the current cycle. Only a valid
+     * context's box moves before a creation (its bad judgement), so only valid contexts note their
+     * half-widths (when judged); the box of any other context is still as it was at step 1.
+     */
+    double halfWidthAtPerception(int i) {
+        return judgedInCycle == amas().cycles() ? notedHalfWidths[i] : box.halfWidth(i);
     }
 
     int[] indexCells(int slot) {

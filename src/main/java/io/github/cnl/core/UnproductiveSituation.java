@@ -67,9 +67,8 @@ final class UnproductiveSituation {
         int survivors = 0;
         for (ContextAgent c : neighbours) {
             if (!c.isDestroyed()) {
-                double[] noted = c.notedHalfWidths();
                 for (int i = 0; i < n; i++) {
-                    half[i] += noted[i];
+                    half[i] += c.halfWidthAtPerception(i);
                 }
                 survivors++;
             }
