@@ -17,7 +17,7 @@ class ArchitectureTest {
     @Test
     void kernel_dependsOnNothingOfTheLearner() {
         noClasses().that().resideInAPackage("io.github.cnl.amas..")
-                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.core..", "io.github.cnl.arm..",
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.core..", "io.github.cnl.tasks.arm..",
                         "io.github.cnl.experiment..", "io.github.cnl.persist..")
                 .check(CLASSES);
     }
@@ -25,13 +25,13 @@ class ArchitectureTest {
     @Test
     void core_dependsNeitherOnTheArmNorOnTheExperiments() {
         noClasses().that().resideInAPackage("io.github.cnl.core..")
-                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.arm..", "io.github.cnl.experiment..")
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.tasks.arm..", "io.github.cnl.experiment..")
                 .check(CLASSES);
     }
 
     @Test
     void libraryPackages_useNoOptionalDependency() {
-        noClasses().that().resideInAnyPackage("io.github.cnl.amas..", "io.github.cnl.core..", "io.github.cnl.arm..")
+        noClasses().that().resideInAnyPackage("io.github.cnl.amas..", "io.github.cnl.core..", "io.github.cnl.tasks.arm..")
                 .should().dependOnClassesThat().resideInAnyPackage("org.jfree..", "picocli..",
                         "com.fasterxml.jackson..")
                 .check(CLASSES);
@@ -39,7 +39,7 @@ class ArchitectureTest {
 
     @Test
     void arm_doesNotDependOnTheExperiments() {
-        noClasses().that().resideInAPackage("io.github.cnl.arm..")
+        noClasses().that().resideInAPackage("io.github.cnl.tasks.arm..")
                 .should().dependOnClassesThat().resideInAPackage("io.github.cnl.experiment..")
                 .check(CLASSES);
     }

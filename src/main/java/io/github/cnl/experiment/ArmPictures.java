@@ -1,10 +1,10 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.ExperienceRun;
-import io.github.cnl.arm.LearningExperience;
-import io.github.cnl.arm.PlanarArm;
-import io.github.cnl.arm.Point2;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceRun;
+import io.github.cnl.tasks.arm.LearningExperience;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.core.ContextSnapshot;
 import io.github.cnl.core.LearnerSnapshot;
 import io.github.cnl.experiment.figures.ArmFigure;

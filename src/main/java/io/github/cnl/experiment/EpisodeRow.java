@@ -1,6 +1,6 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.ExperienceResult;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;

@@ -1,8 +1,8 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.ExperienceResult;
-import io.github.cnl.arm.LearningExperience;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.LearningExperience;
 
 /** Runs one learning experience; called from several threads at once, so it must keep no shared state. */
 @FunctionalInterface

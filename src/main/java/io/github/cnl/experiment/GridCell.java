@@ -1,7 +1,7 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;

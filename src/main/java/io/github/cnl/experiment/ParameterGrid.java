@@ -1,6 +1,6 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;

@@ -1,6 +1,6 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.util.Objects;
 
 /**

@@ -1,8 +1,8 @@
 package io.github.cnl.persist;
 
-import io.github.cnl.arm.AngleUnit;
-import io.github.cnl.arm.InverseKinematicsTask;
-import io.github.cnl.arm.PlanarArm;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.core.ContextLearner;
 import java.util.Objects;
 

@@ -1,6 +1,6 @@
 package io.github.cnl.persist;
 
-import io.github.cnl.arm.AngleUnit;
+import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
 import java.io.IOException;
@@ -44,7 +44,7 @@ public final class ArmModelFile {
 
     /**
      * Saves a learner of an arm of equal segments with angles in {@link AngleUnit#CENTIRADIAN}, the
-     * unit of the paper's study and of {@link io.github.cnl.arm.InverseKinematicsTask}'s default.
+     * unit of the paper's study and of {@link io.github.cnl.tasks.arm.InverseKinematicsTask}'s default.
      *
      * @param model the learner file to write; the sidecar goes next to it
      * @param learner the learner, with {@code joints + 1} perceptions

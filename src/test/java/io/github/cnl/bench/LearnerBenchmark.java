@@ -1,10 +1,10 @@
 package io.github.cnl.bench;
 
-import io.github.cnl.arm.Exploration;
-import io.github.cnl.arm.InverseKinematicsTask;
-import io.github.cnl.arm.PlanarArm;
-import io.github.cnl.arm.Point2;
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.Exploration;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;

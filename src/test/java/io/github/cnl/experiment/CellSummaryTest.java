@@ -3,7 +3,7 @@ package io.github.cnl.experiment;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 

@@ -2,9 +2,9 @@ package io.github.cnl.experiment;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.ExperienceResult;
-import io.github.cnl.arm.LearningExperience;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.core.SeededRandom;
 import java.util.ArrayList;
 import java.util.HashMap;

@@ -4,8 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceResult;
 import io.github.cnl.experiment.cli.CnlCommand;
 import io.github.cnl.experiment.cli.ReproduceCommand;
 import java.io.IOException;

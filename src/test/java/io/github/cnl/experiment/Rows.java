@@ -1,6 +1,6 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.GoalSampling;
 
 /** Hand-made rows for tests that need no learner. */
 final class Rows {

@@ -5,10 +5,10 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.arm.AngleUnit;
-import io.github.cnl.arm.Exploration;
-import io.github.cnl.arm.InverseKinematicsTask;
-import io.github.cnl.arm.PlanarArm;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.Exploration;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;

@@ -1,6 +1,6 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.experiment.ArmPictures;
 
 import io.github.cnl.experiment.OutputDirectory;

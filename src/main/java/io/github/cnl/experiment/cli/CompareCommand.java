@@ -1,8 +1,8 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.ComparisonResult;
-import io.github.cnl.arm.GoalSampling;
-import io.github.cnl.arm.InverseModelComparison;
+import io.github.cnl.tasks.arm.ComparisonResult;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.InverseModelComparison;
 import io.github.cnl.experiment.MeanStd;
 import java.awt.BasicStroke;
 import java.awt.Color;

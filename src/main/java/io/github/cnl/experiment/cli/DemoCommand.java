@@ -1,6 +1,6 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.ParameterGrid;
 import io.github.cnl.experiment.SeedPlan;

@@ -1,6 +1,6 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.experiment.ListOption;
 import io.github.cnl.experiment.ParameterGrid;
 import io.github.cnl.experiment.SeedPlan;

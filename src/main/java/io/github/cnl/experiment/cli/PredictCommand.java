@@ -1,9 +1,9 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.InverseKinematicsTask;
-import io.github.cnl.arm.PlanarArm;
-import io.github.cnl.arm.Point2;
-import io.github.cnl.arm.ReachableZone;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.ReachableZone;
 import io.github.cnl.core.Exploitation;
 import io.github.cnl.persist.ArmModel;
 import io.github.cnl.persist.ArmModelFile;

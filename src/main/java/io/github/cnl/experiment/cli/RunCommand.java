@@ -1,8 +1,8 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.arm.ExperienceRun;
-import io.github.cnl.arm.GoalSampling;
-import io.github.cnl.arm.LearningExperience;
+import io.github.cnl.tasks.arm.ExperienceRun;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.experiment.EpisodeRow;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.GridCell;

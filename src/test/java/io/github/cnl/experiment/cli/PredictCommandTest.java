@@ -3,9 +3,9 @@ package io.github.cnl.experiment.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.arm.Exploration;
-import io.github.cnl.arm.InverseKinematicsTask;
-import io.github.cnl.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Exploration;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;

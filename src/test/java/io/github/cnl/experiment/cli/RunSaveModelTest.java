@@ -3,11 +3,11 @@ package io.github.cnl.experiment.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.arm.ExperienceParameters;
-import io.github.cnl.arm.GoalSampling;
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.experiment.GridCell;
 import io.github.cnl.experiment.SeedPlan;
-import io.github.cnl.arm.LearningExperience;
+import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.persist.ArmModelFile;
 import java.io.PrintWriter;
 import java.io.StringWriter;

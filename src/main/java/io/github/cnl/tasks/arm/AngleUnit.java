@@ -1,0 +1,40 @@
+package io.github.cnl.tasks.arm;
+
+/**
+ * The unit in which a task hands angles to the learner. It matters because the learner's error
+ * margin and the spread of its artificial situations are absolute (ALGORITHM.md §6-7): the paper's
+ * margin of 1 was set for hundredths of a radian.
+ */
+public enum AngleUnit {
+    /** Radians. */
+    RADIAN(1),
+    /** Hundredths of a radian, the unit of the paper's arm study and the task's default. */
+    CENTIRADIAN(100);
+
+    private final double perRadian;
+
+    AngleUnit(double perRadian) {
+        this.perRadian = perRadian;
+    }
+
+    /** @return how many of this unit make one radian */
+    public double perRadian() {
+        return perRadian;
+    }
+
+    /**
+     * @param radians an angle in radians
+     * @return the same angle in this unit (no wrapping)
+     */
+    public double toUnit(double radians) {
+        return radians * perRadian;
+    }
+
+    /**
+     * @param value an angle in this unit
+     * @return the same angle in radians (no wrapping)
+     */
+    public double toRadians(double value) {
+        return value / perRadian;
+    }
+}

@@ -1,0 +1,176 @@
+package io.github.cnl.tasks.arm;
+
+import io.github.cnl.core.ContextLearner;
+import io.github.cnl.core.Exploitation;
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerSnapshot;
+import io.github.cnl.core.SeededRandom;
+import java.util.Objects;
+
+/**
+ * The context learner as an inverse model, set up as in the paper's arm study (ALGORITHM.md §7):
+ * an {@link InverseKinematicsTask} in centiradians, perceptions {@code (x, y, θ1..θ_{n−1})}, oracle
+ * {@code θn}, and exploitation with the goal's {@code (x, y)} as sub-perceptions. It needs the data
+ * only.
+ *
+ * <p>Given the same training postures in the same order and the same {@link Parameters}, it builds
+ * exactly the learner of {@link LearningExperience}: {@link Parameters#of(ExperienceParameters)}
+ * takes the learner's seed as {@code SeededRandom.derive(experienceSeed, 3)}, the stream
+ * {@code LearningExperience} gives its learner (exploration uses stream 1, goals stream 2).
+ * Training again continues the same learner with more situations.
+ */
+public final class LearnerInverseModel implements InverseModel {
+
+    /**
+     * The learner's parameters that a comparison chooses; the others keep {@link LearnerConfig}'s
+     * defaults, as in {@link LearningExperience}.
+     *
+     * @param precisionRange ρ in (0, 1]
+     * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
+     * @param errorMargin ε, finite and &gt; 0, in centiradians
+     * @param endogenousWeight w_endo in (0, 1)
+     * @param seed the learner's seed
+     */
+    public record Parameters(double precisionRange, double neighborhoodMultiplier, double errorMargin,
+            double endogenousWeight, long seed) {
+
+        /**
+         * Validates the values as {@link LearnerConfig} does.
+         *
+         * @param precisionRange ρ in (0, 1]
+         * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
+         * @param errorMargin ε, finite and &gt; 0, in centiradians
+         * @param endogenousWeight w_endo in (0, 1)
+         * @param seed the learner's seed
+         * @throws IllegalArgumentException naming the first value out of its range
+         */
+        public Parameters {
+            LearnerConfig.builder().perceptions(1).precisionRange(precisionRange)
+                    .neighborhoodMultiplier(neighborhoodMultiplier).errorMargin(errorMargin)
+                    .endogenousWeight(endogenousWeight).build();
+        }
+
+        /**
+         * The parameters {@link LearningExperience} gives its learner.
+         *
+         * @param p an experience's parameters
+         * @return its precision, neighbourhood, margin and endogenous weight, and the seed
+         *     {@code SeededRandom.derive(p.seed(), 3)}
+         */
+        public static Parameters of(ExperienceParameters p) {
+            Objects.requireNonNull(p, "p");
+            return new Parameters(p.precisionRange(), p.neighborhoodMultiplier(), p.errorMargin(),
+                    p.endogenousWeight(), learnerSeed(p.seed()));
+        }
+
+        /**
+         * @param kN another neighbourhood multiplier, finite and &ge; 0
+         * @return these parameters with {@code kN}
+         */
+        public Parameters withNeighborhoodMultiplier(double kN) {
+            return new Parameters(precisionRange, kN, errorMargin, endogenousWeight, seed);
+        }
+
+        /**
+         * @param learnerSeed another seed
+         * @return these parameters with {@code learnerSeed}
+         */
+        public Parameters withSeed(long learnerSeed) {
+            return new Parameters(precisionRange, neighborhoodMultiplier, errorMargin, endogenousWeight,
+                    learnerSeed);
+        }
+
+        /**
+         * The configuration {@link LearningExperience#learnerConfig} builds from the same values.
+         *
+         * @param perceptions the task's number of perceptions
+         * @return the learner's configuration
+         */
+        LearnerConfig config(int perceptions) {
+            return LearnerConfig.builder().perceptions(perceptions).errorMargin(errorMargin)
+                    .precisionRange(precisionRange).neighborhoodMultiplier(neighborhoodMultiplier)
+                    .endogenousWeight(endogenousWeight).learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT)
+                    .seed(seed).build();
+        }
+    }
+
+    private final String name;
+    private final InverseKinematicsTask task;
+    private final ContextLearner learner;
+    private boolean trained;
+
+    /**
+     * @param name the name to report, not blank
+     * @param arm the arm whose postures the learner will see, with at least 2 joints
+     * @param parameters the learner's parameters
+     * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
+     */
+    public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters) {
+        Objects.requireNonNull(name, "name");
+        if (name.isBlank()) {
+            throw new IllegalArgumentException("name must not be blank");
+        }
+        Objects.requireNonNull(arm, "arm");
+        Objects.requireNonNull(parameters, "parameters");
+        this.name = name;
+        this.task = new InverseKinematicsTask(arm, AngleUnit.CENTIRADIAN);
+        this.learner = new ContextLearner(parameters.config(task.perceptions()));
+    }
+
+    /**
+     * @param experienceSeed an experience's seed
+     * @return the seed {@link LearningExperience} gives the learner: {@code derive(experienceSeed, 3)}
+     */
+    public static long learnerSeed(long experienceSeed) {
+        return SeededRandom.derive(experienceSeed, LearningExperience.LEARNER_STREAM);
+    }
+
+    @Override
+    public String name() {
+        return name;
+    }
+
+    /**
+     * Learns one exogenous situation per posture, in training order.
+     *
+     * @throws IllegalArgumentException if the postures do not have the task's number of joints
+     */
+    @Override
+    public void train(TrainingSet data) {
+        Objects.requireNonNull(data, "data");
+        int joints = task.perceptions() - 1;
+        if (data.joints() != joints) {
+            throw new IllegalArgumentException("data must have " + joints + " joints, got " + data.joints());
+        }
+        for (int i = 0; i < data.size(); i++) {
+            double[] posture = data.posture(i);
+            learner.learn(task.perceptions(posture), task.oracle(posture));
+        }
+        trained = true;
+    }
+
+    /**
+     * @return the centres of the answering context's ranges for θ1..θ_{n−1} and its prediction for
+     *     θn, in radians
+     * @throws IllegalStateException if the model was not trained
+     */
+    @Override
+    public double[] solve(Point2 goal) {
+        Objects.requireNonNull(goal, "goal");
+        if (!trained) {
+            throw new IllegalStateException(name + " must be trained before it solves");
+        }
+        Exploitation e = learner.exploit(InverseKinematicsTask.goalIndices(), new double[] {goal.x(), goal.y()});
+        return task.posture(e);
+    }
+
+    /** @return the learner's configuration */
+    public LearnerConfig config() {
+        return learner.config();
+    }
+
+    /** @return a snapshot of the learner's contexts and counters */
+    public LearnerSnapshot snapshot() {
+        return learner.snapshot();
+    }
+}
