@@ -10,7 +10,7 @@ import java.util.Objects;
  * Σ<sub>k</sub> l<sub>k</sub> (cos, sin)(θ<sub>1</sub> + ... + θ<sub>k</sub>). Angles are in radians.
  * Immutable.
  */
-public final class PlanarArm {
+public final class PlanarArm implements ArmKinematics {
 
     /** The stretched length of every arm of the paper's study. */
     public static final double DEFAULT_TOTAL_LENGTH = 50;
@@ -78,11 +78,13 @@ public final class PlanarArm {
     }
 
     /** @return the number of joints n (and of segments) */
+    @Override
     public int joints() {
         return lengths.length;
     }
 
     /** @return the stretched length L, the sum of the segment lengths */
+    @Override
     public double totalLength() {
         return totalLength;
     }
@@ -100,6 +102,42 @@ public final class PlanarArm {
     /** @return a copy of the segment lengths, from the base to the end effector */
     public double[] segmentLengths() {
         return lengths.clone();
+    }
+
+    @Override
+    public int taskDimension() {
+        return 2;
+    }
+
+    @Override
+    public double[] position(double[] posture) {
+        Point2 p = endEffector(posture);
+        return new double[] {p.x(), p.y()};
+    }
+
+    /** ∂x/∂θ<sub>j</sub> = −Σ<sub>k ≥ j</sub> l<sub>k</sub> sin φ<sub>k</sub>, ∂y/∂θ<sub>j</sub> = Σ<sub>k ≥ j</sub> l<sub>k</sub> cos φ<sub>k</sub>. */
+    @Override
+    public double[][] jacobian(double[] posture) {
+        endEffector(posture);
+        int n = lengths.length;
+        double[] lc = new double[n];
+        double[] ls = new double[n];
+        double phi = 0;
+        for (int k = 0; k < n; k++) {
+            phi += posture[k];
+            lc[k] = lengths[k] * Math.cos(phi);
+            ls[k] = lengths[k] * Math.sin(phi);
+        }
+        double[][] j = new double[2][n];
+        double sx = 0;
+        double sy = 0;
+        for (int k = n - 1; k >= 0; k--) {
+            sx += ls[k];
+            sy += lc[k];
+            j[0][k] = -sx;
+            j[1][k] = sy;
+        }
+        return j;
     }
 
     /** @return the zone of the plane that the end effector can reach */

@@ -230,4 +230,24 @@ class PlanarArmTest {
         assertEquals(PlanarArm.equalSegments(2, 4), new PlanarArm(new double[] {2, 2}));
         assertEquals(PlanarArm.equalSegments(2, 4).hashCode(), new PlanarArm(new double[] {2, 2}).hashCode());
     }
+
+    @Test
+    void jacobian_matchesCentralFiniteDifferencesOfThePosition() {
+        PlanarArm arm = new PlanarArm(new double[] {3, 2, 1.5, 0.5});
+        double[] theta = {0.3, -1.1, 2.0, 0.7};
+        double[][] j = arm.jacobian(theta);
+        double h = 1e-6;
+        for (int k = 0; k < theta.length; k++) {
+            double[] plus = theta.clone();
+            double[] minus = theta.clone();
+            plus[k] += h;
+            minus[k] -= h;
+            double[] a = arm.position(plus);
+            double[] b = arm.position(minus);
+            for (int i = 0; i < 2; i++) {
+                assertEquals((a[i] - b[i]) / (2 * h), j[i][k], 1e-7, "d x_" + i + " / d theta_" + k);
+            }
+        }
+        assertEquals(2, arm.taskDimension());
+    }
 }
