@@ -1,0 +1,225 @@
+package io.github.cnl.core.model;
+
+import java.util.Objects;
+import java.util.random.RandomGenerator;
+
+/**
+ * The update with a weight of an affine model {@code f(P) = a_0 + sum a_i p_i} (ALGORITHM.md §6) on
+ * the lean {@link WeightedMillerRegression}: the current model is represented by artificial
+ * situations drawn around the centre of the validity box (each coordinate from a normal law of
+ * standard deviation {@code sqrt((end_i - start_i) / 10)}) and labelled by it, the real situations
+ * make up the fraction {@code w} of the fit, and the new coefficients are the least-squares fit with
+ * intercept, in one of the two {@link UpdateWeighting} forms.
+ *
+ * <p>With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the coefficients are bit-identical to those
+ * of {@link MillerLocalModel#update} for the same generator state: the same draws, rows, order and
+ * arithmetic. One instance serves every update of models of its dimension and allocates nothing
+ * after construction; it is not thread-safe (a learner owns one).
+ */
+public final class AffineModelUpdate {
+
+    private final int dimension;
+    private final UpdateWeighting weighting;
+    private final WeightedMillerRegression regression;
+    private final double[] centre;
+    private final double[] spread;
+    private final double[] draw;
+
+    /**
+     * @param dimension the number of perceptions n &ge; 1
+     * @param weighting how the weight enters the fit
+     * @throws IllegalArgumentException if {@code dimension} is out of
+     *     {@link WeightedMillerRegression}'s range
+     * @throws NullPointerException if {@code weighting} is null
+     */
+    public AffineModelUpdate(int dimension, UpdateWeighting weighting) {
+        this.weighting = Objects.requireNonNull(weighting, "weighting");
+        this.regression = new WeightedMillerRegression(dimension);
+        this.dimension = dimension;
+        centre = new double[dimension];
+        spread = new double[dimension];
+        draw = new double[dimension];
+    }
+
+    /** @return the number of perceptions n */
+    public int dimension() {
+        return dimension;
+    }
+
+    /** @return how the weight enters the fit */
+    public UpdateWeighting weighting() {
+        return weighting;
+    }
+
+    /**
+     * The number of artificial situations an update draws.
+     *
+     * @param count the number of real situations m &ge; 1
+     * @param weight their weight w in (0, 1]
+     * @return {@link MillerLocalModel#artificialCount} for the paper's form, {@code n + 2} for row weights
+     */
+    public int artificialCount(int count, double weight) {
+        checkCountAndWeight(count, weight);
+        return weighting == UpdateWeighting.ROW_WEIGHTS ? dimension + 2
+                : MillerLocalModel.artificialCount(count, weight, dimension);
+    }
+
+    /**
+     * The number of rows an update fits.
+     *
+     * @param count the number of real situations m &ge; 1
+     * @param weight their weight w in (0, 1]
+     * @return the artificial situations plus the real rows (each repetition counted)
+     */
+    public long rows(int count, double weight) {
+        int artificial = artificialCount(count, weight);
+        if (weighting == UpdateWeighting.ROW_WEIGHTS) {
+            return artificial + (long) count;
+        }
+        return artificial + (long) count * MillerLocalModel.repetitions(artificial, count, weight);
+    }
+
+    /**
+     * The weight of each real row against an artificial row of weight 1 in the
+     * {@link UpdateWeighting#ROW_WEIGHTS} form.
+     *
+     * @param count the number of real situations m &ge; 1
+     * @param weight their weight w in (0, 1]
+     * @param dimension the number of perceptions n
+     * @return {@code min((n + 2) w / (m (1 - w)), MAX_REPETITIONS)}
+     */
+    static double realRowWeight(int count, double weight, int dimension) {
+        if (weight >= 1) {
+            return MillerLocalModel.MAX_REPETITIONS;
+        }
+        return Math.min((dimension + 2) * weight / (count * (1 - weight)), MillerLocalModel.MAX_REPETITIONS);
+    }
+
+    /**
+     * Updates {@code coefficients} so that the first {@code count} situations {@code (xs[k], ys[k])} make
+     * up the fraction {@code weight} of the fit.
+     *
+     * @param coefficients the current model {@code a_0, ..., a_n}; receives the new one if the fit
+     *     succeeds, else is left unchanged
+     * @param xs perception vectors of n values (not modified)
+     * @param ys their outputs (not modified)
+     * @param count number of situations to use, in [1, min(xs.length, ys.length)]
+     * @param weight their weight, in (0, 1]
+     * @param start starts of the validity ranges, n finite values (not modified)
+     * @param end ends of the validity ranges, n finite values, none below its start (not modified)
+     * @param random the generator the artificial situations are drawn from (always consumed as in a
+     *     successful update)
+     * @return {@code true} if the fit succeeded; {@code false} if it was singular or not finite, or a
+     *     situation or an artificial label was not finite (where Commons Math's answer is not a model)
+     * @throws IllegalArgumentException if an array has the wrong length, a range is not finite or ends
+     *     before it starts, or {@code count} or {@code weight} is out of range; nothing is drawn or changed
+     * @throws NullPointerException if an argument is null
+     */
+    public boolean update(double[] coefficients, double[][] xs, double[] ys, int count, double weight,
+            double[] start, double[] end, RandomGenerator random) {
+        checkArguments(coefficients, xs, ys, count, weight, start, end, random);
+        int artificial = artificialCount(count, weight);
+        double realWeight;
+        int repetitions;
+        if (weighting == UpdateWeighting.ROW_WEIGHTS) {
+            realWeight = realRowWeight(count, weight, dimension);
+            repetitions = 1;
+        } else {
+            realWeight = 1.0;
+            repetitions = MillerLocalModel.repetitions(artificial, count, weight);
+        }
+        for (int i = 0; i < dimension; i++) {
+            centre[i] = (start[i] + end[i]) / 2;
+            spread[i] = Math.sqrt((end[i] - start[i]) / 10);
+        }
+        regression.clear();
+        boolean finite = true;
+        for (int k = 0; k < artificial; k++) {
+            for (int i = 0; i < dimension; i++) {
+                draw[i] = centre[i] + spread[i] * random.nextGaussian();
+            }
+            double label = predict(coefficients, draw);
+            if (finite && isFinite(draw) && Double.isFinite(label)) {
+                regression.addRow(draw, 0, label);
+            } else {
+                finite = false;
+            }
+        }
+        if (!finite) {
+            return false;
+        }
+        for (int s = 0; s < count; s++) {
+            double[] x = xs[s];
+            if (!isFinite(x) || !Double.isFinite(ys[s])) {
+                return false;
+            }
+            for (int r = 0; r < repetitions; r++) {
+                regression.addRow(x, 0, ys[s], realWeight);
+            }
+        }
+        return regression.fit(coefficients);
+    }
+
+    /** {@link MillerLocalModel#predict}'s arithmetic on a coefficient array. */
+    private static double predict(double[] a, double[] p) {
+        double y = a[0];
+        for (int i = 1; i < a.length; i++) {
+            y += a[i] * p[i - 1];
+        }
+        return y;
+    }
+
+    private boolean isFinite(double[] x) {
+        for (int i = 0; i < dimension; i++) {
+            if (!Double.isFinite(x[i])) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static void checkCountAndWeight(int count, double weight) {
+        if (count < 1) {
+            throw new IllegalArgumentException("count must be >= 1, got " + count);
+        }
+        if (!(weight > 0 && weight <= 1)) {
+            throw new IllegalArgumentException("weight must be in (0, 1], got " + weight);
+        }
+    }
+
+    private void checkArguments(double[] coefficients, double[][] xs, double[] ys, int count, double weight,
+            double[] start, double[] end, RandomGenerator random) {
+        Objects.requireNonNull(coefficients, "coefficients");
+        Objects.requireNonNull(xs, "xs");
+        Objects.requireNonNull(ys, "ys");
+        Objects.requireNonNull(start, "start");
+        Objects.requireNonNull(end, "end");
+        Objects.requireNonNull(random, "random");
+        if (coefficients.length != dimension + 1) {
+            throw new IllegalArgumentException("coefficients must hold " + (dimension + 1) + " values, got "
+                    + coefficients.length);
+        }
+        checkCountAndWeight(count, weight);
+        if (count > xs.length || count > ys.length) {
+            throw new IllegalArgumentException("count must be at most the " + Math.min(xs.length, ys.length)
+                    + " situations given, got " + count);
+        }
+        if (start.length != dimension || end.length != dimension) {
+            throw new IllegalArgumentException("start and end must hold " + dimension + " values, got "
+                    + start.length + " and " + end.length);
+        }
+        for (int i = 0; i < dimension; i++) {
+            if (!(start[i] <= end[i]) || !Double.isFinite(start[i]) || !Double.isFinite(end[i])) {
+                throw new IllegalArgumentException("range " + i + " must be finite with start <= end, got ["
+                        + start[i] + ", " + end[i] + "]");
+            }
+        }
+        for (int s = 0; s < count; s++) {
+            Objects.requireNonNull(xs[s], "xs[" + s + "]");
+            if (xs[s].length != dimension) {
+                throw new IllegalArgumentException("xs[" + s + "] must hold " + dimension + " perceptions, got "
+                        + xs[s].length);
+            }
+        }
+    }
+}
