@@ -215,7 +215,9 @@ public final class AffineModelUpdate {
             }
         }
         for (int s = 0; s < count; s++) {
-            Objects.requireNonNull(xs[s], "xs[" + s + "]");
+            if (xs[s] == null) {
+                throw new NullPointerException("xs[" + s + "]");
+            }
             if (xs[s].length != dimension) {
                 throw new IllegalArgumentException("xs[" + s + "] must hold " + dimension + " perceptions, got "
                         + xs[s].length);

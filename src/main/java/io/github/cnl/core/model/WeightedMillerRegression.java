@@ -265,16 +265,19 @@ public final class WeightedMillerRegression {
     }
 
     /**
-     * {@code a + b}, except that an addend smaller than 2^-53 times the other in magnitude is
-     * dropped (Commons Math's {@code smartAdd}, including its answer {@code b} when a value is NaN).
+     * {@code a + b}, except that an addend at most 2^-53 times the other in magnitude is dropped:
+     * Commons Math's {@code smartAdd}, with the same answer for every pair of doubles (NaN, infinities
+     * and zeros included, where it answers {@code b} on a tie). Written so that the usual case, two
+     * addends within 2^53 of each other, takes two well-predicted branches instead of first asking
+     * which addend is the larger, a coin toss that cost half the time of a row.
      */
     static double guardedAdd(double a, double b) {
         double absA = Math.abs(a);
         double absB = Math.abs(b);
-        if (absA > absB) {
-            return absB > absA * EPSILON ? a + b : a;
+        if (absB > absA * EPSILON && absA > absB * EPSILON) {
+            return a + b;
         }
-        return absA > absB * EPSILON ? a + b : b;
+        return absA > absB ? a : b;
     }
 
     /** AS 274's TOLSET with Commons Math's default tolerance 2^-53. */

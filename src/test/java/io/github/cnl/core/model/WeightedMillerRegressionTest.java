@@ -9,10 +9,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.core.model.RandomDesigns.Deficiency;
 import io.github.cnl.core.model.RandomDesigns.Design;
+import java.lang.reflect.Method;
 import java.util.Arrays;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
+import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
 import org.apache.commons.math3.util.Precision;
 import org.ejml.data.DMatrixRMaj;
 import org.ejml.dense.row.factory.LinearSolverFactory_DDRM;
@@ -50,6 +52,59 @@ class WeightedMillerRegressionTest {
     @Test
     void tolerance_isCommonsMathsDefault() {
         assertEquals(Precision.EPSILON, WeightedMillerRegression.EPSILON, 0.0);
+    }
+
+    private static final Method SMART_ADD;
+    private static final MillerUpdatingRegression SMART_ADD_OWNER =
+            new MillerUpdatingRegression(1, true);
+
+    static {
+        try {
+            SMART_ADD = MillerUpdatingRegression.class
+                    .getDeclaredMethod("smartAdd", double.class, double.class);
+            SMART_ADD.setAccessible(true);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
+
+    private static void assertSameSum(double a, double b) {
+        double expected;
+        try {
+            expected = (double) SMART_ADD.invoke(SMART_ADD_OWNER, a, b);
+        } catch (ReflectiveOperationException e) {
+            throw new AssertionError(e);
+        }
+        assertEquals(Double.doubleToRawLongBits(expected), Double.doubleToRawLongBits(
+                WeightedMillerRegression.guardedAdd(a, b)), () -> "guardedAdd(" + a + ", " + b + ")");
+    }
+
+    @Test
+    void guardedAdd_answersAsCommonsMathsSmartAdd_onEdgeValues() {
+        double t = WeightedMillerRegression.EPSILON;
+        double[] values = {0.0, -0.0, 1.0, -1.0, Math.nextUp(1.0), 3.0, t, -t, Math.nextUp(t), Math.nextDown(t),
+            Double.MIN_VALUE, Double.MIN_NORMAL, Double.MAX_VALUE, -Double.MAX_VALUE, Double.NaN,
+            Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, 1e-300, 1e300};
+        for (double a : values) {
+            for (double b : values) {
+                assertSameSum(a, b);
+            }
+        }
+    }
+
+    @Property(tries = 3000, seed = "4105")
+    void guardedAdd_answersAsCommonsMathsSmartAdd(@ForAll long bitsA, @ForAll long bitsB,
+            @ForAll @IntRange(min = 0, max = 3) int mode) {
+        double a = Double.longBitsToDouble(bitsA);
+        double b = switch (mode) {
+            case 0 -> Double.longBitsToDouble(bitsB);
+            // Around the threshold, where the addend is dropped or kept.
+            case 1 -> a * WeightedMillerRegression.EPSILON * (1 + (bitsB % 5) * 0x1.0p-52);
+            case 2 -> -a * WeightedMillerRegression.EPSILON * (1 - (bitsB % 5) * 0x1.0p-52);
+            default -> (bitsB & 1) == 0 ? a : -a;
+        };
+        assertSameSum(a, b);
+        assertSameSum(b, a);
     }
 
     @Property(tries = 300, seed = "4101")
