@@ -45,7 +45,7 @@ public final class WeightedMillerRegression {
     private final double[] tol;
     /** Square roots of the row multipliers, for the tolerances and the singularity check. */
     private final double[] sqrtD;
-    /** The row being included (intercept first); overwritten by the reduction. */
+    /** The row being included (its intercept column unused); overwritten by the reduction. */
     private final double[] row;
     /** The projections of a singular column, re-included into the rows below it. */
     private final double[] singular;
@@ -145,9 +145,7 @@ public final class WeightedMillerRegression {
                 throw new IllegalArgumentException("regressor " + i + " must be finite, got " + x[offset + i]);
             }
         }
-        row[0] = 1.0;
-        System.arraycopy(x, offset, row, 1, dimension);
-        include(row, weight, y);
+        includeRow(x, offset, weight, y);
         rows++;
     }
 
@@ -214,14 +212,47 @@ public final class WeightedMillerRegression {
     }
 
     /**
-     * Gentleman's update of the reduction with one row (AS 75.1 as AS 274 states it), in Commons
-     * Math's order of operations. The row is overwritten.
+     * Includes the row {@code (1, src[offset], ..., src[offset + n - 1])} of positive weight: the
+     * intercept column is reduced while the row is read from the caller's array into the working row,
+     * with Commons Math's operations less its products by {@code x_0 = 1}, which are exact; the other
+     * columns follow in {@link #include}.
      */
-    private void include(double[] x, double weight, double y0) {
+    private void includeRow(double[] src, int offset, double weight, double y) {
+        double d0 = d[0];
+        if (d0 == 0.0) {
+            // A fresh pivot absorbs the whole row; what would remain of it is never used.
+            d[0] = weight;
+            System.arraycopy(src, offset, r, 0, dimension);
+            rhs[0] = y;
+            return;
+        }
+        double dp = guardedAdd(d0, weight);
+        double w = weight;
+        if (Math.abs(weight / d0) > EPSILON) {
+            w = (d0 * weight) / dp;
+        }
+        d[0] = dp;
+        for (int k = 1; k < columns; k++) {
+            double xk = src[offset + k - 1];
+            double rk = r[k - 1];
+            row[k] = guardedAdd(xk, -rk);
+            r[k - 1] = guardedAdd(d0 * rk, weight * xk) / dp;
+        }
+        double rest = guardedAdd(y, -rhs[0]);
+        rhs[0] = guardedAdd(d0 * rhs[0], weight * y) / dp;
+        include(row, 1, w, rest, columns - 1);
+    }
+
+    /**
+     * Gentleman's update of the reduction with one row (AS 75.1 as AS 274 states it), in Commons
+     * Math's order of operations, from column {@code from} on ({@code start} being where that column's
+     * row of R starts). The row is overwritten.
+     */
+    private void include(double[] x, int from, double weight, double y0, int start) {
         double w = weight;
         double y = y0;
-        int next = 0;
-        for (int i = 0; i < columns; i++) {
+        int next = start;
+        for (int i = from; i < columns; i++) {
             if (w == 0.0) {
                 return;
             }
@@ -327,7 +358,7 @@ public final class WeightedMillerRegression {
                     double weight = d[col];
                     d[col] = 0.0;
                     rhs[col] = 0.0;
-                    include(singular, weight, y);
+                    include(singular, 0, weight, y, 0);
                 }
             }
         }
