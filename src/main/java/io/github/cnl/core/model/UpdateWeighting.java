@@ -20,7 +20,10 @@ public enum UpdateWeighting {
      * {@code (n + 2) w / (m (1 - w))} artificial ones (at most {@value MillerLocalModel#MAX_REPETITIONS},
      * the cap of the other form, which only matters for {@code w} close to 1). Fewer rows, the same
      * shares without rounding; the draws are those of the first {@code n + 2} artificial situations of
-     * the other form.
+     * the other form. Not the same update: {@code n + 2} rows represent the current model less firmly
+     * than {@code N_a}, so the situations move the fit at the centre of the box by more than {@code w}
+     * (measured at n = 2 with ten situations spread like the artificial ones, 3000 trials: 0.19 at
+     * w = 0.1, 0.38 at 0.3, 0.54 at 0.5, against 0.10, 0.29 and 0.50 in the paper's form).
      */
     ROW_WEIGHTS
 }

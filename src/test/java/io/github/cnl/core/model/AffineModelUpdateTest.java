@@ -149,6 +149,15 @@ class AffineModelUpdateTest {
         }
     }
 
+    @Test
+    void rowWeights_moveTheFitAtTheCentreByMoreThanW() {
+        // The documented difference between the forms: n + 2 artificial rows hold the old model less
+        // firmly than N_a of them (about 0.19 against 0.10 at w = 0.1).
+        AffineModelUpdate update = new AffineModelUpdate(2, UpdateWeighting.ROW_WEIGHTS);
+        double mean = meanAtCentre(update, 0.1, 300, new SeededRandom(13));
+        assertTrue(mean > 0.14 && mean < 0.24, "mean at the centre " + mean);
+    }
+
     /** The mean over trials of the new fit at the centre, as in the test above. */
     static double meanAtCentre(AffineModelUpdate update, double w, int trials, SeededRandom random) {
         double sd = Math.sqrt(2.0 / 10);
