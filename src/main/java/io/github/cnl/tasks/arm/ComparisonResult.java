@@ -1,5 +1,6 @@
 package io.github.cnl.tasks.arm;
 
+import io.github.cnl.tasks.SampleSummary;
 import java.util.Objects;
 
 /**

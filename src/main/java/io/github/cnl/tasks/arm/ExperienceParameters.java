@@ -1,5 +1,6 @@
 package io.github.cnl.tasks.arm;
 
+import io.github.cnl.tasks.Protocol;
 import java.util.Objects;
 
 /**
@@ -88,6 +89,19 @@ public record ExperienceParameters(
     public ExperienceParameters withSeed(long newSeed) {
         return new ExperienceParameters(joints, armLength, precisionRange, neighborhoodMultiplier,
                 errorMargin, endogenousWeight, trainingCycles, exploitationCycles, goals, newSeed);
+    }
+
+    /**
+     * @return the task of these parameters: a planar arm of {@code joints} equal segments of total
+     *     length {@code armLength}, angles in centiradians, goals drawn as {@code goals} says
+     */
+    public ArmTask task() {
+        return ArmTask.planar(joints, armLength, AngleUnit.CENTIRADIAN, goals);
+    }
+
+    /** @return the protocol of these parameters: their cycle counts, open loop */
+    public Protocol protocol() {
+        return new Protocol(trainingCycles, exploitationCycles, 1);
     }
 
     private static void checkJoints(int joints) {

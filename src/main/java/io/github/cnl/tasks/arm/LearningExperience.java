@@ -1,35 +1,35 @@
 package io.github.cnl.tasks.arm;
 
-import io.github.cnl.core.ContextLearner;
-import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Answer;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.ExperienceTrace;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 
 /**
- * One learning experience of the arm study (paper §5, ALGORITHM.md §7): a learner is trained on
- * random postures of an arm of equal segments, then asked for postures reaching goals drawn in
- * the reachable zone; each answer is applied once, without correction, and scored by the goal
- * error E<sub>T</sub>.
- *
- * <p>Every random stream comes from the parameters' seed s: the exploration from
- * {@code SeededRandom.derive(s, 1)}, the goals from {@code derive(s, 2)} and the learner's seed is
- * {@code derive(s, 3)}, so the same parameters give the same result, wall times aside. Angles are
- * given to the learner in {@link AngleUnit#CENTIRADIAN}, the unit of the paper's error margin.
+ * One learning experience of the planar arm study (paper §5, ALGORITHM.md §7), in the terms of
+ * {@link ExperienceParameters}: a learner is trained on random postures of an arm of equal
+ * segments, then asked for postures reaching goals drawn in the reachable zone; each answer is
+ * applied once, without correction, and scored by the goal error E<sub>T</sub>. It is the
+ * task-generic {@link Experience} of {@link ExperienceParameters#task()}, whose streams it keeps:
+ * the exploration from {@code SeededRandom.derive(s, 1)}, the goals from {@code derive(s, 2)} and
+ * the learner's seed {@code derive(s, 3)}, so the same parameters give the same result, wall times
+ * aside. Angles are given to the learner in {@link AngleUnit#CENTIRADIAN}, the unit of the paper's
+ * error margin.
  */
 public final class LearningExperience {
 
     /** Index of the exploration stream derived from the experience's seed. */
-    public static final long EXPLORATION_STREAM = 1;
+    public static final long EXPLORATION_STREAM = Experience.EXPLORATION_STREAM;
     /** Index of the goal stream derived from the experience's seed. */
-    public static final long GOAL_STREAM = 2;
+    public static final long GOAL_STREAM = Experience.GOAL_STREAM;
     /** Index of the learner's seed derived from the experience's seed. */
-    public static final long LEARNER_STREAM = 3;
-
-    private static final double NANOS_PER_SECOND = 1e9;
+    public static final long LEARNER_STREAM = Experience.LEARNER_STREAM;
 
     private LearningExperience() {
     }
@@ -41,7 +41,7 @@ public final class LearningExperience {
      * @return the goal errors, the learner's counters at the end of the training and the wall times
      */
     public static ExperienceResult run(ExperienceParameters parameters) {
-        return execute(parameters, false).result();
+        return result(parameters, experience(parameters).run());
     }
 
     /**
@@ -53,7 +53,33 @@ public final class LearningExperience {
      * @return the detailed run
      */
     public static ExperienceRun runDetailed(ExperienceParameters parameters) {
-        return execute(parameters, true);
+        ExperienceTrace trace = experience(parameters).trace();
+        ArmTask task = parameters.task();
+        PlanarArm arm = PlanarArm.equalSegments(parameters.joints(), parameters.armLength());
+        List<Point2> endPoints = new ArrayList<>(parameters.trainingCycles());
+        for (double[] posture : trace.samples()) {
+            endPoints.add(arm.endEffector(posture));
+        }
+        List<Point2> goals = new ArrayList<>(parameters.exploitationCycles());
+        for (double[] goal : trace.goals()) {
+            goals.add(new Point2(goal[0], goal[1]));
+        }
+        List<double[]> postures = new ArrayList<>(parameters.exploitationCycles());
+        for (Answer answer : trace.answers()) {
+            postures.add(task.posture(answer));
+        }
+        return new ExperienceRun(result(parameters, trace.outcome()), trace.learner().learners().get(0), arm,
+                endPoints, goals, postures);
+    }
+
+    /**
+     * @param parameters the parameters of an experience of the planar study
+     * @return the task-generic experience they stand for: {@link #learnerConfig}, the planar task,
+     *     the open-loop protocol and the seed
+     */
+    public static Experience experience(ExperienceParameters parameters) {
+        Objects.requireNonNull(parameters, "parameters");
+        return new Experience(learnerConfig(parameters), parameters.task(), parameters.protocol(), parameters.seed());
     }
 
     /**
@@ -78,53 +104,11 @@ public final class LearningExperience {
                 .build();
     }
 
-    private static ExperienceRun execute(ExperienceParameters p, boolean detailed) {
-        Objects.requireNonNull(p, "parameters");
-        PlanarArm arm = PlanarArm.equalSegments(p.joints(), p.armLength());
-        InverseKinematicsTask task = new InverseKinematicsTask(arm, AngleUnit.CENTIRADIAN);
-        ReachableZone zone = arm.reachableZone();
-        Exploration exploration = new Exploration(p.joints(),
-                new SeededRandom(SeededRandom.derive(p.seed(), EXPLORATION_STREAM)));
-        SeededRandom goalRandom = new SeededRandom(SeededRandom.derive(p.seed(), GOAL_STREAM));
-        ContextLearner learner = new ContextLearner(learnerConfig(p));
-
-        List<Point2> endPoints = new ArrayList<>(detailed ? p.trainingCycles() : 0);
-        long start = System.nanoTime();
-        for (int cycle = 0; cycle < p.trainingCycles(); cycle++) {
-            double[] posture = exploration.nextPosture();
-            double[] perceptions = task.perceptions(posture);
-            learner.learn(perceptions, task.oracle(posture));
-            if (detailed) {
-                endPoints.add(new Point2(perceptions[0], perceptions[1]));
-            }
-        }
-        long learnt = System.nanoTime();
-        LearnerStatistics statistics = learner.statistics();
-
-        List<Point2> goals = new ArrayList<>(detailed ? p.exploitationCycles() : 0);
-        List<double[]> postures = new ArrayList<>(detailed ? p.exploitationCycles() : 0);
-        double[] errors = new double[p.exploitationCycles()];
-        int[] goalIndices = InverseKinematicsTask.goalIndices();
-        long exploitStart = System.nanoTime();
-        for (int cycle = 0; cycle < errors.length; cycle++) {
-            Point2 goal = zone.sample(p.goals(), goalRandom);
-            Exploitation answer = learner.exploit(goalIndices, task.goal(goal));
-            double[] posture = task.posture(answer);
-            errors[cycle] = GoalError.normalized(goal, arm.endEffector(posture), zone);
-            if (detailed) {
-                goals.add(goal);
-                postures.add(posture);
-            }
-        }
-        long exploited = System.nanoTime();
-
-        SampleSummary summary = SampleSummary.of(errors);
-        ExperienceResult result = new ExperienceResult(p, summary.mean(), summary.median(), summary.std(),
-                statistics.contextsAlive(), statistics.endogenousKept(), statistics.endogenousProposed(),
-                statistics.meanNeighborhoodSize(), statistics.contextsCreated(), statistics.contextsDestroyed(),
-                statistics.extensions(), statistics.goodPredictions(), statistics.badPredictions(),
-                statistics.failedFits(), (learnt - start) / NANOS_PER_SECOND,
-                (exploited - exploitStart) / NANOS_PER_SECOND);
-        return new ExperienceRun(result, learner, arm, endPoints, goals, postures);
+    private static ExperienceResult result(ExperienceParameters p, ExperienceOutcome o) {
+        LearnerStatistics s = o.learner();
+        return new ExperienceResult(p, o.meanError(), o.medianError(), o.stdError(), s.contextsAlive(),
+                s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(),
+                s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(),
+                o.learningSeconds(), o.exploitationSeconds());
     }
 }

@@ -1,4 +1,4 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.tasks;
 
 import java.util.Arrays;
 
@@ -9,14 +9,14 @@ import java.util.Arrays;
  * @param median the middle value, or the mean of the two middle values
  * @param std the sample standard deviation (divisor n − 1), 0 for a single value
  */
-record SampleSummary(double mean, double median, double std) {
+public record SampleSummary(double mean, double median, double std) {
 
     /**
      * @param values the sample, at least one value (not modified)
      * @return its summary
      * @throws IllegalArgumentException if {@code values} is empty
      */
-    static SampleSummary of(double[] values) {
+    public static SampleSummary of(double[] values) {
         int n = values.length;
         if (n == 0) {
             throw new IllegalArgumentException("values must hold >= 1 value, got 0");

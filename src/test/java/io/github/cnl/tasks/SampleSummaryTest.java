@@ -1,4 +1,4 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.tasks;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
