@@ -88,6 +88,28 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
         return execute(true);
     }
 
+    /**
+     * Runs the learning phase only, on the same stream as {@link #run()}: for a task learnt once
+     * and exploited elsewhere (a user's table, a saved model).
+     *
+     * @return the learner after {@code protocol.learningCycles()} learning cycles
+     */
+    public TaskLearner learn() {
+        TaskLearner taskLearner = new TaskLearner(learner, task.outputs());
+        train(taskLearner, task.exploration(new SeededRandom(SeededRandom.derive(seed, EXPLORATION_STREAM))), null);
+        return taskLearner;
+    }
+
+    private void train(TaskLearner taskLearner, VectorSource exploration, List<double[]> samples) {
+        for (int cycle = 0; cycle < protocol.learningCycles(); cycle++) {
+            double[] sample = exploration.next();
+            taskLearner.learn(task.perceptions(sample), task.outputs(sample));
+            if (samples != null) {
+                samples.add(sample);
+            }
+        }
+    }
+
     private ExperienceTrace execute(boolean detailed) {
         if (!protocol.openLoop()) {
             throw new IllegalArgumentException("protocol.attempts = " + protocol.attempts() + " asks for a closed loop;"
@@ -99,13 +121,7 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
 
         List<double[]> samples = new ArrayList<>(detailed ? protocol.learningCycles() : 0);
         long start = System.nanoTime();
-        for (int cycle = 0; cycle < protocol.learningCycles(); cycle++) {
-            double[] sample = exploration.next();
-            taskLearner.learn(task.perceptions(sample), task.outputs(sample));
-            if (detailed) {
-                samples.add(sample);
-            }
-        }
+        train(taskLearner, exploration, detailed ? samples : null);
         long learnt = System.nanoTime();
         LearnerStatistics statistics = taskLearner.statistics();
 

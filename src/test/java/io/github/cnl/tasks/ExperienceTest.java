@@ -106,6 +106,14 @@ class ExperienceTest {
     }
 
     @Test
+    void learn_isTheLearningPhaseOfTheRun() {
+        Experience e = experience(TWO_OUTPUTS, 250, 44);
+        assertEquals(e.run().learner(), e.learn().statistics());
+        assertEquals(e.trace().learner().answer(TWO_OUTPUTS.query(new double[] {0.1, 0.2, 0.3})),
+                e.learn().answer(TWO_OUTPUTS.query(new double[] {0.1, 0.2, 0.3})));
+    }
+
+    @Test
     void learnerSeed_derivesFromTheExperienceSeed() {
         Experience e = experience(PLANE, 10, 77);
         assertEquals(SeededRandom.derive(77, Experience.LEARNER_STREAM), e.learner().seed());
