@@ -7,8 +7,12 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.Exploitation;
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.VectorSource;
@@ -104,6 +108,24 @@ class ArmTaskTest {
             assertTrue(task.reachable(g));
         }
         assertFalse(task.reachable(new double[] {0, 0, 0}), "the base is in the hole of a 3-joint arm");
+    }
+
+    @Test
+    void spatialExperience_runsThroughTheGenericRunner_farBelowRandomPostures() {
+        ArmTask task = ArmTask.spatial(4);
+        LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
+        Experience e = new Experience(config, task, Protocol.builder().learningCycles(600).exploitationCycles(100).build(), 9);
+        ExperienceOutcome o = e.run();
+        assertEquals(o.withoutTimes(), e.run().withoutTimes());
+        VectorSource goals = task.goals(new SeededRandom(1));
+        VectorSource postures = task.exploration(new SeededRandom(2));
+        double random = 0;
+        for (int i = 0; i < 2000; i++) {
+            double[] posture = postures.next();
+            random += task.error(goals.next(), new Answer(task.perceptions(posture), task.outputs(posture))) / 2000;
+        }
+        assertTrue(o.meanError() < random / 4, "learnt " + o.meanError() + " vs random postures " + random);
+        assertEquals(600, o.learner().learningCycles());
     }
 
     @Test
