@@ -112,15 +112,4 @@ public record TableColumns(List<String> inputs, List<String> outputs) {
     public String toString() {
         return "TableColumns[inputs=" + inputs + ", outputs=" + outputs + "]";
     }
-
-    /** @return the input names joined by commas */
-    String inputList() {
-        return String.join(",", inputs);
-    }
-
-    /** @return the output names joined by commas */
-    String outputList() {
-        return String.join(",", outputs);
-    }
-
 }
