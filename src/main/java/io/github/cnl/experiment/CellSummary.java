@@ -9,20 +9,20 @@ import java.util.TreeMap;
 
 /**
  * One line of {@code summary.csv}: a cell's number of episodes and the mean and sample standard
- * deviation of every {@link EpisodeMetric} over them.
+ * deviation of every metric of its schema over them.
  *
  * @param cell the configuration
  * @param episodes how many experiences were averaged
- * @param metrics one entry per {@link EpisodeMetric}, in its order
+ * @param metrics one entry per metric of the cell's schema, in its order
  */
-public record CellSummary(GridCell cell, int episodes, List<MeanStd> metrics) {
+public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
 
     /**
      * Validates and copies.
      *
      * @param cell the configuration
      * @param episodes how many experiences were averaged
-     * @param metrics one entry per {@link EpisodeMetric}, in its order
+     * @param metrics one entry per metric of the cell's schema, in its order
      * @throws IllegalArgumentException if episodes &lt; 1 or metrics does not hold one entry per metric
      */
     public CellSummary {
@@ -31,18 +31,25 @@ public record CellSummary(GridCell cell, int episodes, List<MeanStd> metrics) {
             throw new IllegalArgumentException("episodes must be >= 1, got " + episodes);
         }
         metrics = List.copyOf(metrics);
-        if (metrics.size() != EpisodeMetric.values().length) {
-            throw new IllegalArgumentException("metrics must hold " + EpisodeMetric.values().length
-                    + " entries, got " + metrics.size());
+        int expected = cell.schema().metrics().size();
+        if (metrics.size() != expected) {
+            throw new IllegalArgumentException("metrics must hold " + expected + " entries, got " + metrics.size());
         }
     }
 
     /**
-     * @param metric a metric
+     * @param metric a metric name of the schema
      * @return its mean and standard deviation
+     * @throws IllegalArgumentException if the schema has no such metric
      */
-    public MeanStd metric(EpisodeMetric metric) {
-        return metrics.get(metric.ordinal());
+    public MeanStd metric(String metric) {
+        List<Metric> all = cell.schema().metrics();
+        for (int i = 0; i < all.size(); i++) {
+            if (all.get(i).name().equals(metric)) {
+                return metrics.get(i);
+            }
+        }
+        throw new IllegalArgumentException("study " + cell.schema().name() + " has no metric " + metric);
     }
 
     /**
@@ -53,15 +60,16 @@ public record CellSummary(GridCell cell, int episodes, List<MeanStd> metrics) {
      * @return the summary
      * @throws IllegalArgumentException if rows is empty or holds another cell's row
      */
-    public static CellSummary of(GridCell cell, List<EpisodeRow> rows) {
-        for (EpisodeRow row : rows) {
+    public static CellSummary of(Cell cell, List<Row> rows) {
+        for (Row row : rows) {
             if (!row.cell().equals(cell)) {
                 throw new IllegalArgumentException("row of " + row.cell() + " in the summary of " + cell);
             }
         }
         List<MeanStd> metrics = new ArrayList<>();
-        for (EpisodeMetric metric : EpisodeMetric.values()) {
-            metrics.add(MeanStd.of(rows.stream().mapToDouble(metric::of).toArray()));
+        for (int i = 0; i < cell.schema().metrics().size(); i++) {
+            int m = i;
+            metrics.add(MeanStd.of(rows.stream().mapToDouble(r -> r.values().get(m)).toArray()));
         }
         return new CellSummary(cell, rows.size(), metrics);
     }
@@ -72,9 +80,9 @@ public record CellSummary(GridCell cell, int episodes, List<MeanStd> metrics) {
      * @param rows rows of any cells
      * @return one summary per cell present, sorted by cell
      */
-    public static List<CellSummary> byCell(Collection<EpisodeRow> rows) {
-        Map<GridCell, List<EpisodeRow>> groups = new TreeMap<>();
-        for (EpisodeRow row : rows) {
+    public static List<CellSummary> byCell(Collection<Row> rows) {
+        Map<Cell, List<Row>> groups = new TreeMap<>();
+        for (Row row : rows) {
             groups.computeIfAbsent(row.cell(), c -> new ArrayList<>()).add(row);
         }
         List<CellSummary> summaries = new ArrayList<>();

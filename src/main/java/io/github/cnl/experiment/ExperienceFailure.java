@@ -1,6 +1,6 @@
 package io.github.cnl.experiment;
 
-/** Thrown when one experience of a sweep fails; names the experience and carries the cause. */
+/** Thrown when one experience of a run fails; names the experience and carries the cause. */
 public final class ExperienceFailure extends RuntimeException {
 
     private static final long serialVersionUID = 1L;

@@ -4,12 +4,12 @@ import java.util.Comparator;
 import java.util.Objects;
 
 /**
- * What identifies one learning experience of a sweep: its cell and its episode number.
+ * What identifies one experience of a plan: its cell and its episode number.
  *
  * @param cell the configuration
  * @param episode the experience's number within the cell, from 0
  */
-public record ExperienceKey(GridCell cell, int episode) implements Comparable<ExperienceKey> {
+public record ExperienceKey(Cell cell, int episode) implements Comparable<ExperienceKey> {
 
     private static final Comparator<ExperienceKey> ORDER =
             Comparator.comparing(ExperienceKey::cell).thenComparingInt(ExperienceKey::episode);

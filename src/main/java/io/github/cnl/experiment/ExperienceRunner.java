@@ -4,7 +4,10 @@ import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.ExperienceResult;
 import io.github.cnl.tasks.arm.LearningExperience;
 
-/** Runs one learning experience; called from several threads at once, so it must keep no shared state. */
+/**
+ * Runs one learning experience of the arm study, the experience of {@link ArmStudies#sweep}; called
+ * from several threads at once, so it must keep no shared state.
+ */
 @FunctionalInterface
 public interface ExperienceRunner {
 

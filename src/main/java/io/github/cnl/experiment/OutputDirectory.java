@@ -1,61 +1,145 @@
 package io.github.cnl.experiment;
 
 import java.io.IOException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileStore;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 
-/** Checks, before anything is written, that a directory exists and is writable or can be created. */
+/**
+ * An output directory made ready before any work: {@link #prepare} checks the named files, creates
+ * the directory if needed and proves it writable by creating and removing a probe file, so that an
+ * unusable output is refused with one sentence saying why before anything runs. If the work is then
+ * refused for another reason, {@link #discardIfCreated()} removes the directories it created.
+ */
 public final class OutputDirectory {
 
-    private OutputDirectory() {
+    private final Path dir;
+    private final List<Path> created;
+
+    private OutputDirectory(Path dir, List<Path> created) {
+        this.dir = dir;
+        this.created = created;
     }
 
     /**
-     * Checks that files can be written into {@code dir}, creating nothing.
+     * Checks the directory and its files and creates it if needed.
      *
      * @param dir the directory, which need not exist yet
-     * @param files names of files in it that will be replaced, if they exist
-     * @throws IllegalArgumentException naming the path and the problem
+     * @param files names of files in it that will be replaced if they exist
+     * @return the ready directory
+     * @throws IllegalArgumentException naming the path and the problem, with nothing created
      */
-    public static void checkWritable(Path dir, String... files) {
+    public static OutputDirectory prepare(Path dir, List<String> files) {
         Path absolute = dir.toAbsolutePath().normalize();
         if (Files.exists(absolute)) {
             if (!Files.isDirectory(absolute)) {
                 throw new IllegalArgumentException("output " + dir + " exists and is not a directory");
             }
-            if (!Files.isWritable(absolute)) {
-                throw new IllegalArgumentException("output directory " + dir + " is not writable");
-            }
             for (String name : files) {
                 Path file = absolute.resolve(name);
                 if (Files.exists(file) && (!Files.isRegularFile(file) || !Files.isWritable(file))) {
                     throw new IllegalArgumentException("output file " + dir.resolve(name)
-                            + " is not a writable file");
+                            + (Files.isDirectory(file) ? " is a directory" : " is not a writable file"));
                 }
             }
-            return;
+            probe(dir, absolute, List.of());
+            return new OutputDirectory(absolute, List.of());
         }
-        Path parent = absolute.getParent();
-        while (parent != null && !Files.exists(parent)) {
-            parent = parent.getParent();
+        List<Path> missing = new ArrayList<>();
+        Path existing = absolute;
+        while (existing != null && !Files.exists(existing)) {
+            missing.add(0, existing);
+            existing = existing.getParent();
         }
-        if (parent == null || !Files.isDirectory(parent)) {
-            throw new IllegalArgumentException("output directory " + dir + " cannot be created: "
-                    + (parent == null ? "no existing parent" : parent + " is not a directory"));
+        if (existing == null || !Files.isDirectory(existing)) {
+            throw new IllegalArgumentException("cannot create directory " + dir + ": "
+                    + (existing == null ? "no existing parent" : existing + " is not a directory"));
         }
-        if (!Files.isWritable(parent)) {
-            throw new IllegalArgumentException("output directory " + dir + " cannot be created: "
-                    + parent + " is not writable");
+        List<Path> created = new ArrayList<>();
+        for (Path p : missing) {
+            try {
+                Files.createDirectory(p);
+                created.add(p);
+            } catch (IOException e) {
+                remove(created);
+                throw new IllegalArgumentException("cannot create directory " + dir + ": " + reason(e, p), e);
+            }
+        }
+        probe(dir, absolute, created);
+        return new OutputDirectory(absolute, List.copyOf(created));
+    }
+
+    private static void probe(Path dir, Path absolute, List<Path> created) {
+        try {
+            Path probe = Files.createTempFile(absolute, ".cnl-probe-", ".tmp");
+            Files.delete(probe);
+        } catch (IOException e) {
+            remove(created);
+            throw new IllegalArgumentException("cannot write into directory " + dir + ": " + reason(e, absolute), e);
         }
     }
 
+    private static String reason(IOException e, Path where) {
+        String why;
+        if (e instanceof AccessDeniedException) {
+            why = "permission denied";
+        } else if (e instanceof NoSuchFileException) {
+            why = "no such file or directory";
+        } else if (e instanceof FileSystemException f && f.getReason() != null) {
+            why = f.getReason();
+        } else {
+            why = e.toString();
+        }
+        Path parent = where.getParent() == null ? where : where.getParent();
+        try {
+            FileStore store = Files.getFileStore(Files.exists(where) ? where : parent);
+            why += store.isReadOnly() ? " (a read-only " + store.type() + " file system)"
+                    : " (on a " + store.type() + " file system)";
+        } catch (IOException | RuntimeException ignored) {
+            // the reason alone says enough
+        }
+        return why;
+    }
+
+    private static void remove(List<Path> created) {
+        for (int i = created.size() - 1; i >= 0; i--) {
+            try {
+                Files.deleteIfExists(created.get(i));
+            } catch (IOException ignored) {
+                // left behind empty; nothing was written into it
+            }
+        }
+    }
+
+    /** @return the directory, absolute */
+    public Path path() {
+        return dir;
+    }
+
+    /** @return whether {@link #prepare} created it */
+    public boolean created() {
+        return !created.isEmpty();
+    }
+
+    /** Removes the directories {@link #prepare} created, if they are still empty. */
+    public void discardIfCreated() {
+        remove(created);
+    }
+
     /**
-     * Creates the directory and its parents after {@link #checkWritable(Path, String...)}.
+     * Checks and creates a directory for a command that writes files other than a plan's.
      *
-     * @param dir the directory
-     * @throws IOException if it cannot be created
+     * @param dir the directory, which need not exist yet
+     * @param files names of files in it that will be replaced if they exist
+     * @return the ready directory
+     * @throws IllegalArgumentException naming the path and the problem, with nothing created
      */
-    public static void create(Path dir) throws IOException {
-        Files.createDirectories(dir.toAbsolutePath().normalize());
+    public static OutputDirectory prepare(Path dir, String... files) {
+        return prepare(dir, List.of(files));
     }
 }

@@ -1,10 +1,9 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.util.Objects;
 
 /**
- * One learning experience that a sweep is to run.
+ * One experience that a plan is to run.
  *
  * @param key its cell and episode
  * @param seed its seed, derived by a {@link SeedPlan}
@@ -22,21 +21,13 @@ public record PlannedExperience(ExperienceKey key, long seed) implements Compara
     }
 
     /** @return the cell */
-    public GridCell cell() {
+    public Cell cell() {
         return key.cell();
     }
 
     /** @return the episode number */
     public int episode() {
         return key.episode();
-    }
-
-    /**
-     * @return the parameters of the experience
-     * @throws IllegalArgumentException if the arm package rejects them
-     */
-    public ExperienceParameters parameters() {
-        return key.cell().parameters(seed);
     }
 
     /** By key. */

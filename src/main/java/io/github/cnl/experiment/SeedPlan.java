@@ -2,24 +2,31 @@ package io.github.cnl.experiment;
 
 import io.github.cnl.core.SeededRandom;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Collection;
 import java.util.List;
 
 /**
- * How many experiences each cell gets and the seed of each: {@code SeededRandom.derive(baseSeed,
- * cell values..., episode)}. A seed depends on the cell's values and the episode number only, not on
- * the cell's place in a grid, the order of the lists, the thread count or the finishing order.
+ * How many experiences each cell gets and the seed of each:
+ * {@code SeededRandom.derive(baseSeed, h, episode)}, where {@code h} is the first 64 bits of the
+ * SHA-256 of the cell's {@linkplain Cell#seedText() seed text}: {@code name=value} for every seed
+ * axis whose value differs from its default, sorted by name. So a seed depends on the base seed,
+ * the episode and those values only: not on the cell's place in a grid, the order of the lists,
+ * the thread count, the finishing order, nor on axes that do not enter the seed (cells differing
+ * only there share their seeds: the same postures and goals) or that are at their default (adding
+ * an axis later reseeds nothing).
  *
- * @param baseSeed the sweep's seed
+ * @param baseSeed the plan's seed
  * @param episodes experiences per cell, at least 1
  */
 public record SeedPlan(long baseSeed, int episodes) {
 
+    /** The version of the rule above, recorded in plan files. */
+    public static final int RULE = 2;
+
     /**
      * Validates the plan.
      *
-     * @param baseSeed the sweep's seed
+     * @param baseSeed the plan's seed
      * @param episodes experiences per cell, at least 1
      * @throws IllegalArgumentException if episodes &lt; 1
      */
@@ -36,11 +43,8 @@ public record SeedPlan(long baseSeed, int episodes) {
      * @param episode the episode number, from 0
      * @return the derived seed
      */
-    public long seed(GridCell cell, int episode) {
-        long[] key = cell.key();
-        long[] indices = Arrays.copyOf(key, key.length + 1);
-        indices[key.length] = episode;
-        return SeededRandom.derive(baseSeed, indices);
+    public long seed(Cell cell, int episode) {
+        return SeededRandom.derive(baseSeed, cell.seedHash(), episode);
     }
 
     /**
@@ -49,11 +53,12 @@ public record SeedPlan(long baseSeed, int episodes) {
      * @param cells the cells
      * @return the experiences, sorted by cell then episode, without repeated cells
      */
-    public List<PlannedExperience> experiences(Collection<GridCell> cells) {
+    public List<PlannedExperience> experiences(Collection<Cell> cells) {
         List<PlannedExperience> all = new ArrayList<>();
-        for (GridCell cell : cells.stream().distinct().sorted().toList()) {
+        for (Cell cell : cells.stream().distinct().sorted().toList()) {
+            long h = cell.seedHash();
             for (int e = 0; e < episodes; e++) {
-                all.add(new PlannedExperience(new ExperienceKey(cell, e), seed(cell, e)));
+                all.add(new PlannedExperience(new ExperienceKey(cell, e), SeededRandom.derive(baseSeed, h, e)));
             }
         }
         return List.copyOf(all);

@@ -7,29 +7,30 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The file {@code summary.csv}: the cell columns, {@code episodes}, then {@code <metric>_mean} and
- * {@code <metric>_std} for every {@link EpisodeMetric}; one line per cell, sorted by cell.
+ * The file {@code summary.csv}: the column axes, {@code episodes}, then {@code <metric>_mean} and
+ * {@code <metric>_std} for every metric; one line per cell, sorted by cell. It summarises every row
+ * of the rows file beside it.
  */
-public final class SummaryCsv {
+public final class SummaryCsv implements ResultWriter {
 
     /** The file's name in an output directory. */
     public static final String FILE_NAME = "summary.csv";
 
-    /** The columns, in order. */
-    public static final List<String> COLUMNS = columns();
-
-    /** The header line. */
-    public static final String HEADER = String.join(",", COLUMNS);
-
-    private SummaryCsv() {
+    /** The summary writer. */
+    public SummaryCsv() {
     }
 
-    private static List<String> columns() {
-        List<String> columns = new ArrayList<>(GridCell.COLUMNS);
+    /**
+     * @param schema a schema
+     * @return the summary's columns, in order
+     */
+    public static List<String> columns(Schema schema) {
+        List<String> columns = new ArrayList<>();
+        schema.columns().forEach(a -> columns.add(a.name()));
         columns.add("episodes");
-        for (EpisodeMetric metric : EpisodeMetric.values()) {
-            columns.add(metric.column() + "_mean");
-            columns.add(metric.column() + "_std");
+        for (Metric metric : schema.metrics()) {
+            columns.add(metric.name() + "_mean");
+            columns.add(metric.name() + "_std");
         }
         return List.copyOf(columns);
     }
@@ -50,17 +51,26 @@ public final class SummaryCsv {
         return String.join(",", fields);
     }
 
+    /** @return {@value #FILE_NAME} */
+    @Override
+    public String fileName() {
+        return FILE_NAME;
+    }
+
     /**
-     * Writes the file at once (temporary file, then rename), sorted by cell.
+     * Writes the summary of every row at once (temporary file, then rename), sorted by cell.
      *
+     * @param schema the rows' schema
+     * @param rows every row of the rows file
      * @param file the file
-     * @param summaries the summaries, one per cell
      * @throws IOException if the file cannot be written
      */
-    public static void write(Path file, List<CellSummary> summaries) throws IOException {
-        StringBuilder text = new StringBuilder(HEADER).append('\n');
-        summaries.stream().sorted((a, b) -> a.cell().compareTo(b.cell()))
-                .forEach(s -> text.append(toCsvLine(s)).append('\n'));
+    @Override
+    public void write(Schema schema, List<Row> rows, Path file) throws IOException {
+        StringBuilder text = new StringBuilder(String.join(",", columns(schema))).append('\n');
+        for (CellSummary s : CellSummary.byCell(rows)) {
+            text.append(toCsvLine(s)).append('\n');
+        }
         AtomicFile.writeString(file, text.toString());
     }
 }

@@ -1,99 +1,176 @@
 package io.github.cnl.experiment;
 
+import java.io.Closeable;
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 import java.util.TreeMap;
 
 /**
- * A sweep into an output directory, resumable: {@link #prepare(SweepSpec, Path, boolean)} checks
- * everything and reads the rows already there without writing anything; {@link #run} runs only the
- * experiences still missing, appending each row to {@code episodes.csv} as it finishes, then rewrites
- * that file sorted and writes {@code summary.csv} for the requested experiences.
+ * A plan of a study run into an output directory, resumable: the engine of {@code sweep},
+ * {@code compare}, {@code reproduce} and {@code demo}. {@link #prepare} checks the directory,
+ * creates it if needed, locks it ({@link DirectoryLock}) and reads what it holds, running nothing;
+ * {@link #run} runs only the experiences still missing, appending each row to the rows file as it
+ * finishes, then rewrites that file sorted and writes the study's outputs from all its rows.
  *
- * <p>Rows of other cells already in {@code episodes.csv} are kept; a row of a requested experience
- * whose seed differs from the plan's (another base seed) is refused before anything runs.
+ * <p>What a directory may hold: the rows of one plan ({@link PlanFile}). Resuming with another
+ * plan (another study, base seed, shard, or any other value of any axis) is refused before
+ * anything runs; only the number of episodes may differ. With more episodes than before, the
+ * missing ones run; with fewer, the rows beyond are kept and said so, and the outputs (the
+ * summary) cover every row of the rows file, so that the two files always agree. A torn last row,
+ * left by a killed run, is dropped and its experience runs again, and said so; a damaged row
+ * anywhere else is refused with its line number.
  */
-public final class Sweep {
+public final class Sweep implements Closeable {
 
     /**
-     * What a finished sweep did.
+     * What a finished run did.
      *
      * @param requested experiences requested (in this shard)
      * @param reused of those, how many were already in the file
      * @param ran how many were run now
-     * @param episodesFile the episodes file
-     * @param summaryFile the summary file
-     * @param summaries the summary of the requested experiences, by cell
+     * @param rowsFile the rows file
+     * @param outputs the other files written
+     * @param rows every row of the rows file, sorted
      */
-    public record Outcome(int requested, int reused, int ran, Path episodesFile, Path summaryFile,
-            List<CellSummary> summaries) {
+    public record Outcome(int requested, int reused, int ran, Path rowsFile, List<Path> outputs, List<Row> rows) {
 
         /**
-         * Copies the summaries.
+         * Copies the lists.
          *
          * @param requested experiences requested (in this shard)
          * @param reused of those, how many were already in the file
          * @param ran how many were run now
-         * @param episodesFile the episodes file
-         * @param summaryFile the summary file
-         * @param summaries the summary of the requested experiences, by cell
+         * @param rowsFile the rows file
+         * @param outputs the other files written
+         * @param rows every row of the rows file, sorted
          */
         public Outcome {
-            summaries = List.copyOf(summaries);
+            outputs = List.copyOf(outputs);
+            rows = List.copyOf(rows);
         }
     }
 
+    private final Study study;
+    private final Plan plan;
     private final Path dir;
+    private final DirectoryLock lock;
+    private final RowsCsv.Contents existing;
+    private final Map<ExperienceKey, Row> rows = new TreeMap<>();
     private final List<PlannedExperience> requested;
-    private final EpisodesCsv.Contents existing;
-    private final Map<ExperienceKey, EpisodeRow> rows;
     private final List<PlannedExperience> missing;
+    private final List<String> notes;
+    private boolean ran;
 
-    private Sweep(Path dir, List<PlannedExperience> requested, EpisodesCsv.Contents existing) {
+    private Sweep(Study study, Plan plan, Path dir, DirectoryLock lock, RowsCsv.Contents existing,
+            List<PlannedExperience> requested, List<String> notes) {
+        this.study = study;
+        this.plan = plan;
         this.dir = dir;
-        this.requested = requested;
+        this.lock = lock;
         this.existing = existing;
-        this.rows = new TreeMap<>();
-        for (EpisodeRow row : existing.rows()) {
-            rows.put(row.key(), row);
-        }
-        List<PlannedExperience> todo = new ArrayList<>();
-        for (PlannedExperience planned : requested) {
-            EpisodeRow done = rows.get(planned.key());
-            if (done == null) {
-                todo.add(planned);
-            } else if (done.seed() != planned.seed()) {
-                throw new IllegalArgumentException(dir.resolve(EpisodesCsv.FILE_NAME) + " holds " + planned.key()
-                        + " with seed " + done.seed() + " but this sweep's seed plan gives " + planned.seed()
-                        + ": use the same --seed as before or another output directory");
-            }
-        }
-        this.missing = List.copyOf(todo);
+        existing.rows().forEach(r -> rows.put(r.key(), r));
+        this.requested = requested;
+        this.missing = requested.stream().filter(p -> !rows.containsKey(p.key())).toList();
+        this.notes = List.copyOf(notes);
     }
 
     /**
-     * Checks a sweep and reads what its directory already holds, writing nothing.
+     * Checks, creates and locks the directory and reads what it holds, running nothing.
      *
-     * @param spec what to run
+     * @param study the study
+     * @param plan what to run
      * @param dir the output directory, which need not exist
-     * @param fresh true to ignore (and later replace) the rows already there
-     * @return the prepared sweep
-     * @throws IOException if the existing file cannot be read
-     * @throws IllegalArgumentException if a parameter is rejected, the directory is not writable, the
-     *         existing file is not an episodes file, or it disagrees with the seed plan
+     * @param fresh true to ignore (and replace) what the directory holds
+     * @return the prepared run; close it to release the directory
+     * @throws IOException if a file cannot be read
+     * @throws IllegalArgumentException if the directory is unusable, in use by another run, holds
+     *         another plan or damaged rows; nothing is then left created
      */
-    public static Sweep prepare(SweepSpec spec, Path dir, boolean fresh) throws IOException {
+    public static Sweep prepare(Study study, Plan plan, Path dir, boolean fresh) throws IOException {
+        Objects.requireNonNull(study, "study");
+        Objects.requireNonNull(plan, "plan");
         Objects.requireNonNull(dir, "dir");
-        List<PlannedExperience> requested = spec.experiences();
-        OutputDirectory.checkWritable(dir, EpisodesCsv.FILE_NAME, SummaryCsv.FILE_NAME);
-        EpisodesCsv.Contents existing = fresh ? EpisodesCsv.Contents.EMPTY
-                : EpisodesCsv.read(dir.resolve(EpisodesCsv.FILE_NAME));
-        return new Sweep(dir, requested, existing);
+        if (!plan.schema().equals(study.schema())) {
+            throw new IllegalArgumentException("the plan is of study " + plan.schema().name() + ", not "
+                    + study.schema().name());
+        }
+        List<PlannedExperience> requested = plan.experiences();
+        requested.stream().map(PlannedExperience::cell).distinct().forEach(study.function()::check);
+        OutputDirectory out = OutputDirectory.prepare(dir, study.fileNames());
+        DirectoryLock lock;
+        try {
+            lock = DirectoryLock.acquire(out.path());
+        } catch (IllegalStateException | IOException e) {
+            out.discardIfCreated();
+            throw new IllegalArgumentException(e.getMessage(), e);
+        }
+        try {
+            List<String> notes = new ArrayList<>();
+            Plan effective = plan;
+            RowsCsv.Contents existing = RowsCsv.Contents.EMPTY;
+            if (!fresh) {
+                Plan recorded = recordedPlan(study, plan, dir);
+                if (recorded != null) {
+                    effective = plan.withEpisodes(Math.max(plan.seeds().episodes(), recorded.seeds().episodes()));
+                    existing = RowsCsv.read(dir.resolve(study.schema().rowsFile()), recorded);
+                }
+                notes.addAll(notes(study, plan, dir, existing));
+            }
+            return new Sweep(study, effective, dir, lock, existing, requested, notes);
+        } catch (IOException | RuntimeException e) {
+            lock.close();
+            out.discardIfCreated();
+            throw e;
+        }
+    }
+
+    private static Plan recordedPlan(Study study, Plan plan, Path dir) throws IOException {
+        Schema schema = study.schema();
+        Path planFile = dir.resolve(PlanFile.NAME);
+        Path rowsFile = dir.resolve(schema.rowsFile());
+        if (!Files.exists(planFile)) {
+            if (Files.exists(rowsFile) && Files.size(rowsFile) > 0) {
+                throw new IllegalArgumentException(rowsFile + " has no " + PlanFile.NAME + " beside it (an older cnl"
+                        + " or another tool wrote it), so its rows cannot be checked: use another --out");
+            }
+            return null;
+        }
+        String name = PlanFile.study(planFile);
+        if (!name.equals(schema.name())) {
+            throw new IllegalArgumentException(dir + " holds the rows of a " + name + " run, not of a " + schema.name()
+                    + ": use another --out");
+        }
+        Plan recorded = PlanFile.read(planFile, n -> schema);
+        Plan.Difference d = recorded.difference(plan, Set.of(Plan.EPISODES));
+        if (d != null) {
+            throw new IllegalArgumentException(dir + " holds the rows of another plan, made with "
+                    + d.describe(schema) + ": resume with the same options, or use another --out");
+        }
+        return recorded;
+    }
+
+    private static List<String> notes(Study study, Plan plan, Path dir, RowsCsv.Contents existing) {
+        List<String> notes = new ArrayList<>();
+        Path rowsFile = dir.resolve(study.schema().rowsFile());
+        if (existing.tornLine() > 0) {
+            notes.add("repaired " + rowsFile + ": its last line (line " + existing.tornLine()
+                    + ") was cut off by an interrupted run; it is dropped and its experience runs again");
+        }
+        int episodes = plan.seeds().episodes();
+        long beyond = existing.rows().stream().filter(r -> r.episode() >= episodes).count();
+        if (beyond > 0) {
+            int most = existing.rows().stream().mapToInt(Row::episode).max().orElse(0) + 1;
+            String which = most - 1 == episodes ? "episode " + episodes : "episodes " + episodes + " to " + (most - 1);
+            notes.add("kept the " + beyond + " rows of " + which + " already in " + rowsFile + ", beyond --episodes "
+                    + episodes + ": the outputs cover every row of the file");
+        }
+        return notes;
     }
 
     /** @return the requested experiences, sorted */
@@ -106,38 +183,57 @@ public final class Sweep {
         return missing;
     }
 
+    /** @return what was repaired or kept, one sentence each, to tell the user */
+    public List<String> notes() {
+        return notes;
+    }
+
+    /** @return the plan recorded in the directory by {@link #run}: the requested one, with the most episodes */
+    public Plan plan() {
+        return plan;
+    }
+
     /**
-     * Runs the missing experiences and writes both files.
+     * Runs the missing experiences and writes every file; call once.
      *
-     * @param runner runs one experience
      * @param threads pool size
      * @param progress counts finished experiences
      * @return what was done
      * @throws IOException if a file cannot be written
      * @throws InterruptedException if interrupted while waiting for experiences
      * @throws ExperienceFailure if an experience fails (the rows finished before stay in the file)
+     * @throws IllegalStateException if called twice
      */
-    public Outcome run(ExperienceRunner runner, int threads, Progress progress)
-            throws IOException, InterruptedException {
-        OutputDirectory.create(dir);
-        Path episodes = dir.resolve(EpisodesCsv.FILE_NAME);
-        Map<ExperienceKey, EpisodeRow> fresh = new LinkedHashMap<>();
-        try (EpisodesCsv.Appender appender = EpisodesCsv.openAppender(episodes, existing)) {
-            new SweepRunner(runner, threads).run(missing, row -> {
+    public Outcome run(int threads, Progress progress) throws IOException, InterruptedException {
+        if (ran) {
+            throw new IllegalStateException("a prepared run runs once");
+        }
+        ran = true;
+        Schema schema = study.schema();
+        PlanFile.write(dir.resolve(PlanFile.NAME), plan);
+        Path rowsFile = dir.resolve(schema.rowsFile());
+        int before = rows.size();
+        try (RowsCsv.Appender appender = RowsCsv.openAppender(rowsFile, schema, existing)) {
+            new SweepRunner(study.function(), threads).run(missing, row -> {
                 appender.append(row);
-                fresh.put(row.key(), row);
+                rows.put(row.key(), row);
             }, progress);
         }
-        rows.putAll(fresh);
-        EpisodesCsv.finalise(episodes, rows.values());
-        List<EpisodeRow> requestedRows = new ArrayList<>();
-        for (PlannedExperience planned : requested) {
-            requestedRows.add(rows.get(planned.key()));
+        List<Row> all = RowsCsv.sorted(rows.values());
+        RowsCsv.finalise(rowsFile, schema, all);
+        List<Path> outputs = new ArrayList<>();
+        for (ResultWriter writer : study.outputs()) {
+            Path file = dir.resolve(writer.fileName());
+            writer.write(schema, all, file);
+            outputs.add(file);
         }
-        List<CellSummary> summaries = CellSummary.byCell(requestedRows);
-        Path summary = dir.resolve(SummaryCsv.FILE_NAME);
-        SummaryCsv.write(summary, summaries);
-        return new Outcome(requested.size(), requested.size() - missing.size(), fresh.size(), episodes, summary,
-                summaries);
+        return new Outcome(requested.size(), requested.size() - missing.size(), rows.size() - before, rowsFile,
+                outputs, all);
+    }
+
+    /** Releases the directory. */
+    @Override
+    public void close() throws IOException {
+        lock.close();
     }
 }

@@ -13,8 +13,8 @@ import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * Runs experiences on a fixed pool of threads and hands each finished row to one sink, always from
- * the calling thread, in the order they finish. If an experience fails, the others are cancelled
+ * Runs experiences of a study on a fixed pool of threads and hands each finished row to one sink,
+ * always from the calling thread, in the order they finish. If an experience fails, the others are cancelled
  * and an {@link ExperienceFailure} is thrown; the rows handed over until then stay handed over.
  */
 public final class SweepRunner {
@@ -26,19 +26,19 @@ public final class SweepRunner {
          * @param row a finished experience
          * @throws IOException if the row cannot be stored
          */
-        void accept(EpisodeRow row) throws IOException;
+        void accept(Row row) throws IOException;
     }
 
-    private final ExperienceRunner runner;
+    private final ExperienceFunction function;
     private final int threads;
 
     /**
-     * @param runner runs one experience
+     * @param function runs one experience
      * @param threads pool size, at least 1
      * @throws IllegalArgumentException if threads &lt; 1
      */
-    public SweepRunner(ExperienceRunner runner, int threads) {
-        this.runner = Objects.requireNonNull(runner, "runner");
+    public SweepRunner(ExperienceFunction function, int threads) {
+        this.function = Objects.requireNonNull(function, "function");
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be >= 1, got " + threads);
         }
@@ -64,19 +64,19 @@ public final class SweepRunner {
         }
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, experiences.size()), daemons());
         try {
-            CompletionService<EpisodeRow> done = new ExecutorCompletionService<>(pool);
+            CompletionService<Row> done = new ExecutorCompletionService<>(pool);
             List<PlannedExperience> order = new ArrayList<>(experiences);
             for (PlannedExperience planned : order) {
                 done.submit(() -> {
                     try {
-                        return EpisodeRow.of(planned, runner.run(planned.parameters()));
+                        return Row.of(planned, function.run(planned.cell(), planned.seed()));
                     } catch (RuntimeException | Error e) {
                         throw new ExperienceFailure(planned, e);
                     }
                 });
             }
             for (int i = 0; i < order.size(); i++) {
-                EpisodeRow row;
+                Row row;
                 try {
                     row = done.take().get();
                 } catch (ExecutionException e) {

@@ -3,11 +3,13 @@ package io.github.cnl.experiment;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
-import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
 class CellSummaryTest {
+
+    private static final Cell CELL = TinySweeps.grid(List.of(2), List.of(0.0)).cells().get(0);
+    private static final Cell BIG = TinySweeps.grid(List.of(6), List.of(0.0)).cells().get(0);
 
     @Test
     void meanStd_usesTheSampleDeviation() {
@@ -29,26 +31,26 @@ class CellSummaryTest {
 
     @Test
     void of_summarisesEveryMetric() {
-        CellSummary s = CellSummary.of(Rows.CELL, List.of(Rows.row(0, 0.02), Rows.row(1, 0.04)));
+        CellSummary s = CellSummary.of(CELL, List.of(TinySweeps.row(CELL, 0, 1, 0.02), TinySweeps.row(CELL, 1, 2, 0.04)));
         assertEquals(2, s.episodes());
-        assertEquals(0.03, s.metric(EpisodeMetric.MEAN_ERROR).mean(), 1e-15);
-        assertEquals(Math.sqrt(2) * 0.01, s.metric(EpisodeMetric.MEAN_ERROR).std(), 1e-15);
-        assertEquals(0.015, s.metric(EpisodeMetric.MEDIAN_ERROR).mean(), 1e-15);
-        assertEquals(10.5, s.metric(EpisodeMetric.CONTEXTS).mean(), 1e-15);
-        assertEquals(0, s.metric(EpisodeMetric.ENDOGENOUS_KEPT).std());
+        assertEquals(0.03, s.metric("mean_error").mean(), 1e-15);
+        assertEquals(Math.sqrt(2) * 0.01, s.metric("mean_error").std(), 1e-15);
+        assertEquals(0.015, s.metric("median_error").mean(), 1e-15);
+        assertEquals(10.5, s.metric("contexts").mean(), 1e-15);
+        assertEquals(0, s.metric("endogenous_kept").std());
+        assertThrows(IllegalArgumentException.class, () -> s.metric("nothing"));
     }
 
     @Test
     void byCell_groupsAndSorts() {
-        GridCell big = new GridCell(6, 50, 0.03, 0, 1, 0.1, 50, 20, GoalSampling.AREA);
-        List<CellSummary> s = CellSummary.byCell(List.of(Rows.row(big, 0, 0.1), Rows.row(0, 0.2), Rows.row(1, 0.4)));
-        assertEquals(List.of(Rows.CELL, big), s.stream().map(CellSummary::cell).toList());
+        List<CellSummary> s = CellSummary.byCell(List.of(TinySweeps.row(BIG, 0, 1, 0.1), TinySweeps.row(CELL, 0, 2, 0.2),
+                TinySweeps.row(CELL, 1, 3, 0.4)));
+        assertEquals(List.of(CELL, BIG), s.stream().map(CellSummary::cell).toList());
         assertEquals(List.of(2, 1), s.stream().map(CellSummary::episodes).toList());
     }
 
     @Test
     void of_rowOfAnotherCell_throws() {
-        GridCell big = new GridCell(6, 50, 0.03, 0, 1, 0.1, 50, 20, GoalSampling.AREA);
-        assertThrows(IllegalArgumentException.class, () -> CellSummary.of(Rows.CELL, List.of(Rows.row(big, 0, 0.1))));
+        assertThrows(IllegalArgumentException.class, () -> CellSummary.of(CELL, List.of(TinySweeps.row(BIG, 0, 1, 0.1))));
     }
 }

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.ExperienceResult;
 import io.github.cnl.experiment.cli.CnlCommand;
-import io.github.cnl.experiment.cli.ReproduceCommand;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -57,10 +56,19 @@ class PresetsTest {
         int code = cl.execute("@" + PRESETS.resolve("paper.args"), "--out", dir.toString(), "--quiet");
         assertEquals(0, code, err.toString());
         List<ExperienceParameters> expected = new ArrayList<>();
-        for (PlannedExperience e : ReproduceCommand.paperSweep(ShardSpec.WHOLE).experiences()) {
-            expected.add(e.parameters());
+        for (PlannedExperience e : ArmStudies.paperPlan(ShardSpec.WHOLE).experiences()) {
+            expected.add(ArmStudies.parameters(e.cell(), e.seed()));
         }
         assertEquals(1620, expected.size());
         assertEquals(new HashSet<>(expected), planned);
+    }
+
+    @Test
+    void baselinesReadme_quotesThePresetsValues() throws IOException {
+        String preset = Files.readString(PRESETS.resolve("baselines.args"));
+        String readme = Files.readString(Path.of("experiments", "baselines", "README.md"));
+        for (String line : preset.lines().filter(l -> l.startsWith("--")).toList()) {
+            assertTrue(readme.contains(line), "experiments/baselines/README.md quotes '" + line + "' of the preset");
+        }
     }
 }

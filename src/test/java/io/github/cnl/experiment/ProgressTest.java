@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.PrintWriter;
 import java.io.StringWriter;
+import java.util.List;
 import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.Test;
 
@@ -15,7 +16,7 @@ class ProgressTest {
     @Test
     void line_showsCountPercentSpentAndEstimate() {
         AtomicLong now = new AtomicLong();
-        Progress p = new Progress(new PrintWriter(new StringWriter()), true, now::get);
+        Progress p = new Progress(new PrintWriter(new StringWriter()), Progress.Style.BAR, now::get, "sweep");
         p.start(4);
         now.set(30 * SECOND);
         p.completed();
@@ -26,7 +27,7 @@ class ProgressTest {
     @Test
     void line_whenDone_hasNoEstimate() {
         AtomicLong now = new AtomicLong();
-        Progress p = new Progress(new PrintWriter(new StringWriter()), true, now::get);
+        Progress p = new Progress(new PrintWriter(new StringWriter()), Progress.Style.BAR, now::get, "sweep");
         p.start(2);
         p.completed();
         now.set(3725 * SECOND);
@@ -38,7 +39,7 @@ class ProgressTest {
     void enabled_drawsWithCarriageReturnsAndEndsTheLine() {
         StringWriter out = new StringWriter();
         AtomicLong now = new AtomicLong();
-        Progress p = new Progress(new PrintWriter(out), true, now::get);
+        Progress p = new Progress(new PrintWriter(out), Progress.Style.BAR, now::get, "sweep");
         p.start(2);
         now.set(SECOND);
         p.completed();
@@ -53,7 +54,7 @@ class ProgressTest {
     @Test
     void disabled_printsNothing() {
         StringWriter out = new StringWriter();
-        Progress p = new Progress(new PrintWriter(out), false, System::nanoTime);
+        Progress p = new Progress(new PrintWriter(out), Progress.Style.NONE, System::nanoTime, "sweep");
         p.start(3);
         p.completed();
         p.finish();
@@ -64,11 +65,28 @@ class ProgressTest {
     void redraw_isThrottled() {
         StringWriter out = new StringWriter();
         AtomicLong now = new AtomicLong();
-        Progress p = new Progress(new PrintWriter(out), true, now::get);
+        Progress p = new Progress(new PrintWriter(out), Progress.Style.BAR, now::get, "sweep");
         p.start(100);
         for (int i = 0; i < 50; i++) {
             p.completed();
         }
         assertEquals(1, out.toString().chars().filter(c -> c == '\r').count());
+    }
+
+    @Test
+    void lines_offATerminal_oneWholeLineEveryFewSecondsAndOneAtTheEnd() {
+        StringWriter out = new StringWriter();
+        AtomicLong now = new AtomicLong();
+        Progress p = new Progress(new PrintWriter(out), Progress.Style.LINES, now::get, "compare");
+        p.start(10);
+        for (int i = 1; i <= 10; i++) {
+            now.set(i * SECOND);
+            p.completed();
+        }
+        p.finish();
+        List<String> lines = out.toString().lines().toList();
+        assertEquals(List.of("compare: 5/10 experiences (50%), 1.00/s, 0:05 spent, ~0:05 left",
+                "compare: 10/10 experiences (100%), 1.00/s, 0:10 spent"), lines);
+        assertTrue(out.toString().indexOf('\r') < 0, "no carriage return in a log");
     }
 }

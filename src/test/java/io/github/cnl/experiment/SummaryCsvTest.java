@@ -22,17 +22,20 @@ class SummaryCsvTest {
                 + "endogenous_proposed_mean,endogenous_proposed_std,mean_neighborhood_mean,mean_neighborhood_std,"
                 + "created_mean,created_std,destroyed_mean,destroyed_std,extensions_mean,extensions_std,good_mean,"
                 + "good_std,bad_mean,bad_std,failed_fits_mean,failed_fits_std,learning_s_mean,learning_s_std,"
-                + "exploitation_s_mean,exploitation_s_std", SummaryCsv.HEADER);
+                + "exploitation_s_mean,exploitation_s_std", String.join(",", SummaryCsv.columns(ArmStudies.sweepSchema())));
     }
 
     @Test
     void write_oneLinePerCell() throws IOException {
         Path file = dir.resolve("summary.csv");
-        SummaryCsv.write(file, CellSummary.byCell(List.of(Rows.row(0, 0.02), Rows.row(1, 0.04))));
+        Cell cell = TinySweeps.grid().cells().get(0);
+        Cell other = TinySweeps.grid().cells().get(1);
+        new SummaryCsv().write(ArmStudies.sweepSchema(), List.of(TinySweeps.row(cell, 0, 1, 0.02),
+                TinySweeps.row(other, 0, 2, 0.5), TinySweeps.row(cell, 1, 3, 0.04)), file);
         List<String> lines = Files.readAllLines(file);
-        assertEquals(2, lines.size());
+        assertEquals(3, lines.size());
         String[] f = lines.get(1).split(",");
-        assertEquals(SummaryCsv.COLUMNS.size(), f.length);
+        assertEquals(SummaryCsv.columns(ArmStudies.sweepSchema()).size(), f.length);
         assertEquals("2", f[9]);
         assertEquals(0.03, Double.parseDouble(f[10]), 1e-15);
     }

@@ -11,16 +11,18 @@ import org.junit.jupiter.api.Test;
 
 class SweepRunnerTest {
 
+    private static final ExperienceFunction LEARNING = ArmStudies.sweep(ExperienceRunner.learning()).function();
+
     private static List<PlannedExperience> tiny() {
         return new SeedPlan(3, 2).experiences(TinySweeps.grid(List.of(2), List.of(0.0, 4.0)).cells());
     }
 
     @Test
     void run_handsEveryRowToTheSinkOnce() throws Exception {
-        List<EpisodeRow> rows = new ArrayList<>();
-        new SweepRunner(ExperienceRunner.learning(), 2).run(tiny(), rows::add, Progress.silent());
+        List<Row> rows = new ArrayList<>();
+        new SweepRunner(LEARNING, 2).run(tiny(), rows::add, Progress.silent());
         assertEquals(tiny().stream().map(PlannedExperience::key).toList(),
-                rows.stream().map(EpisodeRow::key).sorted().toList());
+                rows.stream().map(Row::key).sorted().toList());
     }
 
     @Test
@@ -32,13 +34,21 @@ class SweepRunnerTest {
             }
             return LearningExperience.run(p);
         };
-        ExperienceFailure e = assertThrows(ExperienceFailure.class,
-                () -> new SweepRunner(failing, 1).run(tiny(), row -> { }, Progress.silent()));
+        ExperienceFailure e = assertThrows(ExperienceFailure.class, () -> new SweepRunner(
+                ArmStudies.sweep(failing).function(), 1).run(tiny(), row -> { }, Progress.silent()));
         assertTrue(e.getMessage().contains("episode=1") && e.getMessage().contains("boom"), e.getMessage());
     }
 
     @Test
+    void run_missingMetric_failsTheExperience() {
+        ExperienceFunction incomplete = (cell, seed) -> Measures.builder().put("mean_error", 0.1).build();
+        ExperienceFailure e = assertThrows(ExperienceFailure.class,
+                () -> new SweepRunner(incomplete, 1).run(tiny(), row -> { }, Progress.silent()));
+        assertTrue(e.getMessage().contains("expected the metrics"), e.getMessage());
+    }
+
+    @Test
     void threadsBelowOne_throws() {
-        assertThrows(IllegalArgumentException.class, () -> new SweepRunner(ExperienceRunner.learning(), 0));
+        assertThrows(IllegalArgumentException.class, () -> new SweepRunner(LEARNING, 0));
     }
 }

@@ -11,25 +11,33 @@ import java.util.List;
 /** Tiny sweeps of the real learner (2 and 3 joints, 50 learning and 20 exploitation cycles) and file helpers. */
 final class TinySweeps {
 
+    static final Study STUDY = ArmStudies.sweep(ExperienceRunner.learning());
+
     private TinySweeps() {
     }
 
     /** 2 and 3 joints, k_N 0 and 4, 50 learning and 20 exploitation cycles: 4 cells. */
-    static ParameterGrid grid() {
+    static Grid grid() {
         return grid(List.of(2, 3), List.of(0.0, 4.0));
     }
 
-    static ParameterGrid grid(List<Integer> joints, List<Double> neighborhoods) {
-        return ParameterGrid.builder().joints(joints).neighborhoods(neighborhoods).trains(List.of(50))
-                .exploits(List.of(20)).build();
+    static Grid grid(List<Integer> joints, List<Double> neighborhoods) {
+        return ArmStudies.sweepGrid().values(ArmAxes.JOINTS, joints).values(ArmAxes.NEIGHBORHOOD, neighborhoods)
+                .value(ArmAxes.TRAIN, 50).value(ArmAxes.EXPLOIT, 20).build();
     }
 
-    static SweepSpec spec(ParameterGrid grid, int episodes, ShardSpec shard) {
-        return new SweepSpec(grid, new SeedPlan(42, episodes), shard);
+    static Plan plan(Grid grid, int episodes, ShardSpec shard) {
+        return new Plan(grid, new SeedPlan(42, episodes), shard);
     }
 
-    static Sweep.Outcome run(SweepSpec spec, Path dir, int threads) throws IOException, InterruptedException {
-        return Sweep.prepare(spec, dir, false).run(ExperienceRunner.learning(), threads, Progress.silent());
+    static Sweep.Outcome run(Plan plan, Path dir, int threads) throws IOException, InterruptedException {
+        return run(STUDY, plan, dir, threads);
+    }
+
+    static Sweep.Outcome run(Study study, Plan plan, Path dir, int threads) throws IOException, InterruptedException {
+        try (Sweep sweep = Sweep.prepare(study, plan, dir, false)) {
+            return sweep.run(threads, Progress.silent());
+        }
     }
 
     /** The lines of a CSV file without its last {@code drop} columns (the wall times). */
@@ -47,11 +55,18 @@ final class TinySweeps {
     }
 
     static List<String> episodes(Path dir) {
-        return withoutLastColumns(dir.resolve(EpisodesCsv.FILE_NAME), EpisodeRow.TIME_COLUMNS);
+        return withoutLastColumns(dir.resolve("episodes.csv"), 2);
     }
 
     /** summary.csv without the four wall-time columns. */
     static List<String> summary(Path dir) {
         return withoutLastColumns(dir.resolve(SummaryCsv.FILE_NAME), 4);
+    }
+
+    /** A hand-made row of the sweep, for tests that need no learner. */
+    static Row row(Cell cell, int episode, long seed, double meanError) {
+        List<Double> values = new ArrayList<>(List.of(meanError, meanError / 2, 0.005, 10.0 + episode, 5.0, 9.0, 1.5,
+                12.0, 2.0, 3.0, 40.0, 6.0, 0.0, 0.25, 0.01));
+        return new Row(cell, episode, seed, values);
     }
 }

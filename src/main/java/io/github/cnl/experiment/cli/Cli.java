@@ -9,6 +9,8 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.logging.Level;
+import java.util.logging.Logger;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.ParameterException;
 
@@ -29,14 +31,26 @@ final class Cli {
     }
 
     /**
-     * Checks that a required output directory was given. Checked here rather than by picocli so that an
-     * unknown option is reported before a missing one.
+     * The output directory of a command: {@code --out} if given, else {@code cnl-<command>} in the
+     * working directory, so that no command writes into the committed {@code experiments/} unless
+     * told to.
      */
-    static Path requireOut(CommandSpec spec, Path out) {
-        if (out == null) {
-            throw usage(spec, "missing required option --out=DIR");
+    static Path out(CommandSpec spec, Path out) {
+        return out != null ? out : Path.of(defaultOut(spec.name()));
+    }
+
+    /** The default output directory's name of a command. */
+    static String defaultOut(String command) {
+        return "cnl-" + command;
+    }
+
+    /** Reads {@code --shard i/N}. */
+    static io.github.cnl.experiment.ShardSpec shard(String text) {
+        try {
+            return io.github.cnl.experiment.ShardSpec.parse(text);
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("--" + e.getMessage(), e);
         }
-        return out;
     }
 
     /** Checks a thread count. */
@@ -46,16 +60,37 @@ final class Cli {
         }
     }
 
-    /** A progress bar on the command's error stream, drawn only on a terminal and when not quiet. */
+    /**
+     * Progress on the command's error stream: a bar on a terminal, a line every few seconds
+     * elsewhere, nothing when quiet.
+     */
     static Progress progress(CommandSpec spec, boolean quiet) {
         PrintWriter err = spec.commandLine().getErr();
-        return new Progress(err, !quiet && Progress.terminalAttached(), System::nanoTime);
+        Progress.Style style = quiet ? Progress.Style.NONE
+                : Progress.terminalAttached() ? Progress.Style.BAR : Progress.Style.LINES;
+        return new Progress(err, style, System::nanoTime, spec.name());
+    }
+
+    /**
+     * When quiet, raises the level of java.util.logging's root logger to WARNING (the figures' INFO
+     * notes are silenced) until closed.
+     *
+     * @param quiet whether to silence
+     * @return what restores the level
+     */
+    static AutoCloseable quietLogging(boolean quiet) {
+        Logger root = Logger.getLogger("");
+        Level before = root.getLevel();
+        if (quiet) {
+            root.setLevel(Level.WARNING);
+        }
+        return () -> root.setLevel(before);
     }
 
     /** Draws the figures of the sweep in {@code in} into {@code target} and prints where they are. */
     static void drawFigures(CommandSpec spec, FigureWriter figures, Path in, Path target)
             throws IOException {
-        OutputDirectory.create(target);
+        OutputDirectory.prepare(target);
         List<Path> files = figures.write(in, target);
         PrintWriter out = spec.commandLine().getOut();
         out.println("figures:  " + target + " (" + files.size() + " files)");
@@ -82,10 +117,21 @@ final class Cli {
     /** A note on the error stream unless quiet. */
     static void note(CommandSpec spec, boolean quiet, String message) {
         if (!quiet) {
-            PrintWriter err = spec.commandLine().getErr();
-            err.println(message);
-            err.flush();
+            warn(spec, message);
         }
+    }
+
+    /** A note on the error stream, quiet or not: what was repaired or kept. */
+    static void warn(CommandSpec spec, String message) {
+        PrintWriter err = spec.commandLine().getErr();
+        err.println(spec.qualifiedName() + ": " + message);
+        err.flush();
+    }
+
+    /** {@code episodes: } for {@code .../episodes.csv}: a file's name without {@code .csv}, padded, for listings. */
+    static String label(Path file) {
+        String name = file.getFileName().toString().replaceFirst("\\.csv$", "") + ":";
+        return name + " ".repeat(Math.max(1, 10 - name.length()));
     }
 
     /** The first line of a message, so that every error takes one line. */

@@ -91,7 +91,11 @@ public final class CnlCommand implements Callable<Integer> {
         Objects.requireNonNull(runner, "runner");
         CommandLine cl = new CommandLine(new CnlCommand());
         for (Object sub : subcommands(runner, figures)) {
-            cl.addSubcommand(sub);
+            CommandLine.Model.CommandSpec spec = CommandLine.Model.CommandSpec.forAnnotatedObject(sub);
+            if (sub instanceof AxisOptions.Command command) {
+                AxisOptions.add(spec, command);
+            }
+            cl.addSubcommand(new CommandLine(spec));
         }
         cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setParameterExceptionHandler(usageHandler());

@@ -1,9 +1,15 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.tasks.arm.ComparisonResult;
-import io.github.cnl.tasks.arm.GoalSampling;
-import io.github.cnl.tasks.arm.InverseModelComparison;
+import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.ComparisonResult;
+import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.MeanStd;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.ResultWriter;
+import io.github.cnl.experiment.Row;
+import io.github.cnl.experiment.Schema;
+import io.github.cnl.experiment.Study;
+import io.github.cnl.experiment.Sweep;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.io.IOException;
@@ -12,7 +18,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
 import java.util.TreeMap;
@@ -25,32 +30,37 @@ import org.jfree.chart.renderer.xy.XYErrorRenderer;
 import org.jfree.data.xy.YIntervalSeries;
 import org.jfree.data.xy.YIntervalSeriesCollection;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.ITypeConverter;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.TypeConversionException;
 
 /**
  * {@code compare}: the learner side by side with nearest neighbour and damped least squares on the
- * same postures and goals ({@link InverseModelComparison}); writes {@code compare.csv} and
- * {@code compare.png} into the output directory. A bad option is reported on one line of stderr
- * with exit code 2.
+ * same postures and goals: the comparison study of {@link ArmStudies#comparison}, run by the same
+ * engine as {@code sweep} (resumable, sharded, parallel). Writes {@code compare.csv},
+ * {@code compare.png} and {@code plan.txt} into the output directory. A bad option is reported on
+ * one line of stderr with exit code 2, before any work.
  *
  * <p>The chart ({@link #chart}) shows the mean goal error E_T in percent of the reachable diameter
  * against the number of joints, one line per method, with error bars of one sample standard
  * deviation of the experiences' mean errors.
  */
-@Command(name = "compare", mixinStandardHelpOptions = true,
-        description = "Compare the learner with nearest neighbour and damped least squares on the same data;"
-                + " writes compare.csv and compare.png.")
-public final class CompareCommand implements Callable<Integer> {
+@Command(name = "compare", mixinStandardHelpOptions = true, sortOptions = false,
+        description = {"Compare the learner with nearest neighbour and damped least squares on the same data;"
+                + " writes compare.csv, compare.png and plan.txt (resumable like 'cnl sweep').",
+            "Every method of an experience learns the same postures and answers the same goals: the method does not"
+                + " enter the seed, and the seeds are those 'cnl sweep' gives the same joints, so the learner-kN0"
+                + " rows equal the sweep's rows of k_N 0."})
+public final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
 
     /** The chart's width in pixels. */
     public static final int CHART_WIDTH = 900;
     /** The chart's height in pixels. */
     public static final int CHART_HEIGHT = 560;
+    /** The chart's file name. */
+    public static final String CHART_FILE = "compare.png";
     /** Line colours, one per method in order, repeated past the last. */
     private static final Color[] PALETTE = {new Color(0x1f77b4), new Color(0xd62728), new Color(0x2ca02c),
         new Color(0xff7f0e), new Color(0x9467bd), new Color(0x8c564b), new Color(0x17becf)};
@@ -58,107 +68,84 @@ public final class CompareCommand implements Callable<Integer> {
     @Spec
     private CommandSpec spec;
 
-    @Option(names = "--joints", split = ",", paramLabel = "N",
-            description = "numbers of joints, comma-separated (default: ${DEFAULT-VALUE})",
-            defaultValue = "2,3,6,10,20,30")
-    private List<Integer> joints;
-
-    @Option(names = "--episodes", paramLabel = "E", defaultValue = "15",
-            description = "experiences per arm (default: ${DEFAULT-VALUE})")
-    private int episodes;
-
-    @Option(names = "--train", paramLabel = "T", defaultValue = "1000",
-            description = "training postures per experience (default: ${DEFAULT-VALUE})")
-    private int train;
-
-    @Option(names = "--exploit", paramLabel = "G", defaultValue = "200",
-            description = "goals per experience (default: ${DEFAULT-VALUE})")
-    private int exploit;
-
-    @Option(names = "--precision", paramLabel = "RHO", defaultValue = "0.03",
-            description = "the learners' precision range, in (0, 1] (default: ${DEFAULT-VALUE})")
-    private double precision;
-
-    @Option(names = "--best-neighborhood", split = ",", paramLabel = "N=KN",
-            description = "best neighbourhood multiplier per number of joints, e.g. 2=4,3=4;"
-                    + " arms not listed get 8")
-    private Map<Integer, Double> bestNeighborhood;
-
-    @Option(names = "--seed", paramLabel = "S", defaultValue = "0",
-            description = "base seed (default: ${DEFAULT-VALUE})")
-    private long seed;
-
-    @Option(names = "--goals", paramLabel = "area|radius", defaultValue = "area",
-            converter = GoalSamplingConverter.class,
-            description = "goals uniform over the area or over the radius (default: ${DEFAULT-VALUE})")
-    private GoalSampling goals;
-
-    @Option(names = "--threads", paramLabel = "K",
-            description = "worker threads (default: the available processors, ${DEFAULT-VALUE})")
-    private int threads = Runtime.getRuntime().availableProcessors();
-
-    @Option(names = "--out", paramLabel = "DIR", defaultValue = "experiments/baselines",
-            description = "output directory (default: ${DEFAULT-VALUE})")
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Output directory (default: cnl-compare in the working directory).")
     private Path out;
 
-    /** Reads {@code area} or {@code radius}, in any case. */
-    static final class GoalSamplingConverter implements ITypeConverter<GoalSampling> {
-        @Override
-        public GoalSampling convert(String value) {
-            return switch (value.toLowerCase(Locale.ROOT)) {
-                case "area" -> GoalSampling.AREA;
-                case "radius" -> GoalSampling.RADIUS;
-                default -> throw new TypeConversionException("goals must be area or radius, got '" + value + "'");
-            };
-        }
-    }
+    @Option(names = "--episodes", paramLabel = "E", description = "Experiences per arm (default: ${DEFAULT-VALUE}).")
+    private int episodes = 15;
+
+    @Option(names = "--seed", paramLabel = "S", description = "Base seed (default: ${DEFAULT-VALUE}).")
+    private long seed;
+
+    @Option(names = "--shard", paramLabel = "i/N",
+            description = "Run only part i of N of the experiences, for array jobs; join the parts with 'cnl merge'.")
+    private String shard = "1/1";
+
+    @Mixin
+    private ExecutionOptions execution;
 
     /** A command to be run by picocli. */
     public CompareCommand() {
     }
 
+    @Override
+    public Schema schema() {
+        return ArmStudies.comparisonSchema();
+    }
+
+    @Override
+    public Grid.Builder defaults() {
+        return ArmStudies.comparisonGrid();
+    }
+
+    /** @return the comparison study with its chart */
+    public static Study study() {
+        return ArmStudies.comparison(chartWriter());
+    }
+
+    /** @return what draws {@value #CHART_FILE} from a comparison's rows */
+    public static ResultWriter chartWriter() {
+        return new ResultWriter() {
+            @Override
+            public String fileName() {
+                return CHART_FILE;
+            }
+
+            @Override
+            public void write(Schema schema, List<Row> rows, Path file) throws IOException {
+                if (!rows.isEmpty()) {
+                    writeChart(rows.stream().map(ComparisonResult::of).toList(), file);
+                }
+            }
+        };
+    }
+
     /**
      * Runs the comparison and writes its outputs.
      *
-     * @return 0 on success, 1 if an output cannot be written
-     * @throws ParameterException if an option is out of range (exit code 2)
+     * @return 0 on success
+     * @throws ParameterException if an option is out of range or the output unusable (exit code 2)
+     * @throws Exception if a file cannot be written (exit code 1)
      */
     @Override
-    public Integer call() {
-        InverseModelComparison comparison = comparison();
-        PrintWriter err = spec.commandLine().getErr();
-        PrintWriter outWriter = spec.commandLine().getOut();
-        List<ComparisonResult> rows;
+    public Integer call() throws Exception {
+        Plan plan;
         try {
-            rows = comparison.writeOutputs(out, CompareCommand::writeChart);
-        } catch (IOException e) {
-            err.println("compare: cannot write to " + out + ": " + e.getMessage());
-            err.flush();
-            return 1;
-        }
-        outWriter.println("compare: " + rows.size() + " rows written to "
-                + out.resolve(InverseModelComparison.CSV_FILE) + " and "
-                + out.resolve(InverseModelComparison.CHART_FILE));
-        outWriter.flush();
-        return 0;
-    }
-
-    private InverseModelComparison comparison() {
-        try {
-            Map<Integer, Double> best = bestNeighborhood == null ? Map.of() : new TreeMap<>(bestNeighborhood);
-            return InverseModelComparison.builder()
-                    .joints(joints)
-                    .episodes(episodes)
-                    .trainingSize(train)
-                    .goals(exploit)
-                    .goalSampling(goals)
-                    .seed(seed)
-                    .threads(threads)
-                    .methods(InverseModelComparison.standardMethods(precision, best))
-                    .build();
+            plan = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed), Cli.shard(shard));
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage(), e);
         }
+        Path dir = Cli.out(spec, out);
+        Sweep.Outcome outcome;
+        try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
+            outcome = SweepExecution.run(spec, study(), plan, dir, false, execution);
+        }
+        PrintWriter outWriter = spec.commandLine().getOut();
+        outWriter.println("compare: " + outcome.rows().size() + " rows written to " + outcome.rowsFile() + " and "
+                + dir.resolve(CHART_FILE));
+        outWriter.flush();
+        return 0;
     }
 
     /**

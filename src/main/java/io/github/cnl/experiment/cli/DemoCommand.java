@@ -1,11 +1,12 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.experiment.ArmAxes;
+import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ExperienceRunner;
-import io.github.cnl.experiment.ParameterGrid;
+import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
-import io.github.cnl.experiment.SweepSpec;
+import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -29,8 +30,8 @@ public final class DemoCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: ${DEFAULT-VALUE}).")
-    Path out = Path.of("target", "demo");
+    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: cnl-demo in the working directory).")
+    Path out;
 
     @Mixin
     ExecutionOptions execution;
@@ -47,22 +48,28 @@ public final class DemoCommand implements Callable<Integer> {
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
-    /** @return the demo's sweep: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0 */
-    public static SweepSpec demoSweep() {
-        ParameterGrid grid = ParameterGrid.builder().joints(List.of(3)).precisions(List.of(0.03))
-                .neighborhoods(List.of(0.0, 8.0)).build();
-        return new SweepSpec(grid, new SeedPlan(0, 3), ShardSpec.WHOLE);
+    /** @return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0 */
+    public static Plan demoPlan() {
+        return new Plan(ArmStudies.sweepGrid().values(ArmAxes.JOINTS, List.of(3)).values(ArmAxes.PRECISION, List.of(0.03))
+                .values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(), new SeedPlan(0, 3), ShardSpec.WHOLE);
     }
 
     /** Runs the demo; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
-        SweepExecution.run(spec, demoSweep(), out, true, execution, runner);
+        Path out = Cli.out(spec, this.out);
+        try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
+            SweepExecution.run(spec, ArmStudies.sweep(runner), demoPlan(), out, true, execution);
+            draw(out);
+        }
+        return 0;
+    }
+
+    private void draw(Path out) throws Exception {
         if (figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
             Cli.drawArm(spec, ExperienceParameters.builder().joints(3).precisionRange(0.03).neighborhoodMultiplier(8)
                     .seed(0).build(), out.resolve("figures"), "arm-3-joints-kN8");
         }
-        return 0;
     }
 }

@@ -1,14 +1,20 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.experiment.EpisodeRow;
-import io.github.cnl.experiment.EpisodesCsv;
+import io.github.cnl.experiment.ArmAxes;
+import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.OutputDirectory;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.Row;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.ShardSpec;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -34,6 +40,9 @@ public final class FiguresCommand implements Callable<Integer> {
     @Option(names = "--no-arm", description = "Do not replay and draw the first experience's arm.")
     boolean noArm;
 
+    @Option(names = {"-q", "--quiet"}, description = "No INFO log lines (figures skipped for want of cells).")
+    boolean quiet;
+
     private final FigureWriter figures;
 
     /** @param figures draws the figures */
@@ -48,23 +57,42 @@ public final class FiguresCommand implements Callable<Integer> {
             throw Cli.usage(spec, "missing required option --in=DIR");
         }
         Path target = out == null ? in.resolve("figures") : out;
+        Optional<Row> first;
         try {
             checkInput(in);
-            OutputDirectory.checkWritable(target);
+            first = noArm ? Optional.empty() : firstRow(in.resolve(EPISODES));
+            OutputDirectory.prepare(target);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        Cli.drawFigures(spec, figures, in, target);
-        if (!noArm) {
-            List<EpisodeRow> rows = new ArrayList<>(EpisodesCsv.read(in.resolve(EpisodesCsv.FILE_NAME)).rows());
-            if (!rows.isEmpty()) {
-                rows.sort(Comparator.comparing(EpisodeRow::key));
-                EpisodeRow first = rows.get(0);
-                Cli.drawArm(spec, first.cell().parameters(first.seed()), target,
-                        "arm-" + first.cell().joints() + "-joints-e" + first.episode());
+        try (AutoCloseable logging = Cli.quietLogging(quiet)) {
+            Cli.drawFigures(spec, figures, in, target);
+            if (first.isPresent()) {
+                Row row = first.get();
+                Cli.drawArm(spec, ArmStudies.parameters(row.cell(), row.seed()), target,
+                        "arm-" + row.cell().get(ArmAxes.JOINTS) + "-joints-e" + row.episode());
             }
         }
         return 0;
+    }
+
+    private static final String EPISODES = ArmStudies.sweepSchema().rowsFile();
+
+    /** The first experience of an episodes file (episode 0 of its first cell), read without its plan. */
+    private static Optional<Row> firstRow(Path file) throws IOException {
+        Plan any = new Plan(ArmStudies.sweepGrid().build(), new SeedPlan(0, 1), ShardSpec.WHOLE);
+        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        if (lines.isEmpty() || !lines.get(0).equals(any.schema().headerLine())) {
+            throw new IllegalArgumentException(file + " is not an episodes file: its first line is not the header "
+                    + any.schema().headerLine());
+        }
+        return lines.stream().skip(1).filter(l -> !l.isBlank()).map(l -> {
+            try {
+                return any.parseRow(l);
+            } catch (IllegalArgumentException e) {
+                return null;
+            }
+        }).filter(Objects::nonNull).min(Comparator.comparing(Row::key));
     }
 
     /**
@@ -74,8 +102,8 @@ public final class FiguresCommand implements Callable<Integer> {
      * @throws IllegalArgumentException if it does not
      */
     static void checkInput(Path dir) {
-        if (!Files.isRegularFile(dir.resolve(EpisodesCsv.FILE_NAME))) {
-            throw new IllegalArgumentException("--in " + dir + " holds no " + EpisodesCsv.FILE_NAME);
+        if (!Files.isRegularFile(dir.resolve(EPISODES))) {
+            throw new IllegalArgumentException("--in " + dir + " holds no " + EPISODES);
         }
     }
 }

@@ -1,6 +1,9 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.experiment.EpisodeMerge;
+import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.CellSummary;
+import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.Merge;
 import io.github.cnl.experiment.ResultTable;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -12,42 +15,49 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
-/** {@code cnl merge}: joins the episodes files of a sweep's shards. */
-@Command(name = "merge", header = "Join shards' episodes.csv files into one, with its summary.csv.",
+/** {@code cnl merge}: joins the rows of a plan's shards. */
+@Command(name = "merge", header = "Join the shards of a sweep or a comparison into one directory.",
         mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Joins the episodes.csv of several shards (or any sweeps) into DIR/episodes.csv and "
-                + "writes DIR/summary.csv. Identical rows are kept once (wall times aside); two rows of the "
-                + "same experience with different results are refused. An episodes.csv already in DIR is "
-                + "merged too.")
+        description = "Joins the rows of several shards of one plan (their output directories, each with its "
+                + "plan.txt) into DIR, with the summary or chart of every row. Inputs of different plans (another "
+                + "grid, --seed or study) are refused, and so is a shard whose last row was cut off by a killed run "
+                + "(resume it first). Identical rows are kept once (wall times aside); two rows of the same "
+                + "experience with different results are refused. What DIR already holds is merged too.")
 public final class MergeCommand implements Callable<Integer> {
 
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (required).")
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Output directory (default: cnl-merge in the working directory).")
     Path out;
 
-    @Parameters(arity = "1..*", paramLabel = "IN", description = "Episodes files, or directories holding one.")
+    @Parameters(arity = "1..*", paramLabel = "IN", description = "Shards' output directories, or their rows files.")
     List<Path> inputs;
 
     /** Merges; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
-        Cli.requireOut(spec, out);
-        EpisodeMerge merge;
+        Path dir = Cli.out(spec, out);
+        Merge merge;
         try {
-            merge = EpisodeMerge.prepare(out, inputs);
+            merge = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), CompareCommand.chartWriter()), dir,
+                    inputs);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        EpisodeMerge.Outcome outcome = merge.write();
-        PrintWriter stdout = spec.commandLine().getOut();
-        stdout.print(ResultTable.cells(outcome.summaries()));
-        stdout.println("merged " + outcome.rows() + " rows from " + outcome.inputs().size() + " files ("
-                + outcome.duplicates() + " duplicates dropped)");
-        stdout.println("episodes: " + outcome.episodesFile());
-        stdout.println("summary:  " + outcome.summaryFile());
-        stdout.flush();
+        try (merge) {
+            Merge.Outcome outcome = merge.write();
+            PrintWriter stdout = spec.commandLine().getOut();
+            stdout.print(ResultTable.cells(CellSummary.byCell(outcome.all())));
+            stdout.println("merged " + outcome.rows() + " rows from " + outcome.inputs().size() + " files ("
+                    + outcome.duplicates() + " duplicates dropped); the plan has " + outcome.planned()
+                    + " experiences" + (outcome.rows() < outcome.planned()
+                            ? ", " + (outcome.planned() - outcome.rows()) + " still missing" : ", all in"));
+            stdout.println(Cli.label(outcome.rowsFile()) + outcome.rowsFile());
+            outcome.outputs().forEach(f -> stdout.println(Cli.label(f) + f));
+            stdout.flush();
+        }
         return 0;
     }
 }

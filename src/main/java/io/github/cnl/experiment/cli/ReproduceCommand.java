@@ -1,11 +1,10 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ExperienceRunner;
-import io.github.cnl.experiment.ParameterGrid;
-import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.ShardSpec;
-import io.github.cnl.experiment.SweepSpec;
+import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.Optional;
@@ -22,17 +21,16 @@ import picocli.CommandLine.Spec;
         description = "Runs the paper's grid: joints 2,3,6,10,20,30; precision 0.01 and 0.03; neighbourhood "
                 + "0,2,...,16; 15 experiences per cell of 1000 learning and 200 exploitation cycles; error "
                 + "margin 1, endogenous weight 0.1; goals uniform over the area; seed 0. Resumable like "
-                + "'cnl sweep'; then draws the figures into OUT/figures.")
+                + "'cnl sweep'; then draws the figures into OUT/figures. The same as "
+                + "'sweep @experiments/presets/paper.args'; to refresh the committed run, say --out experiments/paper.")
 public final class ReproduceCommand implements Callable<Integer> {
-
-    /** Experiences per cell in the paper. */
-    public static final int EPISODES = 15;
 
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: ${DEFAULT-VALUE}).")
-    Path out = Path.of("experiments", "paper");
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Output directory (default: cnl-reproduce in the working directory).")
+    Path out;
 
     @Option(names = "--shard", paramLabel = "i/N",
             description = "Run only part i of N (figures are then left to 'cnl merge' and 'cnl figures').")
@@ -53,25 +51,27 @@ public final class ReproduceCommand implements Callable<Integer> {
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
-    /**
-     * @param shard the part of the sweep to run
-     * @return the paper's sweep: its grid, {@value #EPISODES} episodes per cell from seed 0
-     */
-    public static SweepSpec paperSweep(ShardSpec shard) {
-        return new SweepSpec(ParameterGrid.paper(), new SeedPlan(0, EPISODES), shard);
-    }
-
     /** Runs the grid and draws; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
         ShardSpec part;
         try {
-            part = ShardSpec.parse(shard);
+            part = Cli.shard(shard);
         } catch (IllegalArgumentException e) {
-            throw Cli.usage(spec, "--" + e.getMessage());
+            throw Cli.usage(spec, e);
         }
-        SweepExecution.run(spec, paperSweep(part), out, false, execution, runner);
-        if (part.isWhole() && figures.isPresent()) {
+        Path out = Cli.out(spec, this.out);
+        try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
+            SweepExecution.run(spec, ArmStudies.sweep(runner), ArmStudies.paperPlan(part), out, false, execution);
+            if (part.isWhole()) {
+                draw(out);
+            }
+        }
+        return 0;
+    }
+
+    private void draw(Path out) throws Exception {
+        if (figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
             for (double kN : new double[] {0, 8}) {
                 Cli.drawArm(spec, ExperienceParameters.builder().joints(3).precisionRange(0.03)
@@ -79,6 +79,5 @@ public final class ReproduceCommand implements Callable<Integer> {
                         "fig4-arm-3-joints-kN" + (int) kN);
             }
         }
-        return 0;
     }
 }

@@ -1,17 +1,19 @@
 package io.github.cnl.experiment.cli;
 
-import io.github.cnl.tasks.arm.ExperienceRun;
-import io.github.cnl.tasks.arm.GoalSampling;
-import io.github.cnl.tasks.arm.LearningExperience;
-import io.github.cnl.experiment.EpisodeRow;
+import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ExperienceRunner;
-import io.github.cnl.experiment.GridCell;
+import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.OutputDirectory;
+import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.PlannedExperience;
 import io.github.cnl.experiment.ResultTable;
-import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.Row;
+import io.github.cnl.experiment.Schema;
+import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.SweepRunner;
 import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ExperienceRun;
+import io.github.cnl.tasks.arm.LearningExperience;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -35,41 +37,10 @@ import picocli.CommandLine.Spec;
         description = "Runs --episodes learning experiences of one configuration and prints one line per "
                 + "experience and their mean and standard deviation. Errors are in percent of the reachable "
                 + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
-public final class RunCommand implements Callable<Integer> {
+public final class RunCommand implements Callable<Integer>, AxisOptions.Command {
 
     @Spec
     CommandSpec spec;
-
-    @Option(names = "--joints", paramLabel = "N", description = "Joints (default: ${DEFAULT-VALUE}).")
-    int joints = 3;
-
-    @Option(names = "--arm-length", paramLabel = "L", description = "Total arm length (default: ${DEFAULT-VALUE}).")
-    double armLength = 50;
-
-    @Option(names = "--precision", paramLabel = "RHO",
-            description = "Precision range ρ, in (0, 1] (default: ${DEFAULT-VALUE}).")
-    double precision = 0.03;
-
-    @Option(names = "--neighborhood", paramLabel = "K",
-            description = "Neighbourhood multiplier k_N >= 0, 0 = no cooperation (default: ${DEFAULT-VALUE}).")
-    double neighborhood = 0;
-
-    @Option(names = "--error-margin", paramLabel = "E", description = "Error margin ε > 0 (default: ${DEFAULT-VALUE}).")
-    double errorMargin = 1;
-
-    @Option(names = "--endogenous-weight", paramLabel = "W",
-            description = "Weight of endogenous situations, in (0, 1) (default: ${DEFAULT-VALUE}).")
-    double endogenousWeight = 0.1;
-
-    @Option(names = "--train", paramLabel = "N", description = "Learning cycles (default: ${DEFAULT-VALUE}).")
-    int train = 1000;
-
-    @Option(names = "--exploit", paramLabel = "N", description = "Exploitation cycles (default: ${DEFAULT-VALUE}).")
-    int exploit = 200;
-
-    @Option(names = "--goals", paramLabel = "area|radius",
-            description = "Goals uniform over the reachable area or in radius (default: area).")
-    GoalSampling goals = GoalSampling.AREA;
 
     @Option(names = "--episodes", paramLabel = "N", description = "Experiences (default: ${DEFAULT-VALUE}).")
     int episodes = 15;
@@ -92,18 +63,29 @@ public final class RunCommand implements Callable<Integer> {
         this.runner = Objects.requireNonNull(runner, "runner");
     }
 
+    @Override
+    public Schema schema() {
+        return ArmStudies.sweepSchema();
+    }
+
+    @Override
+    public Grid.Builder defaults() {
+        return ArmStudies.sweepGrid();
+    }
+
+    @Override
+    public boolean single() {
+        return true;
+    }
+
     /** Runs the experiences; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
         List<PlannedExperience> planned;
         try {
-            GridCell cell = new GridCell(joints, armLength, precision, neighborhood, errorMargin, endogenousWeight,
-                    train, exploit, goals);
-            if (episodes < 1) {
-                throw new IllegalArgumentException("--episodes must be >= 1, got " + episodes);
-            }
-            planned = new SeedPlan(seed, episodes).experiences(List.of(cell));
-            planned.forEach(PlannedExperience::parameters);
+            planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
+                    ShardSpec.WHOLE).experiences();
+            ArmStudies.parameters(planned.get(0).cell(), 0);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
@@ -111,16 +93,16 @@ public final class RunCommand implements Callable<Integer> {
         ExperienceRunner effective = runner;
         if (saveModel != null) {
             try {
-                OutputDirectory.checkWritable(saveModel);
+                OutputDirectory.prepare(saveModel);
             } catch (IllegalArgumentException e) {
                 throw Cli.usage(spec, "--save-model: " + e.getMessage());
             }
-            OutputDirectory.create(saveModel);
             effective = savingModels(planned);
         }
-        List<EpisodeRow> rows = new ArrayList<>();
-        new SweepRunner(effective, execution.threads).run(planned, rows::add, Cli.progress(spec, execution.quiet));
-        rows.sort(Comparator.comparing(EpisodeRow::key));
+        List<Row> rows = new ArrayList<>();
+        new SweepRunner(ArmStudies.sweep(effective).function(), execution.threads).run(planned, rows::add,
+                Cli.progress(spec, execution.quiet));
+        rows.sort(Comparator.comparing(Row::key));
         PrintWriter out = spec.commandLine().getOut();
         out.println(planned.get(0).cell());
         out.print(ResultTable.episodes(rows));

@@ -1,10 +1,12 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ExperienceRunner;
-import io.github.cnl.experiment.ParameterGrid;
+import io.github.cnl.experiment.Grid;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
-import io.github.cnl.experiment.SweepSpec;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.concurrent.Callable;
@@ -18,19 +20,30 @@ import picocli.CommandLine.Spec;
 @Command(name = "sweep", header = "Run a parameter grid in parallel into episodes.csv and summary.csv (resumable).",
         mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Runs every cell of a parameter grid, --episodes experiences each, in parallel.",
-            "Writes DIR/episodes.csv (one row per experience, appended as they finish) and DIR/summary.csv.",
-            "Rerun with the same --out to resume: finished experiences are kept, only missing ones run.",
-            "Lists: comma-separated values or ranges start:end:step, e.g. --joints 2,3,6 --neighborhood 0:16:2."})
-public final class SweepCommand implements Callable<Integer> {
+            "Writes DIR/episodes.csv (one row per experience, appended as they finish), DIR/summary.csv (every row"
+                + " of episodes.csv averaged by cell) and DIR/plan.txt (the grid, seed and episodes it was made with).",
+            "Rerun with the same options and --out to resume: finished experiences are kept, only missing ones run;"
+                + " a row cut off by a killed run runs again. Another grid or --seed into the same --out is refused;"
+                + " more --episodes adds the missing ones, fewer keeps the rows there.",
+            "Lists: comma-separated values or ranges start:end:step, e.g. --joints 2,3,6 --neighborhood 0:16:2.",
+            "Only --joints and --arm-length enter the seeds: cells that differ in the other options learn the same"
+                + " postures and answer the same goals."})
+public final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
 
     @Spec
     CommandSpec spec;
 
-    @Mixin
-    GridOptions grid;
-
-    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (required).")
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Output directory (default: cnl-sweep in the working directory).")
     Path out;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Experiences per cell (default: ${DEFAULT-VALUE}).")
+    int episodes = 15;
+
+    @Option(names = "--seed", paramLabel = "SEED",
+            description = "Base seed; each experience's seed derives from it, its number and the seed axes"
+                    + " (default: ${DEFAULT-VALUE}).")
+    long seed;
 
     @Option(names = "--shard", paramLabel = "i/N",
             description = "Run only part i of N of the experiences (1 <= i <= N), for array jobs;"
@@ -47,25 +60,36 @@ public final class SweepCommand implements Callable<Integer> {
         this.runner = Objects.requireNonNull(runner, "runner");
     }
 
+    @Override
+    public Schema schema() {
+        return ArmStudies.sweepSchema();
+    }
+
+    @Override
+    public Grid.Builder defaults() {
+        return ArmStudies.sweepGrid();
+    }
+
     /** Runs the sweep; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
-        Cli.requireOut(spec, out);
-        SweepSpec sweep;
+        Plan plan;
         try {
-            ParameterGrid cells = grid.grid();
-            SeedPlan seeds = grid.seeds();
-            ShardSpec part;
-            try {
-                part = ShardSpec.parse(shard);
-            } catch (IllegalArgumentException e) {
-                throw new IllegalArgumentException("--" + e.getMessage(), e);
-            }
-            sweep = new SweepSpec(cells, seeds, part);
+            plan = new Plan(AxisOptions.read(spec, this).build(), seeds(episodes, seed), Cli.shard(shard));
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        SweepExecution.run(spec, sweep, out, false, execution, runner);
+        try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
+            SweepExecution.run(spec, ArmStudies.sweep(runner), plan, Cli.out(spec, out), false, execution);
+        }
         return 0;
+    }
+
+    /** The seed plan of {@code --episodes} and {@code --seed}, checked. */
+    static SeedPlan seeds(int episodes, long seed) {
+        if (episodes < 1) {
+            throw new IllegalArgumentException("--episodes must be >= 1, got " + episodes);
+        }
+        return new SeedPlan(seed, episodes);
     }
 }

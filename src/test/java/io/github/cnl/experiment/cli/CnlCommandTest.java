@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.experiment.EpisodeRow;
-import io.github.cnl.experiment.EpisodesCsv;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.SummaryCsv;
 import java.io.IOException;
@@ -72,8 +70,9 @@ class CnlCommandTest {
         "sweep --out OUT --shard half",
         "sweep --out OUT --train 0",
         "sweep --out OUT --endogenous-weight 1",
-        "sweep",
+        "sweep --out OUT --train 100,x",
         "run --joints 0",
+        "run --joints 2,3",
         "run --joints 1",
         "run --precision 2",
         "run --goals disk",
@@ -88,7 +87,10 @@ class CnlCommandTest {
         "reproduce --out OUT --threads 0",
         "reproduce --out OUT --shard 1/0",
         "nosuchcommand",
-        "compare --joints 1,3",
+        "compare --out OUT --joints 1,3",
+        "compare --out OUT --train 10,20",
+        "compare --out OUT --method nearest",
+        "merge --out OUT --bogus x",
     })
     void badOptions_oneLineOnStderr_exitTwo_nothingCreated(String args) {
         Result r = cnl(args.replace("OUT", out()));
@@ -104,6 +106,8 @@ class CnlCommandTest {
     void badOption_messageSaysWhatAndWhereToLook() {
         Result r = cnl("sweep", "--out", out(), "--joints", "0");
         assertEquals("cnl sweep: joints must be >= 2, got 0 (see 'cnl sweep --help')", r.err().strip());
+        Result range = cnl("sweep", "--out", out(), "--precision", "0.01,2");
+        assertEquals("cnl sweep: precision must be in (0, 1], got 2.0 (see 'cnl sweep --help')", range.err().strip());
         Result list = cnl("sweep", "--out", out(), "--neighborhood", "0:16:x");
         assertEquals("cnl sweep: --neighborhood: malformed list '0:16:x': 'x' is not a decimal number"
                 + " (see 'cnl sweep --help')", list.err().strip());
@@ -112,15 +116,41 @@ class CnlCommandTest {
     }
 
     @Test
-    void unwritableOut_refusedBeforeAnythingRuns() throws IOException {
+    void unwritableOut_refusedBeforeAnythingRunsWithOneLineSayingWhy() throws IOException {
         Path file = dir.resolve("file");
         Files.writeString(file, "x");
-        for (Path bad : List.of(file, file.resolve("sub"))) {
-            Result r = cnl("sweep", "--out", bad.toString(), "--joints", "2", "--train", "50", "--exploit", "20");
-            assertEquals(CnlCommand.USAGE, r.code());
-            assertEquals(1, r.errLines().size(), r.err());
+        List<String> why = new ArrayList<>(List.of("exists and is not a directory", "is not a directory"));
+        List<Path> bad = new ArrayList<>(List.of(file, file.resolve("sub")));
+        if (Files.isDirectory(Path.of("/proc", "self"))) {
+            bad.add(Path.of("/proc", "x"));
+            why.add("cannot create directory /proc/x: ");
+        }
+        for (String command : List.of("sweep", "compare", "reproduce", "demo")) {
+            for (int i = 0; i < bad.size(); i++) {
+                Result r = cnl(command, "--out", bad.get(i).toString(), "--joints", "2", "--train", "50", "--exploit",
+                        "20");
+                if (command.equals("reproduce") || command.equals("demo")) {
+                    r = cnl(command, "--out", bad.get(i).toString());
+                }
+                assertEquals(CnlCommand.USAGE, r.code(), command + " " + r.err());
+                assertEquals(1, r.errLines().size(), r.err());
+                assertTrue(r.err().contains(why.get(i)), r.err());
+            }
         }
         assertEquals("x", Files.readString(file));
+    }
+
+    @Test
+    void aSecondWriterIntoTheSameOut_getsOneLineAndExitTwo() throws Exception {
+        Path out = dir.resolve("out");
+        Files.createDirectories(out);
+        try (var lock = io.github.cnl.experiment.DirectoryLock.acquire(out)) {
+            Result r = cnl("sweep --quiet --joints 2 --episodes 1 " + TINY + " --out " + out);
+            assertEquals(CnlCommand.USAGE, r.code());
+            assertEquals(1, r.errLines().size(), r.err());
+            assertTrue(r.err().contains("is in use by another cnl run"), r.err());
+        }
+        assertFalse(Files.exists(out.resolve("episodes.csv")));
     }
 
     @Test
@@ -156,8 +186,10 @@ class CnlCommandTest {
         Result run = cnl("run --joints 2 --episodes 2 --seed 9 " + TINY);
         Result sweep = cnl("sweep --quiet --joints 2 --episodes 2 --seed 9 " + TINY + " --out " + out());
         assertEquals(0, sweep.code(), sweep.err());
-        for (EpisodeRow row : EpisodesCsv.read(dir.resolve("out").resolve(EpisodesCsv.FILE_NAME)).rows()) {
-            assertTrue(run.out().contains(Long.toString(row.seed())), run.out());
+        List<String> rows = Files.readAllLines(dir.resolve("out").resolve("episodes.csv"));
+        assertEquals(3, rows.size());
+        for (String row : rows.subList(1, 3)) {
+            assertTrue(run.out().contains(row.split(",")[10]), run.out());
         }
     }
 
@@ -165,17 +197,27 @@ class CnlCommandTest {
     void sweep_writesBothFilesAndPrintsTheSummary() throws IOException {
         Result r = cnl("sweep --joints 2,3 --neighborhood 0,4 --episodes 2 --threads 2 " + TINY + " --out " + out());
         assertEquals(0, r.code(), r.err());
-        assertEquals(List.of("running 8 of 8 experiences on 2 threads"), r.errLines());
-        Path episodes = dir.resolve("out").resolve(EpisodesCsv.FILE_NAME);
+        assertEquals("cnl sweep: running 8 of 8 experiences on 2 threads into " + out(), r.errLines().get(0));
+        assertTrue(r.errLines().get(r.errLines().size() - 1).startsWith("sweep: 8/8 experiences (100%), "),
+                "a progress line off a terminal: " + r.err());
+        Path episodes = dir.resolve("out").resolve("episodes.csv");
         assertEquals(9, Files.readAllLines(episodes).size());
-        assertEquals(SummaryCsv.HEADER, Files.readAllLines(dir.resolve("out").resolve(SummaryCsv.FILE_NAME)).get(0));
+        assertTrue(Files.readAllLines(dir.resolve("out").resolve(SummaryCsv.FILE_NAME)).get(0).startsWith("joints,"));
         assertTrue(r.out().contains("error %"), r.out());
         assertEquals(4 + 2 + 2, r.out().split("\\R").length, r.out());
 
         Result again = cnl("sweep --joints 3,2 --neighborhood 4,0 --episodes 2 " + TINY + " --out " + out());
         assertEquals(0, again.code(), again.err());
-        assertEquals(List.of("running 0 of 8 experiences on 1 threads (8 already in " + out() + ")"),
+        assertEquals(List.of("cnl sweep: running 0 of 8 experiences on 1 threads into " + out() + " (8 already there)"),
                 again.errLines());
+
+        Result quiet = cnl("sweep --quiet --joints 3,2 --neighborhood 4,0 --episodes 1 " + TINY + " --out " + out());
+        assertEquals(0, quiet.code(), quiet.err());
+        assertTrue(quiet.err().startsWith("cnl sweep: kept the 4 rows of episode 1"), quiet.err());
+        Result smaller = cnl("sweep --quiet --joints 2 --neighborhood 4,0 --episodes 2 " + TINY + " --out " + out());
+        assertEquals(CnlCommand.USAGE, smaller.code());
+        assertEquals(List.of("cnl sweep: " + out() + " holds the rows of another plan, made with --joints 2,3 (not 2):"
+                + " resume with the same options, or use another --out (see 'cnl sweep --help')"), smaller.errLines());
     }
 
     @Test
@@ -190,7 +232,8 @@ class CnlCommandTest {
         }
         Result merge = cnl("merge --out " + dir.resolve("merged") + " " + String.join(" ", inputs));
         assertEquals(0, merge.code(), merge.err());
-        assertTrue(merge.out().contains("merged 4 rows from 2 files (0 duplicates dropped)"), merge.out());
+        assertTrue(merge.out().contains("merged 4 rows from 2 files (0 duplicates dropped); the plan has 4 experiences,"
+                + " all in"), merge.out());
         assertEquals(outcomes(dir.resolve("whole")), outcomes(dir.resolve("merged")));
     }
 
@@ -202,7 +245,7 @@ class CnlCommandTest {
         Result r = cnl("merge --out " + out() + " " + dir.resolve("a") + " " + dir.resolve("b"));
         assertEquals(CnlCommand.USAGE, r.code());
         assertEquals(1, r.errLines().size(), r.err());
-        assertTrue(r.err().contains("conflicting rows"), r.err());
+        assertTrue(r.err().contains("are of different plans (--seed 1 (not 2))"), r.err());
         assertFalse(Files.exists(dir.resolve("out")));
     }
 
@@ -250,8 +293,8 @@ class CnlCommandTest {
 
     private static List<String> outcomes(Path d) throws IOException {
         List<String> lines = new ArrayList<>();
-        for (String line : Files.readAllLines(d.resolve(EpisodesCsv.FILE_NAME))) {
-            lines.add(line.substring(0, nthComma(line, EpisodeRow.COLUMNS.size() - EpisodeRow.TIME_COLUMNS)));
+        for (String line : Files.readAllLines(d.resolve("episodes.csv"))) {
+            lines.add(line.substring(0, nthComma(line, 24)));
         }
         return lines;
     }

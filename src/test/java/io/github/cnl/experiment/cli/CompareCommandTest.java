@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -19,10 +20,13 @@ class CompareCommandTest {
     private final StringWriter err = new StringWriter();
 
     private int run(String... args) {
-        CommandLine cli = new CommandLine(new CompareCommand());
+        CommandLine cli = CnlCommand.commandLine();
         cli.setOut(new PrintWriter(out, true));
         cli.setErr(new PrintWriter(err, true));
-        return cli.execute(args);
+        String[] all = new String[args.length + 1];
+        all[0] = "compare";
+        System.arraycopy(args, 0, all, 1, args.length);
+        return cli.execute(all);
     }
 
     private String firstErrorLine() {
@@ -30,52 +34,72 @@ class CompareCommandTest {
     }
 
     @Test
-    void tinyRun_writesTheTableAndTheChart(@TempDir Path dir) throws IOException {
+    void tinyRun_writesTheTableTheChartAndThePlan_andResumes(@TempDir Path dir) throws IOException {
         Path target = dir.resolve("cmp");
-        int code = run("--joints", "2,3", "--episodes", "1", "--train", "60", "--exploit", "10",
-                "--best-neighborhood", "2=4,3=2", "--goals", "radius", "--seed", "5", "--threads", "2",
-                "--out", target.toString());
-        assertEquals(0, code, err.toString());
+        String[] args = {"--joints", "2,3", "--episodes", "1", "--train", "60", "--exploit", "10",
+            "--best-neighborhood", "2=4,3=2", "--goals", "radius", "--seed", "5", "--threads", "2", "-q",
+            "--out", target.toString()};
+        assertEquals(0, run(args), err.toString());
         List<String> lines = Files.readAllLines(target.resolve("compare.csv"));
         assertEquals(1 + 4 * 2, lines.size());
         assertTrue(Files.size(target.resolve("compare.png")) > 0);
+        assertTrue(Files.readString(target.resolve("plan.txt")).contains("best_neighborhood=2=4.0,3=2.0\n"));
         assertTrue(out.toString().contains("8 rows"), out.toString());
         assertEquals("", err.toString());
+        assertEquals(0, run(args), err.toString());
+        assertEquals(lines, Files.readAllLines(target.resolve("compare.csv")), "a complete comparison runs nothing");
+        args[9] = "2=4,3=6";
+        assertEquals(2, run(args));
+        assertTrue(err.toString().contains("another plan, made with --best-neighborhood 2=4.0,3=2.0 (not 2=4.0,3=6.0)"),
+                err.toString());
     }
 
     @Test
     void outOfRangeValue_exitsWithUsageCodeAndAClearLine() {
         assertEquals(2, run("--joints", "1,3"));
-        assertEquals("joints must be >= 2, got 1", firstErrorLine());
+        assertEquals("cnl compare: joints must be >= 2, got 1 (see 'cnl compare --help')", firstErrorLine());
     }
 
     @Test
     void badEpisodes_exitsWithUsageCode() {
         assertEquals(2, run("--episodes", "0"));
-        assertEquals("episodes must be >= 1, got 0", firstErrorLine());
+        assertTrue(firstErrorLine().contains("--episodes must be >= 1, got 0"), firstErrorLine());
     }
 
     @Test
     void badPrecision_exitsWithUsageCode() {
         assertEquals(2, run("--precision", "2"));
-        assertEquals("precisionRange must be in (0, 1], got 2.0", firstErrorLine());
+        assertTrue(firstErrorLine().contains("precision must be in (0, 1], got 2.0"), firstErrorLine());
     }
 
     @Test
     void badNeighbourhood_exitsWithUsageCode() {
         assertEquals(2, run("--best-neighborhood", "2=-1"));
-        assertEquals("neighborhoodMultiplier must be finite and >= 0, got -1.0", firstErrorLine());
+        assertTrue(firstErrorLine().contains("k_N of 2 joints must be finite and >= 0, got -1.0"), firstErrorLine());
     }
 
     @Test
-    void unknownGoalSampling_exitsWithUsageCode() {
+    void unknownGoalSamplingOrMethod_exitsWithUsageCode() {
         assertEquals(2, run("--goals", "disk"));
-        assertTrue(firstErrorLine().contains("goals must be area or radius, got 'disk'"), firstErrorLine());
+        assertTrue(firstErrorLine().contains("'disk' is not one of area, radius"), firstErrorLine());
+        assertEquals(2, run("--method", "magic"));
+        assertTrue(err.toString().contains("method must be one of nearest-neighbour"), err.toString());
     }
 
     @Test
-    void notANumber_exitsWithUsageCode() {
+    void notANumberOrSeveralValuesForOne_exitsWithUsageCode() {
         assertEquals(2, run("--train", "many"));
         assertTrue(firstErrorLine().contains("--train"), firstErrorLine());
+        assertEquals(2, run("--train", "100,200"));
+        assertTrue(err.toString().contains("--train takes one value, got 2"), err.toString());
+    }
+
+    @Test
+    void outputThatIsAFile_isRefusedBeforeAnyWork(@TempDir Path dir) throws IOException {
+        Path file = Files.writeString(dir.resolve("taken"), "x");
+        assertEquals(2, run("--joints", "2", "--episodes", "1", "--out", file.toString()));
+        assertTrue(firstErrorLine().contains("exists and is not a directory"), firstErrorLine());
+        assertEquals("x", Files.readString(file));
+        assertFalse(Files.exists(dir.resolve("compare.csv")));
     }
 }

@@ -4,8 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.GoalSampling;
-import io.github.cnl.experiment.GridCell;
+import io.github.cnl.experiment.ArmAxes;
+import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.persist.ArmModelFile;
@@ -58,8 +59,8 @@ class RunSaveModelTest {
         int code = execute(new StringWriter(), new StringWriter(), "run", "--joints", "3", "--train", "120",
                 "--exploit", "5", "--episodes", "1", "-q", "--save-model", models.toString());
         assertEquals(0, code);
-        GridCell cell = new GridCell(3, 50, 0.03, 0, 1, 0.1, 120, 5, GoalSampling.AREA);
-        ExperienceParameters p = new SeedPlan(0, 1).experiences(List.of(cell)).get(0).parameters();
+        Cell cell = ArmStudies.sweepGrid().value(ArmAxes.TRAIN, 120).value(ArmAxes.EXPLOIT, 5).build().cells().get(0);
+        ExperienceParameters p = ArmStudies.parameters(cell, new SeedPlan(0, 1).seed(cell, 0));
         var saved = ArmModelFile.read(models.resolve("model-3j-e0.json"));
         assertEquals(LearningExperience.runDetailed(p).learner().snapshot(), saved.learner().snapshot());
     }

@@ -1,5 +1,6 @@
 package io.github.cnl.tasks.arm;
 
+import io.github.cnl.experiment.ComparisonExperience;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -42,7 +43,7 @@ class DampedLeastSquaresInverseModelTest {
     @Test
     void solve_threeJoints_errorIsPracticallyZeroOnEveryGoal() {
         PlanarArm arm = PlanarArm.equalSegments(3, 50);
-        ComparisonExperience experience = ComparisonExperience.create(arm, 0, 21, 1000, 200, GoalSampling.AREA);
+        ComparisonExperience experience = ComparisonExperience.create(arm, 21, 1000, 200, GoalSampling.AREA);
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
         dls.train(experience.training());
         for (Point2 goal : experience.goals()) {

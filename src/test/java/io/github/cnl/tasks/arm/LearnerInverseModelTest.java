@@ -33,20 +33,6 @@ class LearnerInverseModelTest {
     }
 
     @Test
-    void comparisonMethod_onTheSameSeed_scoresExactlyAsLearningExperience() {
-        ExperienceParameters p = experience(2, 4, 9);
-        ExperienceResult expected = LearningExperience.run(p);
-        PlanarArm arm = PlanarArm.equalSegments(2, p.armLength());
-        ComparisonExperience shared = ComparisonExperience.create(arm, 0, p.seed(), p.trainingCycles(),
-                p.exploitationCycles(), p.goals());
-        ComparisonMethod method = ComparisonMethod.learner("learner", LearnerInverseModel.Parameters.of(p), n -> 4);
-        ComparisonResult result = shared.evaluate(method);
-        assertEquals(expected.meanError(), result.meanError());
-        assertEquals(expected.medianError(), result.medianError());
-        assertEquals(expected.stdError(), result.stdError());
-    }
-
-    @Test
     void parametersOf_deriveTheLearnerSeedFromStreamThree() {
         ExperienceParameters p = experience(3, 2, 123);
         LearnerInverseModel.Parameters q = LearnerInverseModel.Parameters.of(p);

@@ -1,5 +1,6 @@
 package io.github.cnl.tasks.arm;
 
+import io.github.cnl.experiment.ComparisonExperience;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -76,10 +77,10 @@ class NearestNeighborInverseModelTest {
         double bound = radius * Math.sqrt(Math.PI / (2 * n * alpha)) / (2 * radius);
         assertTrue(alpha > 0.5 && bound < 0.05, "alpha = " + alpha + ", bound = " + bound);
 
-        ComparisonExperience experience = ComparisonExperience.create(arm, 0, 11, n, 200, GoalSampling.AREA);
-        ComparisonResult result = experience.evaluate(ComparisonMethod.nearestNeighbor());
-        assertTrue(result.meanError() <= bound, "mean E_T = " + result.meanError() + ", bound = " + bound);
-        assertTrue(result.meanError() > 0, "the goals are not training end points");
+        ComparisonExperience experience = ComparisonExperience.create(arm, 11, n, 200, GoalSampling.AREA);
+        double meanError = experience.evaluate(new NearestNeighborInverseModel()).get("mean_error");
+        assertTrue(meanError <= bound, "mean E_T = " + meanError + ", bound = " + bound);
+        assertTrue(meanError > 0, "the goals are not training end points");
     }
 
     @Test

@@ -1,10 +1,16 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.InverseModel;
+import io.github.cnl.tasks.arm.NearestNeighborInverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -15,7 +21,7 @@ class ComparisonExperienceTest {
 
     @Test
     void goals_areTheGoalStreamOfTheSeed() {
-        ComparisonExperience e = ComparisonExperience.create(arm, 2, 31, 40, 25, GoalSampling.RADIUS);
+        ComparisonExperience e = ComparisonExperience.create(arm, 31, 40, 25, GoalSampling.RADIUS);
         SeededRandom rng = new SeededRandom(SeededRandom.derive(31, 2));
         List<Point2> expected = new ArrayList<>();
         for (int i = 0; i < 25; i++) {
@@ -23,35 +29,41 @@ class ComparisonExperienceTest {
         }
         assertEquals(expected, e.goals());
         assertEquals(TrainingSet.forExperience(arm, 40, 31), e.training());
-        assertEquals(2, e.episode());
         assertEquals(arm, e.arm());
     }
 
     @Test
     void sameSeed_sameData_otherSeed_otherData() {
-        ComparisonExperience a = ComparisonExperience.create(arm, 0, 8, 30, 10, GoalSampling.AREA);
-        ComparisonExperience b = ComparisonExperience.create(arm, 0, 8, 30, 10, GoalSampling.AREA);
-        ComparisonExperience c = ComparisonExperience.create(arm, 0, 9, 30, 10, GoalSampling.AREA);
+        ComparisonExperience a = ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.AREA);
+        ComparisonExperience b = ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.AREA);
+        ComparisonExperience c = ComparisonExperience.create(arm, 9, 30, 10, GoalSampling.AREA);
         assertEquals(a, b);
         assertNotEquals(a.training(), c.training());
         assertNotEquals(a.goals(), c.goals());
     }
 
     @Test
+    void of_readsTheArmAndTheProtocolFromTheCell() {
+        Cell cell = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 30)
+                .value(ArmAxes.EXPLOIT, 10).value(ArmAxes.GOALS, GoalSampling.RADIUS)
+                .value(ArmAxes.METHOD, ComparisonMethod.NEAREST_NEIGHBOUR).build().cells().get(0);
+        assertEquals(ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.RADIUS), ComparisonExperience.of(cell, 8));
+    }
+
+    @Test
     void evaluate_goalsOnTrainingEndPoints_nearestNeighbourScoresZero() {
         TrainingSet data = TrainingSet.forExperience(arm, 50, 4);
-        ComparisonExperience e = new ComparisonExperience(0, 4, data, data.endPoints());
-        ComparisonResult r = e.evaluate(ComparisonMethod.nearestNeighbor());
-        assertEquals(0.0, r.meanError());
-        assertEquals(0.0, r.stdError());
-        assertEquals(3, r.joints());
-        assertEquals(4, r.seed());
+        Measures m = new ComparisonExperience(4, data, data.endPoints()).evaluate(new NearestNeighborInverseModel());
+        assertEquals(0.0, m.get("mean_error"));
+        assertEquals(0.0, m.get("std_error"));
+        assertEquals(List.of("mean_error", "median_error", "std_error", "train_s", "query_ms"),
+                List.copyOf(m.values().keySet()));
     }
 
     @Test
     void evaluate_answerOfTheWrongLength_throws() {
-        ComparisonExperience e = ComparisonExperience.create(arm, 0, 1, 10, 3, GoalSampling.AREA);
-        ComparisonMethod broken = new ComparisonMethod("broken", (a, s) -> new InverseModel() {
+        ComparisonExperience e = ComparisonExperience.create(arm, 1, 10, 3, GoalSampling.AREA);
+        InverseModel broken = new InverseModel() {
             @Override
             public String name() {
                 return "broken";
@@ -65,7 +77,7 @@ class ComparisonExperienceTest {
             public double[] solve(Point2 goal) {
                 return new double[2];
             }
-        });
+        };
         assertEquals("broken must answer 3 angles, got 2",
                 assertThrows(IllegalStateException.class, () -> e.evaluate(broken)).getMessage());
     }
@@ -74,10 +86,8 @@ class ComparisonExperienceTest {
     void badInput_throws() {
         TrainingSet data = TrainingSet.forExperience(arm, 5, 1);
         assertEquals("goals must hold >= 1 goal, got 0", assertThrows(IllegalArgumentException.class,
-                () -> new ComparisonExperience(0, 1, data, List.of())).getMessage());
-        assertEquals("episode must be >= 0, got -1", assertThrows(IllegalArgumentException.class,
-                () -> new ComparisonExperience(-1, 1, data, data.endPoints())).getMessage());
+                () -> new ComparisonExperience(1, data, List.of())).getMessage());
         assertEquals("goalCount must be >= 1, got 0", assertThrows(IllegalArgumentException.class,
-                () -> ComparisonExperience.create(arm, 0, 1, 5, 0, GoalSampling.AREA)).getMessage());
+                () -> ComparisonExperience.create(arm, 1, 5, 0, GoalSampling.AREA)).getMessage());
     }
 }

@@ -1,0 +1,54 @@
+package io.github.cnl.experiment;
+
+import io.github.cnl.tasks.arm.GoalSampling;
+
+/**
+ * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
+ * {@link #ARM_LENGTH}) enter the seed: cells that differ in a learner parameter, a protocol count,
+ * the goal sampling or the method share their experiences' postures and goals, so that comparing
+ * them is a paired comparison.
+ */
+public final class ArmAxes {
+
+    /** Number of joints of an arm of equal segments, at least 2; enters the seed. */
+    public static final Axis<Integer> JOINTS = Axis.ints("joints", 3, true, v -> v >= 2, ">= 2")
+            .describedAs("Joint counts");
+    /** Total arm length, finite and &gt; 0; enters the seed. */
+    public static final Axis<Double> ARM_LENGTH = Axis.doubles("arm_length", 50, true, v -> v > 0, "finite and > 0")
+            .describedAs("Total arm lengths");
+    /** Precision range ρ, in (0, 1]. */
+    public static final Axis<Double> PRECISION = Axis.doubles("precision", 0.03, false, v -> v > 0 && v <= 1,
+            "in (0, 1]").describedAs("Precision ranges ρ, in (0, 1]");
+    /** Neighbourhood multiplier k_N &ge; 0, 0 = no cooperation. */
+    public static final Axis<Double> NEIGHBORHOOD = Axis.doubles("neighborhood", 0, false, v -> v >= 0,
+            "finite and >= 0").describedAs("Neighbourhood multipliers k_N >= 0, 0 = no cooperation");
+    /** Error margin ε &gt; 0, in centiradians. */
+    public static final Axis<Double> ERROR_MARGIN = Axis.doubles("error_margin", 1, false, v -> v > 0,
+            "finite and > 0").describedAs("Error margins ε > 0, in centiradians");
+    /** Weight of endogenous situations, in (0, 1). */
+    public static final Axis<Double> ENDOGENOUS_WEIGHT = Axis.doubles("endogenous_weight", 0.1, false,
+            v -> v > 0 && v < 1, "in (0, 1)").describedAs("Weights of endogenous situations, in (0, 1)");
+    /** Learning cycles: training postures, at least 1. */
+    public static final Axis<Integer> TRAIN = Axis.ints("train", 1000, false, v -> v >= 1, ">= 1")
+            .describedAs("Learning cycles (training postures)");
+    /** Exploitation cycles: goals, at least 1. */
+    public static final Axis<Integer> EXPLOIT = Axis.ints("exploit", 200, false, v -> v >= 1, ">= 1")
+            .describedAs("Exploitation cycles (goals)");
+    /** How goals are drawn: uniform over the reachable area, or uniform radius. */
+    public static final Axis<GoalSampling> GOALS = Axis.enums("goals", GoalSampling.class, GoalSampling.AREA, false)
+            .describedAs("Goal sampling: area (uniform over the reachable area) or radius (uniform radius)");
+    /** The inverse model of a comparison, written by its name; methods sort by name. */
+    public static final Axis<ComparisonMethod> METHOD = Axis.of("method", ComparisonMethod.class,
+            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, false, ComparisonMethod::named, ComparisonMethod::csvName,
+            (a, b) -> a.csvName().compareTo(b.csvName()))
+            .describedAs("Methods compared: " + ComparisonMethod.names());
+    /** The comparison's best k_N by number of joints. */
+    public static final Axis<BestNeighborhoods> BEST_NEIGHBORHOOD = Axis.whole("best_neighborhood",
+            BestNeighborhoods.class, BestNeighborhoods.NONE, false, BestNeighborhoods::parse,
+            BestNeighborhoods::toString)
+            .describedAs("Best neighbourhood multiplier per number of joints for learner-kN-best, e.g. 2=4,3=6;"
+                    + " arms not listed get 8");
+
+    private ArmAxes() {
+    }
+}

@@ -1,0 +1,174 @@
+package io.github.cnl.experiment;
+
+import io.github.cnl.tasks.arm.ExperienceParameters;
+import io.github.cnl.tasks.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.LearningExperience;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+import java.util.function.Function;
+
+/**
+ * The two studies of the arm: the sweep of the learner's parameters ({@code episodes.csv},
+ * {@code summary.csv}) and the comparison of inverse models ({@code compare.csv}), both run by the
+ * one engine ({@link Sweep}, {@link Merge}).
+ */
+public final class ArmStudies {
+
+    /** The sweep study's name in plan files. */
+    public static final String SWEEP = "sweep";
+    /** The comparison study's name in plan files. */
+    public static final String COMPARE = "compare";
+
+    /** The sweep's metrics, in the columns' order; the two wall times last. */
+    public static final List<Metric> SWEEP_METRICS = List.of(Metric.real("mean_error"), Metric.real("median_error"),
+            Metric.real("std_error"), Metric.count("contexts"), Metric.count("endogenous_kept"),
+            Metric.count("endogenous_proposed"), Metric.real("mean_neighborhood"), Metric.count("created"),
+            Metric.count("destroyed"), Metric.count("extensions"), Metric.count("good"), Metric.count("bad"),
+            Metric.count("failed_fits"), Metric.wallTime("learning_s"), Metric.wallTime("exploitation_s"));
+
+    private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
+            ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(), SWEEP_METRICS);
+
+    private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
+            List.of(ArmAxes.METHOD, ArmAxes.JOINTS), List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
+                    ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS,
+                    ArmAxes.BEST_NEIGHBORHOOD),
+            List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
+                    Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
+                    Metric.wallTime(ComparisonExperience.QUERY_MS)));
+
+    /** Experiences per cell in the paper. */
+    public static final int PAPER_EPISODES = 15;
+
+    private ArmStudies() {
+    }
+
+    /** @return the sweep's schema: the nine axes of a learning experience as columns, and its metrics */
+    public static Schema sweepSchema() {
+        return SWEEP_SCHEMA;
+    }
+
+    /** @return the comparison's schema: method and joints as columns, the protocol and learners' values as settings */
+    public static Schema comparisonSchema() {
+        return COMPARE_SCHEMA;
+    }
+
+    /**
+     * The sweep study: each experience is {@code runner} on the cell's {@link #parameters}; its
+     * output beside {@code episodes.csv} is {@code summary.csv}.
+     *
+     * @param runner runs one learning experience, {@link ExperienceRunner#learning()} but in tests
+     * @return the study
+     */
+    public static Study sweep(ExperienceRunner runner) {
+        Objects.requireNonNull(runner, "runner");
+        ExperienceFunction function = new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                return measures(runner.run(parameters(cell, seed)));
+            }
+
+            @Override
+            public void check(Cell cell) {
+                LearningExperience.learnerConfig(parameters(cell, 0));
+            }
+        };
+        return new Study(SWEEP_SCHEMA, function, List.of(new SummaryCsv()));
+    }
+
+    /**
+     * The comparison study: each experience trains the cell's method on the shared data of its seed
+     * ({@link ComparisonExperience}).
+     *
+     * @param chart draws the rows beside {@code compare.csv}, or null for none
+     * @return the study
+     */
+    public static Study comparison(ResultWriter chart) {
+        ExperienceFunction function = (cell, seed) -> {
+            ComparisonExperience data = ComparisonExperience.of(cell, seed);
+            return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+        };
+        return new Study(COMPARE_SCHEMA, function, chart == null ? List.of() : List.of(chart));
+    }
+
+    /**
+     * @param runner runs one learning experience for the sweep
+     * @param chart draws the comparison's rows, or null
+     * @return the study of a name, or null for an unknown name (for {@link Merge})
+     */
+    public static Function<String, Study> byName(ExperienceRunner runner, ResultWriter chart) {
+        return name -> switch (name) {
+            case SWEEP -> sweep(runner);
+            case COMPARE -> comparison(chart);
+            default -> null;
+        };
+    }
+
+    /**
+     * The parameters of one learning experience of a sweep cell.
+     *
+     * @param cell a cell of the sweep
+     * @param seed the experience's seed
+     * @return the parameters (validated by the arm package too)
+     * @throws IllegalArgumentException if the arm package rejects the configuration
+     */
+    public static ExperienceParameters parameters(Cell cell, long seed) {
+        return new ExperienceParameters(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH),
+                cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
+                cell.get(ArmAxes.ENDOGENOUS_WEIGHT), cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT),
+                cell.get(ArmAxes.GOALS), seed);
+    }
+
+    /**
+     * @param r a learning experience's result
+     * @return its values under the sweep's metric names
+     */
+    public static Measures measures(ExperienceResult r) {
+        double[] v = {r.meanError(), r.medianError(), r.stdError(), r.contexts(), r.endogenousKept(),
+            r.endogenousProposed(), r.meanNeighborhoodSize(), r.contextsCreated(), r.contextsDestroyed(),
+            r.extensions(), r.goodPredictions(), r.badPredictions(), r.failedFits(), r.learningSeconds(),
+            r.exploitationSeconds()};
+        Measures.Builder b = Measures.builder();
+        for (int i = 0; i < v.length; i++) {
+            b.put(SWEEP_METRICS.get(i).name(), v[i]);
+        }
+        return b.build();
+    }
+
+    /** @return a grid builder of the sweep, every axis at its default (the paper's single values) */
+    public static Grid.Builder sweepGrid() {
+        return Grid.builder(SWEEP_SCHEMA);
+    }
+
+    /**
+     * The paper's grid (§4): joints 2, 3, 6, 10, 20, 30; ρ 0.01 and 0.03; k_N 0, 2, ..., 16; the
+     * other axes at their defaults (ε 1, endogenous weight 0.1, 1000 learning and 200 exploitation
+     * cycles, goals uniform over the area).
+     *
+     * @return the grid of 108 cells
+     */
+    public static Grid paperGrid() {
+        return sweepGrid().values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+                .values(ArmAxes.PRECISION, List.of(0.01, 0.03))
+                .values(ArmAxes.NEIGHBORHOOD, Arrays.asList(0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0)).build();
+    }
+
+    /**
+     * @param shard the part to run
+     * @return the paper's plan: its grid, {@value #PAPER_EPISODES} episodes per cell from seed 0
+     */
+    public static Plan paperPlan(ShardSpec shard) {
+        return new Plan(paperGrid(), new SeedPlan(0, PAPER_EPISODES), shard);
+    }
+
+    /**
+     * @return a grid builder of the comparison with its defaults: joints 2, 3, 6, 10, 20, 30, every
+     *     method, the other axes at their defaults
+     */
+    public static Grid.Builder comparisonGrid() {
+        return Grid.builder(COMPARE_SCHEMA).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+                .values(ArmAxes.METHOD, List.of(ComparisonMethod.values()));
+    }
+}

@@ -1,0 +1,110 @@
+package io.github.cnl.experiment;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Objects;
+import java.util.Set;
+
+/**
+ * The shape of a study's results: its name, the file its rows go to, the axes written as columns
+ * (in column and sort order), the axes fixed for a whole plan (settings, recorded in the plan file
+ * but not in the rows), and the metrics. A row is the column axes, {@code episode}, {@code seed},
+ * then the metrics.
+ *
+ * @param name the study's name, as in plan files, e.g. {@code sweep}
+ * @param rowsFile the rows file's name, e.g. {@code episodes.csv}
+ * @param columns the axes written in each row, at least one
+ * @param settings the axes with one value per plan, not written in rows
+ * @param metrics the result columns, at least one
+ */
+public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
+        List<Metric> metrics) {
+
+    /** The column after the axes: the experience's number within its cell, from 0. */
+    public static final String EPISODE = "episode";
+    /** The column after the episode: the experience's seed. */
+    public static final String SEED = "seed";
+
+    /**
+     * Copies the lists and checks that every name is distinct.
+     *
+     * @param name the study's name, as in plan files, e.g. {@code sweep}
+     * @param rowsFile the rows file's name, e.g. {@code episodes.csv}
+     * @param columns the axes written in each row, at least one
+     * @param settings the axes with one value per plan, not written in rows
+     * @param metrics the result columns, at least one
+     * @throws IllegalArgumentException if a list that needs one is empty or two names repeat
+     */
+    public Schema {
+        Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(rowsFile, "rowsFile");
+        columns = List.copyOf(columns);
+        settings = List.copyOf(settings);
+        metrics = List.copyOf(metrics);
+        if (columns.isEmpty() || metrics.isEmpty()) {
+            throw new IllegalArgumentException("a schema needs at least one column axis and one metric");
+        }
+        Set<String> names = new HashSet<>(List.of(EPISODE, SEED));
+        for (Axis<?> a : axes(columns, settings)) {
+            if (!names.add(a.name())) {
+                throw new IllegalArgumentException("name " + a.name() + " used twice in schema " + name);
+            }
+        }
+        for (Metric m : metrics) {
+            if (!names.add(m.name())) {
+                throw new IllegalArgumentException("name " + m.name() + " used twice in schema " + name);
+            }
+        }
+    }
+
+    private static List<Axis<?>> axes(List<Axis<?>> columns, List<Axis<?>> settings) {
+        List<Axis<?>> all = new ArrayList<>(columns);
+        all.addAll(settings);
+        return all;
+    }
+
+    /** @return the column axes, then the settings: the order of a {@link Cell}'s values */
+    public List<Axis<?>> axes() {
+        return axes(columns, settings);
+    }
+
+    /**
+     * @param axisName an axis name
+     * @return its position in {@link #axes()}
+     * @throws IllegalArgumentException if the schema has no such axis
+     */
+    public int indexOf(String axisName) {
+        List<Axis<?>> all = axes();
+        for (int i = 0; i < all.size(); i++) {
+            if (all.get(i).name().equals(axisName)) {
+                return i;
+            }
+        }
+        throw new IllegalArgumentException("study " + name + " has no axis " + axisName);
+    }
+
+    /** @return every column of the rows file, in order */
+    public List<String> header() {
+        List<String> h = new ArrayList<>();
+        columns.forEach(a -> h.add(a.name()));
+        h.add(EPISODE);
+        h.add(SEED);
+        metrics.forEach(m -> h.add(m.name()));
+        return List.copyOf(h);
+    }
+
+    /** @return the header line of the rows file */
+    public String headerLine() {
+        return String.join(",", header());
+    }
+
+    /** @return how many trailing metrics are wall times, all of them last */
+    public int wallTimeColumns() {
+        int n = 0;
+        for (int i = metrics.size() - 1; i >= 0 && metrics.get(i).wallTime(); i--) {
+            n++;
+        }
+        return n;
+    }
+}
