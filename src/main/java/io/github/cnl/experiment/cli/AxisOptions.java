@@ -42,8 +42,9 @@ final class AxisOptions {
         Grid defaults = command.defaults().build();
         for (Axis<?> axis : schema.axes()) {
             boolean one = command.single() || schema.settings().contains(axis);
+            String text = defaults.text(axis);
             spec.addOption(OptionSpec.builder(axis.option()).type(String.class).paramLabel(one ? "VALUE" : "LIST")
-                    .description(axis.description() + " (default: " + defaults.text(axis) + ").").build());
+                    .description(axis.description() + " (default: " + (text.isEmpty() ? "none" : text) + ").").build());
         }
     }
 

@@ -5,6 +5,7 @@ import io.github.cnl.experiment.ArmPictures;
 
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Progress;
+import io.github.cnl.experiment.ShardSpec;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -45,9 +46,9 @@ final class Cli {
     }
 
     /** Reads {@code --shard i/N}. */
-    static io.github.cnl.experiment.ShardSpec shard(String text) {
+    static ShardSpec shard(String text) {
         try {
-            return io.github.cnl.experiment.ShardSpec.parse(text);
+            return ShardSpec.parse(text);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("--" + e.getMessage(), e);
         }

@@ -306,4 +306,56 @@ class CnlCommandTest {
         }
         return at;
     }
+
+    @Test
+    void quiet_silencesTheInfoLogLinesOfTheFigures() throws IOException {
+        Path sweep = dir.resolve("out");
+        assertEquals(0, cnl("sweep --quiet --joints 2 --neighborhood 4 --episodes 1 " + TINY + " --out " + sweep).code());
+        java.util.logging.Logger root = java.util.logging.Logger.getLogger("");
+        List<java.util.logging.LogRecord> records = new ArrayList<>();
+        java.util.logging.Handler capture = new java.util.logging.Handler() {
+            @Override
+            public void publish(java.util.logging.LogRecord r) {
+                if (root.isLoggable(r.getLevel())) {
+                    records.add(r);
+                }
+            }
+
+            @Override
+            public void flush() {
+            }
+
+            @Override
+            public void close() {
+            }
+        };
+        root.addHandler(capture);
+        try {
+            assertEquals(0, cnl("figures --no-arm --in " + sweep + " --out " + dir.resolve("f1")).code());
+            assertTrue(records.stream().anyMatch(r -> r.getLevel() == java.util.logging.Level.INFO),
+                    "the figures note what they skip");
+            records.clear();
+            assertEquals(0, cnl("figures --no-arm -q --in " + sweep + " --out " + dir.resolve("f2")).code());
+            assertEquals(List.of(), records, "-q: no INFO line");
+        } finally {
+            root.removeHandler(capture);
+        }
+    }
+
+    @Test
+    void withoutOut_commandsWriteIntoCnlCommandInTheWorkingDirectory_neverIntoExperiments() throws Exception {
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java")
+                .toString(), "-cp", System.getProperty("java.class.path"), CnlCommand.class.getName(), "compare",
+                "--joints", "2", "--episodes", "1", "--train", "30", "--exploit", "5", "--method", "nearest-neighbour",
+                "-q"));
+        Process p = new ProcessBuilder(command).directory(dir.toFile()).redirectErrorStream(true).start();
+        String output = new String(p.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        assertEquals(0, p.waitFor(), output);
+        assertEquals(2, Files.readAllLines(dir.resolve("cnl-compare").resolve("compare.csv")).size());
+        assertFalse(Files.exists(dir.resolve("experiments")));
+        for (String sub : List.of("sweep", "compare", "reproduce", "demo", "merge")) {
+            String help = cnl(sub + " --help").out().replaceAll("\\s+", " ");
+            assertTrue(help.contains("cnl-" + sub + " in the working directory"), help);
+        }
+    }
 }
