@@ -1,11 +1,11 @@
 package io.github.cnl.core;
 
 import io.github.cnl.amas.Agent;
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 
 /**
- * A context agent {@code C = {R, f, c}}: validity ranges, a local affine model and an integer
- * confidence (ALGORITHM.md §1). In a learning cycle it is activated only if it is valid for the
+ * A context agent {@code C = {R, f, c}}: validity ranges, a local model of one affine function per
+ * output and an integer confidence (ALGORITHM.md §1). In a learning cycle it is activated only if it is valid for the
  * situation or in its neighbourhood; then it is judged if valid ({@link #onDecide()}, which first
  * notes its half-widths for a creation), applies its judgement and destroys itself if it became
  * useless ({@link #onAct()}). The learner's system-level rules (best context, extension, creation,
@@ -14,7 +14,7 @@ import io.github.cnl.core.model.MillerLocalModel;
 public final class ContextAgent extends Agent<ContextLearner, LearningEnvironment> {
 
     private final ValidityBox box;
-    private final MillerLocalModel model;
+    private final LocalModel model;
     private int confidence;
     private int absorbed;
     private final double[] notedHalfWidths;
@@ -24,7 +24,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     private final int[][] indexCells = new int[ContextIndex.slots()][];
     private int visitStamp;
 
-    ContextAgent(ContextLearner learner, ValidityBox box, MillerLocalModel model) {
+    ContextAgent(ContextLearner learner, ValidityBox box, LocalModel model) {
         super(learner);
         this.box = box;
         this.model = model;
@@ -34,7 +34,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     ContextAgent(ContextLearner learner, ContextState state) {
         super(learner, state.id());
         this.box = new ValidityBox(state.start(), state.end());
-        this.model = new MillerLocalModel(state.coefficients());
+        this.model = LocalModel.of(state.models());
         this.confidence = state.confidence();
         this.absorbed = state.absorbed();
         this.notedHalfWidths = new double[box.dimension()];
@@ -52,8 +52,9 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
             for (int i = 0; i < notedHalfWidths.length; i++) {
                 notedHalfWidths[i] = box.halfWidth(i);
             }
-            error = amas().errorOf(model, p, environment().oracle());
-            judgement = error <= amas().config().errorMargin() ? Judgement.GOOD : Judgement.BAD;
+            double[] oracle = environment().oracle();
+            error = amas().errorOf(model, p, oracle);
+            judgement = amas().isGood(model, p, oracle, error) ? Judgement.GOOD : Judgement.BAD;
             judgedInCycle = amas().cycles();
         }
     }
@@ -119,7 +120,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
         return box;
     }
 
-    MillerLocalModel model() {
+    LocalModel model() {
         return model;
     }
 
@@ -128,6 +129,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
         return judgedInCycle == amas().cycles() ? judgement : Judgement.NONE;
     }
 
+    /** @return the error of the judgement of the current cycle, as {@link ContextLearner} measures it for tie-breaks */
     double error() {
         return error;
     }
@@ -164,10 +166,18 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
 
     /** @return an immutable view of this context */
     public ContextSnapshot snapshot() {
-        return new ContextSnapshot(id(), box.starts(), box.ends(), confidence, model.coefficients());
+        return new ContextSnapshot(id(), box.starts(), box.ends(), confidence, coefficients());
     }
 
     ContextState state() {
-        return new ContextState(id(), box.starts(), box.ends(), confidence, model.coefficients(), absorbed);
+        return new ContextState(id(), box.starts(), box.ends(), confidence, coefficients(), absorbed);
+    }
+
+    private double[][] coefficients() {
+        double[][] a = new double[model.outputs()][];
+        for (int k = 0; k < a.length; k++) {
+            a[k] = model.coefficients(k);
+        }
+        return a;
     }
 }

@@ -3,7 +3,7 @@ package io.github.cnl.core;
 import io.github.cnl.amas.Agent;
 import io.github.cnl.amas.Amas;
 import io.github.cnl.amas.ExecutionPolicy;
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,8 +14,8 @@ import java.util.Objects;
 
 /**
  * A context learner with cooperative neighbourhood learning: an AMAS of {@link ContextAgent}s that
- * learns a function of n perceptions from exogenous learning situations (ALGORITHM.md §1-6; the
- * paper's §2.3-3.4).
+ * learns a function of n perceptions to m outputs from exogenous learning situations (ALGORITHM.md
+ * §1-6; the paper's §2.3-3.4).
  *
  * <p>Each {@link #learn} is one AMAS cycle that activates only the contexts the situation concerns:
  * the valid ones and the neighbourhood, found through a spatial index. Step 1 (perceive, scales,
@@ -31,6 +31,25 @@ import java.util.Objects;
  * double y = learner.predict(new double[] {0.1, 0.2});
  * }</pre>
  *
+ * <p>With m &gt; 1 outputs ({@link LearnerConfig#outputs()}) every context has one box, one
+ * confidence and one affine function per output, and the rules read: a context's prediction is good
+ * when every output is within its own error margin, so one output that misses makes it bad; where
+ * the rules compare errors (the best context among equally confident ones), the error of a
+ * prediction is the largest ratio {@code error_k / margin_k} over the outputs (with one output, the
+ * error itself, which orders the same way); extension needs a model good on every output, and a new
+ * context copies the model of the closest surviving neighbour good on every output, else the
+ * constants O; an endogenous situation is kept only when every output is within its own prediction
+ * neighbourhood radius {@code k_N * span_O,k * rho} of the best context's last prediction. The
+ * single-output calls ({@link #learn(double[], double)}, {@link #predict(double[])}) are the m = 1
+ * case and refuse a learner of several outputs.
+ *
+ * <pre>{@code
+ * ContextLearner two = new ContextLearner(LearnerConfig.builder().perceptions(2).outputs(2)
+ *         .errorMargins(0.1, 0.5).seed(7).build());
+ * two.learn(new double[] {0.1, 0.2}, new double[] {3.0, -1.0});
+ * double[] ys = two.predictAll(new double[] {0.1, 0.2});
+ * }</pre>
+ *
  * <p>Every public method validates its arguments before touching anything: a rejected call leaves
  * the learner exactly as it was. The same configuration (seed included) and the same calls give
  * bit-identical results. Not thread-safe; exploitation reads but never changes what was learnt.
@@ -39,6 +58,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
 
     private final LearnerConfig config;
     private final int n;
+    private final int m;
     private final Scales scales;
     private final ContextIndex index;
     private final Counters counters = new Counters();
@@ -51,7 +71,9 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final double[] lo;
     private final double[] hi;
     private final double[][] oneX = new double[1][];
-    private final double[] oneY = new double[1];
+    private final double[][] oneY = new double[1][];
+    private final double[] oracle;
+    private final double[] lastPrediction;
 
     /**
      * A learner with no context yet.
@@ -66,6 +88,9 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         super(new LearningEnvironment(random), ExecutionPolicy.TWO_PHASES);
         this.config = config;
         this.n = config.perceptions();
+        this.m = config.outputs();
+        this.oracle = new double[m];
+        this.lastPrediction = new double[m];
         this.scales = new Scales(config);
         this.index = new ContextIndex(n);
         this.unproductive = new UnproductiveSituation(this, n);
@@ -81,22 +106,51 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         return config;
     }
 
-    /** @return the number of perceptions */
+    /** @return the number of perceptions n */
     public int perceptions() {
         return n;
     }
 
+    /** @return the number of outputs m */
+    public int outputs() {
+        return m;
+    }
+
     /**
-     * Learns one exogenous learning situation {@code (P, O)}: one learning cycle.
+     * Learns one exogenous learning situation {@code (P, O)} of m outputs: one learning cycle.
+     *
+     * @param perceptions the perception vector P, n finite values (not modified)
+     * @param oracle the oracle values O, m finite values (not modified)
+     * @throws IllegalArgumentException if P or O has the wrong length or a value that is not finite;
+     *     the learner is then unchanged
+     */
+    public void learn(double[] perceptions, double[] oracle) {
+        Inputs.perceptions(perceptions, n, "perceptions");
+        Inputs.oracle(oracle, m);
+        System.arraycopy(oracle, 0, this.oracle, 0, m);
+        run(perceptions);
+    }
+
+    /**
+     * Learns one exogenous learning situation {@code (P, O)} of a learner of one output: one
+     * learning cycle.
      *
      * @param perceptions the perception vector P, n finite values (not modified)
      * @param oracle the oracle value O, finite
      * @throws IllegalArgumentException if P has the wrong length or a value that is not finite, or O
      *     is not finite; the learner is then unchanged
+     * @throws IllegalStateException if the learner has several outputs: use
+     *     {@link #learn(double[], double[])}
      */
     public void learn(double[] perceptions, double oracle) {
+        requireOneOutput("learn(double[] perceptions, double oracle)", "learn(double[] perceptions, double[] oracle)");
         Inputs.perceptions(perceptions, n, "perceptions");
         Inputs.finite(oracle, "oracle");
+        this.oracle[0] = oracle;
+        run(perceptions);
+    }
+
+    private void run(double[] perceptions) {
         environment().present(perceptions.clone(), oracle);
         cycle();
         if (!listeners.isEmpty()) {
@@ -106,23 +160,45 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         }
     }
 
+    private void requireOneOutput(String call, String instead) {
+        if (m != 1) {
+            throw new IllegalStateException(call + " is for a learner of one output; this learner has " + m
+                    + " outputs: call " + instead);
+        }
+    }
+
     /**
-     * Predicts the output for a full perception vector (ALGORITHM.md §5).
+     * Predicts the output of a learner of one output for a full perception vector (ALGORITHM.md §5).
      *
      * @param perceptions n finite values (not modified)
      * @return the prediction of the answering context
      * @throws IllegalArgumentException if the vector is malformed
-     * @throws IllegalStateException if nothing was learnt yet
+     * @throws IllegalStateException if nothing was learnt yet, or the learner has several outputs
+     *     (use {@link #predictAll(double[])})
      */
     public double predict(double[] perceptions) {
+        requireOneOutput("predict(double[] perceptions)", "predictAll(double[] perceptions)");
         return exploitFull(perceptions).prediction();
+    }
+
+    /**
+     * Predicts every output for a full perception vector (ALGORITHM.md §5): the answering context's
+     * m predictions.
+     *
+     * @param perceptions n finite values (not modified)
+     * @return the m predictions of the answering context
+     * @throws IllegalArgumentException if the vector is malformed
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    public double[] predictAll(double[] perceptions) {
+        return exploitFull(perceptions).predictions();
     }
 
     /**
      * Exploits the learnt contexts with every perception given.
      *
      * @param perceptions n finite values (not modified)
-     * @return the prediction, the (unchanged) perceptions and the answering context
+     * @return the m predictions, the (unchanged) perceptions and the answering context
      * @throws IllegalArgumentException if the vector is malformed
      * @throws IllegalStateException if nothing was learnt yet
      */
@@ -142,7 +218,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      *
      * @param givenIndices the perceptions given, each in [0, n), none repeated (not modified)
      * @param givenValues their finite values, in the same order (not modified)
-     * @return the completed perceptions, the prediction and the answering context
+     * @return the completed perceptions, the m predictions and the answering context
      * @throws IllegalArgumentException if an index is out of range or repeated, the lengths differ or
      *     a value is not finite
      * @throws IllegalStateException if nothing was learnt yet
@@ -211,7 +287,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         Objects.requireNonNull(state, "state");
         ContextLearner learner = new ContextLearner(state.config(), SeededRandom.fromState(state.randomState()));
         LearnerStatistics s = state.statistics();
-        learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.oracleMin(), state.oracleMax(),
+        learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.outputMin(), state.outputMax(),
                 state.referenceSpans(), s.learningCycles() > 0);
         learner.index.rebuild(List.of(), learner.scales.maxLength(), learner.scales.span());
         learner.restoreCounters(state.nextContextId(), s.learningCycles());
@@ -291,7 +367,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     @Override
     protected void onSystemCycleEnd() {
         double[] p = environment().perceptions();
-        double oracle = environment().oracle();
+        double[] oracle = environment().oracle();
         ContextAgent best = null;
         for (ContextAgent c : valid) {
             if (c.judgement() == Judgement.GOOD && !c.isDestroyed() && (best == null
@@ -310,7 +386,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
                 (a, b) -> Long.compare(a.id(), b.id())) >= 0;
         counters.neighborhoodSizeSum += neighbours.size() - (bestIsNeighbour ? 1 : 0);
         if (config.cooperative()) {
-            cooperation.cooperate(best, neighbours, p, best.model().predict(p));
+            best.model().predictAll(p, lastPrediction);
+            cooperation.cooperate(best, neighbours, p, lastPrediction);
         }
     }
 
@@ -339,13 +416,45 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         return index;
     }
 
-    double errorOf(MillerLocalModel model, double[] p, double oracle) {
-        double e = Math.abs(model.predict(p) - oracle);
-        return config.predictionError() == PredictionError.ORTHOGONAL ? e / model.slopeNorm() : e;
+    /** The error of output {@code k}'s prediction at {@code (p, oracle)}, absolute or orthogonal. */
+    private double outputError(LocalModel model, double[] p, double[] oracle, int k) {
+        double e = Math.abs(model.predict(k, p) - oracle[k]);
+        return config.predictionError() == PredictionError.ORTHOGONAL ? e / model.slopeNorm(k) : e;
     }
 
-    boolean isGoodAt(MillerLocalModel model, double[] p, double oracle) {
-        return errorOf(model, p, oracle) <= config.errorMargin();
+    /**
+     * The error by which the rules compare predictions: with one output the output's error; with
+     * several, the largest ratio {@code error_k / margin_k}.
+     */
+    double errorOf(LocalModel model, double[] p, double[] oracle) {
+        if (m == 1) {
+            return outputError(model, p, oracle, 0);
+        }
+        double[] margins = config.errorMarginsView();
+        double worst = 0;
+        for (int k = 0; k < m; k++) {
+            worst = Math.max(worst, outputError(model, p, oracle, k) / margins[k]);
+        }
+        return worst;
+    }
+
+    /**
+     * @param error {@link #errorOf} of the same arguments
+     * @return whether every output is within its own margin
+     */
+    boolean isGood(LocalModel model, double[] p, double[] oracle, double error) {
+        return m == 1 ? error <= config.errorMarginsView()[0] : isGoodAt(model, p, oracle);
+    }
+
+    /** @return whether every output's error is at most its own margin */
+    boolean isGoodAt(LocalModel model, double[] p, double[] oracle) {
+        double[] margins = config.errorMarginsView();
+        for (int k = 0; k < m; k++) {
+            if (!(outputError(model, p, oracle, k) <= margins[k])) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Updates a context's model with the current exogenous situation at the learning weight. */
@@ -353,19 +462,15 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         oneX[0] = environment().perceptions();
         oneY[0] = environment().oracle();
         ValidityBox box = c.box();
-        if (!c.model().update(oneX, oneY, 1, config.learningWeight(), box.startsView(), box.endsView(),
-                environment().random())) {
-            counters.failedFits++;
-        }
+        counters.failedFits += c.model().update(oneX, oneY, 1, config.learningWeight(), box.startsView(),
+                box.endsView(), environment().random());
         c.absorbed();
     }
 
-    void learnEndogenous(ContextAgent best, double[][] xs, double[] ys, int count) {
+    void learnEndogenous(ContextAgent best, double[][] xs, double[][] ys, int count) {
         ValidityBox box = best.box();
-        if (!best.model().update(xs, ys, count, config.endogenousWeight(), box.startsView(), box.endsView(),
-                environment().random())) {
-            counters.failedFits++;
-        }
+        counters.failedFits += best.model().update(xs, ys, count, config.endogenousWeight(), box.startsView(),
+                box.endsView(), environment().random());
     }
 
     void judged(ContextAgent c, boolean good, double error) {

@@ -9,11 +9,11 @@ import java.util.Arrays;
  * @param start the start of each validity range
  * @param end the end of each validity range
  * @param confidence the confidence
- * @param coefficients {@code a_0, ..., a_n} of the local model
+ * @param models one row {@code a_k,0, ..., a_k,n} of coefficients per output k of the local model
  * @param absorbed exogenous situations absorbed by the model (creation, good judgements, young
  *     updates, extensions)
  */
-public record ContextState(long id, double[] start, double[] end, int confidence, double[] coefficients,
+public record ContextState(long id, double[] start, double[] end, int confidence, double[][] models,
         int absorbed) {
 
     /**
@@ -23,19 +23,25 @@ public record ContextState(long id, double[] start, double[] end, int confidence
      * @param start the start of each validity range
      * @param end the end of each validity range
      * @param confidence the confidence
-     * @param coefficients {@code a_0, ..., a_n} of the local model
+     * @param models one row {@code a_k,0, ..., a_k,n} of coefficients per output k, at least one
      * @param absorbed exogenous situations absorbed by the model (creation, good judgements, young
      *     updates, extensions)
-     * @throws IllegalArgumentException if the lengths do not fit one dimension, a range is not finite
-     *     with start &lt; end, a coefficient is not finite or absorbed &lt; 0
+     * @throws IllegalArgumentException if the lengths do not fit one dimension, there is no output, a
+     *     range is not finite with start &lt; end, a coefficient is not finite or absorbed &lt; 0
      */
     public ContextState {
         start = start.clone();
         end = end.clone();
-        coefficients = coefficients.clone();
-        if (start.length != end.length || coefficients.length != start.length + 1) {
-            throw new IllegalArgumentException("context " + id + ": " + start.length + " starts, " + end.length
-                    + " ends and " + coefficients.length + " coefficients do not fit one dimension");
+        models = ContextSnapshot.deepCopy(models);
+        if (models.length < 1) {
+            throw new IllegalArgumentException("context " + id + ": a context has at least one output, got none");
+        }
+        for (int k = 0; k < models.length; k++) {
+            if (start.length != end.length || models[k].length != start.length + 1) {
+                throw new IllegalArgumentException("context " + id + ": " + start.length + " starts, " + end.length
+                        + " ends and " + models[k].length + " coefficients"
+                        + (models.length == 1 ? "" : " for output " + k) + " do not fit one dimension");
+            }
         }
         for (int i = 0; i < start.length; i++) {
             if (!(start[i] < end[i]) || !Double.isFinite(start[i]) || !Double.isFinite(end[i])) {
@@ -43,14 +49,31 @@ public record ContextState(long id, double[] start, double[] end, int confidence
                         + end[i] + "] must be finite with start < end");
             }
         }
-        for (double a : coefficients) {
-            if (!Double.isFinite(a)) {
-                throw new IllegalArgumentException("context " + id + ": coefficient " + a + " is not finite");
+        for (double[] row : models) {
+            for (double a : row) {
+                if (!Double.isFinite(a)) {
+                    throw new IllegalArgumentException("context " + id + ": coefficient " + a + " is not finite");
+                }
             }
         }
         if (absorbed < 0) {
             throw new IllegalArgumentException("context " + id + ": absorbed must be >= 0, got " + absorbed);
         }
+    }
+
+    /**
+     * The state of a context of one output.
+     *
+     * @param id the context's id
+     * @param start the start of each validity range
+     * @param end the end of each validity range
+     * @param confidence the confidence
+     * @param coefficients {@code a_0, ..., a_n} of the local model
+     * @param absorbed exogenous situations absorbed by the model
+     * @throws IllegalArgumentException as the canonical constructor
+     */
+    public ContextState(long id, double[] start, double[] end, int confidence, double[] coefficients, int absorbed) {
+        this(id, start, end, confidence, new double[][] {coefficients}, absorbed);
     }
 
     /** @return the start of each validity range (a copy) */
@@ -65,21 +88,45 @@ public record ContextState(long id, double[] start, double[] end, int confidence
         return end.clone();
     }
 
-    /** @return {@code a_0, ..., a_n} of the local model (a copy) */
+    /** @return one row of coefficients per output (a deep copy) */
     @Override
+    public double[][] models() {
+        return ContextSnapshot.deepCopy(models);
+    }
+
+    /** @return the number of outputs m */
+    public int outputs() {
+        return models.length;
+    }
+
+    /**
+     * @return {@code a_0, ..., a_n} of the local model of a context of one output (a copy)
+     * @throws IllegalStateException if the context has several outputs: use {@link #models()}
+     */
     public double[] coefficients() {
-        return coefficients.clone();
+        if (models.length != 1) {
+            throw new IllegalStateException("coefficients() is for a context of one output; this one has "
+                    + models.length + " outputs: use models()");
+        }
+        return models[0].clone();
     }
 
     @Override
     public boolean equals(Object o) {
         return o instanceof ContextState c && id == c.id && confidence == c.confidence && absorbed == c.absorbed
                 && Arrays.equals(start, c.start) && Arrays.equals(end, c.end)
-                && Arrays.equals(coefficients, c.coefficients);
+                && Arrays.deepEquals(models, c.models);
     }
 
     @Override
     public int hashCode() {
         return Long.hashCode(id) * 31 + Arrays.hashCode(start) * 17 + Arrays.hashCode(end) + confidence;
+    }
+
+    @Override
+    public String toString() {
+        return "ContextState[id=" + id + ", start=" + Arrays.toString(start) + ", end=" + Arrays.toString(end)
+                + ", confidence=" + confidence + ", models=" + Arrays.deepToString(models) + ", absorbed=" + absorbed
+                + "]";
     }
 }

@@ -7,15 +7,24 @@ final class Inputs {
     }
 
     static void perceptions(double[] p, int n, String name) {
-        if (p == null) {
+        vector(p, n, name, name, name.substring(0, name.length() - 1));
+    }
+
+    /** Checks an oracle vector of {@code m} values; messages say "oracle" and "oracle k". */
+    static void oracle(double[] o, int m) {
+        vector(o, m, "oracle", m == 1 ? "oracle value" : "oracle values", "oracle");
+    }
+
+    private static void vector(double[] v, int length, String name, String plural, String element) {
+        if (v == null) {
             throw new IllegalArgumentException(name + " must not be null");
         }
-        if (p.length != n) {
-            throw new IllegalArgumentException("expected " + n + " " + name + ", got " + p.length);
+        if (v.length != length) {
+            throw new IllegalArgumentException("expected " + length + " " + plural + ", got " + v.length);
         }
-        for (int i = 0; i < n; i++) {
-            if (!Double.isFinite(p[i])) {
-                finite(p[i], name.substring(0, name.length() - 1) + " " + i);
+        for (int i = 0; i < length; i++) {
+            if (!Double.isFinite(v[i])) {
+                finite(v[i], element + " " + i);
             }
         }
     }

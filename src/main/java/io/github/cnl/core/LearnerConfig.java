@@ -1,13 +1,20 @@
 package io.github.cnl.core;
 
+import java.util.Arrays;
 import java.util.Objects;
 
 /**
  * The parameters of a {@link ContextLearner} (ALGORITHM.md §2): immutable, validated by
  * {@link #builder()} and by the canonical constructor alike.
  *
+ * <p>A learner learns m &ge; 1 outputs of the same n perceptions; each output k has its own error
+ * margin ε<sub>k</sub>, in that output's units: a prediction is good when every output is within
+ * its own margin.
+ *
  * @param perceptions number of perceptions n, at least 1
- * @param errorMargin ε &gt; 0: a prediction is good when its error is at most ε
+ * @param outputs number of outputs m, at least 1
+ * @param errorMargins ε<sub>k</sub> &gt; 0 for each output k: a prediction is good when every
+ *     output's error is at most its margin (m values)
  * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
  * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
  *     cooperation off
@@ -20,7 +27,8 @@ import java.util.Objects;
  */
 public record LearnerConfig(
         int perceptions,
-        double errorMargin,
+        int outputs,
+        double[] errorMargins,
         double precisionRange,
         double neighborhoodMultiplier,
         double endogenousWeight,
@@ -42,7 +50,8 @@ public record LearnerConfig(
      * Validates every parameter; the messages name the parameter and the accepted range.
      *
      * @param perceptions number of perceptions n, at least 1
-     * @param errorMargin ε &gt; 0: a prediction is good when its error is at most ε
+     * @param outputs number of outputs m, at least 1
+     * @param errorMargins ε<sub>k</sub>, finite and &gt; 0, one per output (copied)
      * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
      * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
      *     cooperation off
@@ -58,8 +67,17 @@ public record LearnerConfig(
         if (perceptions < 1) {
             throw new IllegalArgumentException("perceptions must be >= 1, got " + perceptions);
         }
-        if (!(errorMargin > 0) || !Double.isFinite(errorMargin)) {
-            throw new IllegalArgumentException("errorMargin must be finite and > 0, got " + errorMargin);
+        if (outputs < 1) {
+            throw new IllegalArgumentException("outputs must be >= 1, got " + outputs);
+        }
+        Objects.requireNonNull(errorMargins, "errorMargins");
+        if (errorMargins.length != outputs) {
+            throw new IllegalArgumentException("errorMargins must hold one margin per output (" + outputs
+                    + "), got " + errorMargins.length);
+        }
+        errorMargins = errorMargins.clone();
+        for (int k = 0; k < outputs; k++) {
+            checkMargin(errorMargins[k], outputs == 1 ? "errorMargin" : "errorMargins[" + k + "]");
         }
         if (!(precisionRange > 0 && precisionRange <= 1)) {
             throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + precisionRange);
@@ -80,6 +98,97 @@ public record LearnerConfig(
         Objects.requireNonNull(predictionError, "predictionError");
     }
 
+    /**
+     * A configuration of one output, validated as the canonical constructor does.
+     *
+     * @param perceptions number of perceptions n, at least 1
+     * @param errorMargin ε &gt; 0: a prediction is good when its error is at most ε
+     * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
+     * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
+     *     cooperation off
+     * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
+     * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+     * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
+     *     and updates its model whatever its judgement; 0 or 1 turns that off
+     * @param predictionError how the error of a prediction is measured
+     * @param seed the only source of randomness
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
+    public LearnerConfig(int perceptions, double errorMargin, double precisionRange, double neighborhoodMultiplier,
+            double endogenousWeight, double learningWeight, int youngSituations, PredictionError predictionError,
+            long seed) {
+        this(perceptions, 1, new double[] {errorMargin}, precisionRange, neighborhoodMultiplier, endogenousWeight,
+                learningWeight, youngSituations, predictionError, seed);
+    }
+
+    private static void checkMargin(double margin, String name) {
+        if (!(margin > 0) || !Double.isFinite(margin)) {
+            throw new IllegalArgumentException(name + " must be finite and > 0, got " + margin);
+        }
+    }
+
+    /** @return ε<sub>k</sub> of every output (a copy) */
+    @Override
+    public double[] errorMargins() {
+        return errorMargins.clone();
+    }
+
+    /**
+     * @param output an output index in [0, m)
+     * @return that output's error margin ε<sub>k</sub>
+     * @throws IllegalArgumentException if the index is out of range
+     */
+    public double errorMargin(int output) {
+        if (output < 0 || output >= outputs) {
+            throw new IllegalArgumentException("output must be in [0, " + outputs + "), got " + output);
+        }
+        return errorMargins[output];
+    }
+
+    /**
+     * @return the error margin ε of a configuration of one output
+     * @throws IllegalStateException if there are several outputs: use {@link #errorMargin(int)} or
+     *     {@link #errorMargins()}
+     */
+    public double errorMargin() {
+        if (outputs != 1) {
+            throw new IllegalStateException("errorMargin() is for one output; this configuration has " + outputs
+                    + " outputs: use errorMargin(int output) or errorMargins()");
+        }
+        return errorMargins[0];
+    }
+
+    /** Read-only access for the learner, which does not modify the array. */
+    double[] errorMarginsView() {
+        return errorMargins;
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof LearnerConfig c && perceptions == c.perceptions && outputs == c.outputs
+                && Arrays.equals(errorMargins, c.errorMargins)
+                && Double.compare(precisionRange, c.precisionRange) == 0
+                && Double.compare(neighborhoodMultiplier, c.neighborhoodMultiplier) == 0
+                && Double.compare(endogenousWeight, c.endogenousWeight) == 0
+                && Double.compare(learningWeight, c.learningWeight) == 0
+                && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed;
+    }
+
+    @Override
+    public int hashCode() {
+        return Objects.hash(perceptions, outputs, Arrays.hashCode(errorMargins), precisionRange,
+                neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed);
+    }
+
+    @Override
+    public String toString() {
+        return "LearnerConfig[perceptions=" + perceptions + ", outputs=" + outputs + ", errorMargins="
+                + Arrays.toString(errorMargins) + ", precisionRange=" + precisionRange + ", neighborhoodMultiplier="
+                + neighborhoodMultiplier + ", endogenousWeight=" + endogenousWeight + ", learningWeight="
+                + learningWeight + ", youngSituations=" + youngSituations + ", predictionError=" + predictionError
+                + ", seed=" + seed + "]";
+    }
+
     /** @return a builder with the paper's defaults and no number of perceptions yet */
     public static Builder builder() {
         return new Builder();
@@ -89,7 +198,12 @@ public record LearnerConfig(
     public Builder toBuilder() {
         Builder b = new Builder();
         b.perceptions = perceptions;
-        b.errorMargin = errorMargin;
+        b.outputs = outputs;
+        if (Arrays.stream(errorMargins).allMatch(e -> e == errorMargins[0])) {
+            b.errorMargin = errorMargins[0];
+        } else {
+            b.errorMargins = errorMargins.clone();
+        }
         b.precisionRange = precisionRange;
         b.neighborhoodMultiplier = neighborhoodMultiplier;
         b.endogenousWeight = endogenousWeight;
@@ -108,12 +222,14 @@ public record LearnerConfig(
     /**
      * Builds a {@link LearnerConfig}. Each setter checks its argument at once and throws
      * {@link IllegalArgumentException} naming it; {@link #build()} requires the number of
-     * perceptions. Defaults: ε = 1, ρ = 0.03, k_N = 0, w_endo = 0.1, w_exo = 0.1,
+     * perceptions. Defaults: one output, ε = 1 for every output, ρ = 0.03, k_N = 0, w_endo = 0.1, w_exo = 0.1,
      * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0.
      */
     public static final class Builder {
         private int perceptions = -1;
+        private int outputs = 1;
         private double errorMargin = DEFAULT_ERROR_MARGIN;
+        private double[] errorMargins;
         private double precisionRange = DEFAULT_PRECISION_RANGE;
         private double neighborhoodMultiplier = 0;
         private double endogenousWeight = DEFAULT_ENDOGENOUS_WEIGHT;
@@ -138,14 +254,46 @@ public record LearnerConfig(
         }
 
         /**
+         * @param m number of outputs, at least 1
+         * @return this builder
+         */
+        public Builder outputs(int m) {
+            if (m < 1) {
+                throw new IllegalArgumentException("outputs must be >= 1, got " + m);
+            }
+            this.outputs = m;
+            return this;
+        }
+
+        /**
+         * The same error margin for every output; replaces any {@link #errorMargins(double...)}.
+         *
          * @param margin ε, finite and &gt; 0
          * @return this builder
          */
         public Builder errorMargin(double margin) {
-            if (!(margin > 0) || !Double.isFinite(margin)) {
-                throw new IllegalArgumentException("errorMargin must be finite and > 0, got " + margin);
-            }
+            checkMargin(margin, "errorMargin");
             this.errorMargin = margin;
+            this.errorMargins = null;
+            return this;
+        }
+
+        /**
+         * One error margin per output, in output order; {@link #build()} requires as many as
+         * {@link #outputs(int)}. Replaces any {@link #errorMargin(double)}.
+         *
+         * @param margins ε<sub>k</sub>, each finite and &gt; 0, at least one (copied)
+         * @return this builder
+         */
+        public Builder errorMargins(double... margins) {
+            Objects.requireNonNull(margins, "errorMargins");
+            if (margins.length == 0) {
+                throw new IllegalArgumentException("errorMargins must hold at least one margin, got none");
+            }
+            for (int k = 0; k < margins.length; k++) {
+                checkMargin(margins[k], "errorMargins[" + k + "]");
+            }
+            this.errorMargins = margins.clone();
             return this;
         }
 
@@ -229,14 +377,25 @@ public record LearnerConfig(
 
         /**
          * @return the configuration
-         * @throws IllegalStateException if the number of perceptions was not set
+         * @throws IllegalStateException if the number of perceptions was not set, or
+         *     {@link #errorMargins(double...)} gave another number of margins than of outputs
          */
         public LearnerConfig build() {
             if (perceptions < 1) {
                 throw new IllegalStateException("perceptions must be set (>= 1) before build()");
             }
+            double[] margins;
+            if (errorMargins == null) {
+                margins = new double[outputs];
+                Arrays.fill(margins, errorMargin);
+            } else if (errorMargins.length != outputs) {
+                throw new IllegalStateException("errorMargins gave " + errorMargins.length + " margins for "
+                        + outputs + " outputs: give one per output, or one for all with errorMargin(double)");
+            } else {
+                margins = errorMargins;
+            }
             int young = youngSituations >= 0 ? youngSituations : perceptions + 3;
-            return new LearnerConfig(perceptions, errorMargin, precisionRange, neighborhoodMultiplier,
+            return new LearnerConfig(perceptions, outputs, margins, precisionRange, neighborhoodMultiplier,
                     endogenousWeight, learningWeight, young, predictionError, seed);
         }
     }

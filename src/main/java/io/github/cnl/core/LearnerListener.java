@@ -29,8 +29,9 @@ public interface LearnerListener {
      * A valid context was judged.
      *
      * @param contextId the context's id
-     * @param good whether its error was within the error margin
-     * @param error its error at the situation
+     * @param good whether its error was within the error margin (every output within its own)
+     * @param error its error at the situation; with several outputs the largest ratio
+     *     {@code error_k / margin_k}
      */
     default void onJudged(long contextId, boolean good, double error) {
     }

@@ -14,8 +14,8 @@ import java.util.Objects;
  * @param randomState the state of the learner's {@link SeededRandom}
  * @param perceptionMin minimum seen of each perception (meaningless before the first situation)
  * @param perceptionMax maximum seen of each perception
- * @param oracleMin minimum oracle value seen
- * @param oracleMax maximum oracle value seen
+ * @param outputMin minimum oracle value seen of each output
+ * @param outputMax maximum oracle value seen of each output
  * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
  * @param statistics the counters
  * @param contexts every living context, in creation order
@@ -26,8 +26,8 @@ public record LearnerState(
         long[] randomState,
         double[] perceptionMin,
         double[] perceptionMax,
-        double oracleMin,
-        double oracleMax,
+        double[] outputMin,
+        double[] outputMax,
         double[] referenceSpans,
         LearnerStatistics statistics,
         List<ContextState> contexts) {
@@ -40,12 +40,13 @@ public record LearnerState(
      * @param randomState the state of the learner's {@link SeededRandom}
      * @param perceptionMin minimum seen of each perception (meaningless before the first situation)
      * @param perceptionMax maximum seen of each perception
-     * @param oracleMin minimum oracle value seen
-     * @param oracleMax maximum oracle value seen
+     * @param outputMin minimum oracle value seen of each output
+     * @param outputMax maximum oracle value seen of each output
      * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
      * @param statistics the counters
      * @param contexts every living context, in creation order
-     * @throws IllegalArgumentException if a part has not the configuration's number of perceptions,
+     * @throws IllegalArgumentException if a part has not the configuration's number of perceptions
+     *     or of outputs,
      *     the context ids do not increase below {@code nextContextId}, or the statistics do not count
      *     as many living contexts as the state holds
      */
@@ -56,17 +57,28 @@ public record LearnerState(
         perceptionMin = perceptionMin.clone();
         perceptionMax = perceptionMax.clone();
         referenceSpans = referenceSpans.clone();
+        outputMin = outputMin.clone();
+        outputMax = outputMax.clone();
         contexts = List.copyOf(contexts);
         int n = config.perceptions();
+        int m = config.outputs();
         if (perceptionMin.length != n || perceptionMax.length != n || referenceSpans.length != n) {
             throw new IllegalArgumentException("learner state: scales must have " + n + " perceptions, got "
                     + perceptionMin.length + ", " + perceptionMax.length + " and " + referenceSpans.length);
+        }
+        if (outputMin.length != m || outputMax.length != m) {
+            throw new IllegalArgumentException("learner state: scales must have " + m + " outputs, got "
+                    + outputMin.length + " and " + outputMax.length);
         }
         long previous = Long.MIN_VALUE;
         for (ContextState c : contexts) {
             if (c.start().length != n) {
                 throw new IllegalArgumentException("learner state: context " + c.id() + " has "
                         + c.start().length + " perceptions, expected " + n);
+            }
+            if (c.outputs() != m) {
+                throw new IllegalArgumentException("learner state: context " + c.id() + " has " + c.outputs()
+                        + " outputs, expected " + m);
             }
             if (c.id() <= previous || c.id() >= nextContextId) {
                 throw new IllegalArgumentException("learner state: context ids must increase and be below "
@@ -78,6 +90,28 @@ public record LearnerState(
             throw new IllegalArgumentException("learner state: statistics count " + statistics.contextsAlive()
                     + " contexts alive but the state holds " + contexts.size());
         }
+    }
+
+    /**
+     * The state of a learner of one output.
+     *
+     * @param config the configuration, of one output
+     * @param nextContextId the id the next created context will take
+     * @param randomState the state of the learner's {@link SeededRandom}
+     * @param perceptionMin minimum seen of each perception (meaningless before the first situation)
+     * @param perceptionMax maximum seen of each perception
+     * @param oracleMin minimum oracle value seen
+     * @param oracleMax maximum oracle value seen
+     * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
+     * @param statistics the counters
+     * @param contexts every living context, in creation order
+     * @throws IllegalArgumentException as the canonical constructor
+     */
+    public LearnerState(LearnerConfig config, long nextContextId, long[] randomState, double[] perceptionMin,
+            double[] perceptionMax, double oracleMin, double oracleMax, double[] referenceSpans,
+            LearnerStatistics statistics, List<ContextState> contexts) {
+        this(config, nextContextId, randomState, perceptionMin, perceptionMax, new double[] {oracleMin},
+                new double[] {oracleMax}, referenceSpans, statistics, contexts);
     }
 
     /** @return the state of the learner's {@link SeededRandom} (a copy) */
@@ -102,5 +136,41 @@ public record LearnerState(
     @Override
     public double[] referenceSpans() {
         return referenceSpans.clone();
+    }
+
+    /** @return the minimum oracle value seen of each output (a copy) */
+    @Override
+    public double[] outputMin() {
+        return outputMin.clone();
+    }
+
+    /** @return the maximum oracle value seen of each output (a copy) */
+    @Override
+    public double[] outputMax() {
+        return outputMax.clone();
+    }
+
+    /**
+     * @return the minimum oracle value seen by a learner of one output
+     * @throws IllegalStateException if the learner has several outputs: use {@link #outputMin()}
+     */
+    public double oracleMin() {
+        return single(outputMin, "oracleMin", "outputMin");
+    }
+
+    /**
+     * @return the maximum oracle value seen by a learner of one output
+     * @throws IllegalStateException if the learner has several outputs: use {@link #outputMax()}
+     */
+    public double oracleMax() {
+        return single(outputMax, "oracleMax", "outputMax");
+    }
+
+    private static double single(double[] values, String call, String instead) {
+        if (values.length != 1) {
+            throw new IllegalStateException(call + "() is for a learner of one output; this one has "
+                    + values.length + " outputs: use " + instead + "()");
+        }
+        return values[0];
     }
 }

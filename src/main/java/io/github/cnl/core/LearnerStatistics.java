@@ -14,7 +14,8 @@ package io.github.cnl.core;
  * @param endogenousKept endogenous situations kept by the prediction-neighbourhood filter
  * @param neighborhoodSizeSum sum over learning cycles of the neighbourhood size found at step 1,
  *     the best context excluded
- * @param failedFits model updates whose least-squares fit failed and kept the previous model
+ * @param failedFits least-squares fits that failed and kept the previous model, counted once per
+ *     output and update
  */
 public record LearnerStatistics(
         long learningCycles,

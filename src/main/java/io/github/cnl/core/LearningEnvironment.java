@@ -4,18 +4,19 @@ import io.github.cnl.amas.Environment;
 
 /**
  * What the context agents of a {@link ContextLearner} perceive in a learning cycle: the current
- * exogenous learning situation {@code (P, O)}, and the learner's random generator.
+ * exogenous learning situation {@code (P, O)}, O holding one value per output, and the learner's
+ * random generator.
  */
 public final class LearningEnvironment extends Environment {
 
     private double[] perceptions;
-    private double oracle;
+    private double[] oracle;
 
     LearningEnvironment(SeededRandom random) {
         super(random);
     }
 
-    void present(double[] p, double o) {
+    void present(double[] p, double[] o) {
         this.perceptions = p;
         this.oracle = o;
     }
@@ -25,8 +26,8 @@ public final class LearningEnvironment extends Environment {
         return perceptions;
     }
 
-    /** @return the oracle value of the current situation */
-    double oracle() {
+    /** @return the oracle values of the current situation, one per output (not to be modified) */
+    double[] oracle() {
         return oracle;
     }
 

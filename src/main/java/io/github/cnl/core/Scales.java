@@ -2,19 +2,22 @@ package io.github.cnl.core;
 
 /**
  * The scales a learner derives from what it has seen (ALGORITHM.md §3): the minimum and maximum of
- * each perception and of the oracle over exogenous situations, and from their spans the creation
- * radius, the maximum range length, the approximation error distance and the neighbourhood radii.
- * A zero span counts as 1. It also tracks the reference spans of the last full uselessness pass.
+ * each perception and of each output over exogenous situations, and from their spans the creation
+ * radius, the maximum range length, the approximation error distance, the neighbourhood radii and
+ * the prediction neighbourhood radius of each output. A zero span counts as 1. It also tracks the
+ * reference spans of the last full uselessness pass (the outputs' spans play no part in it).
  */
 final class Scales {
 
     private final int n;
+    private final int m;
     private final double precision;
     private final double multiplier;
     private final double[] min;
     private final double[] max;
-    private double oracleMin;
-    private double oracleMax;
+    private final double[] oracleMin;
+    private final double[] oracleMax;
+    private final double[] predictionRadius;
     private boolean seen;
     private final double[] span;
     private final double[] reference;
@@ -25,6 +28,7 @@ final class Scales {
 
     Scales(LearnerConfig config) {
         n = config.perceptions();
+        m = config.outputs();
         precision = config.precisionRange();
         multiplier = config.neighborhoodMultiplier();
         min = new double[n];
@@ -35,6 +39,9 @@ final class Scales {
         maxLength = new double[n];
         aed = new double[n];
         neighborhoodRadius = new double[n];
+        oracleMin = new double[m];
+        oracleMax = new double[m];
+        predictionRadius = new double[m];
         java.util.Arrays.fill(span, 1);
         java.util.Arrays.fill(reference, 1);
         derive();
@@ -45,13 +52,13 @@ final class Scales {
      *
      * @return whether a full uselessness pass is due: some span reached twice its reference
      */
-    boolean observe(double[] p, double oracle) {
+    boolean observe(double[] p, double[] oracle) {
         if (!seen) {
             seen = true;
             System.arraycopy(p, 0, min, 0, n);
             System.arraycopy(p, 0, max, 0, n);
-            oracleMin = oracle;
-            oracleMax = oracle;
+            System.arraycopy(oracle, 0, oracleMin, 0, m);
+            System.arraycopy(oracle, 0, oracleMax, 0, m);
             derive();
             System.arraycopy(span, 0, reference, 0, n);
             return false;
@@ -66,8 +73,10 @@ final class Scales {
                 changed = true;
             }
         }
-        oracleMin = Math.min(oracleMin, oracle);
-        oracleMax = Math.max(oracleMax, oracle);
+        for (int k = 0; k < m; k++) {
+            oracleMin[k] = Math.min(oracleMin[k], oracle[k]);
+            oracleMax[k] = Math.max(oracleMax[k], oracle[k]);
+        }
         if (!changed) {
             return false;
         }
@@ -116,10 +125,16 @@ final class Scales {
         return neighborhoodRadius;
     }
 
-    /** @return {@code k_N * span_O * rho}, the prediction neighbourhood radius (a zero span counts as 1) */
-    double predictionNeighborhoodRadius() {
-        double s = seen ? oracleMax - oracleMin : 0;
-        return multiplier * (s > 0 ? s : 1) * precision;
+    /**
+     * @return {@code k_N * span_O,k * rho} for each output k, the prediction neighbourhood radii (a
+     *     zero span counts as 1); computed at each call into an array owned by these scales
+     */
+    double[] predictionNeighborhoodRadius() {
+        for (int k = 0; k < m; k++) {
+            double s = seen ? oracleMax[k] - oracleMin[k] : 0;
+            predictionRadius[k] = multiplier * (s > 0 ? s : 1) * precision;
+        }
+        return predictionRadius;
     }
 
     double[] min() {
@@ -130,23 +145,23 @@ final class Scales {
         return max.clone();
     }
 
-    double oracleMin() {
-        return oracleMin;
+    double[] oracleMin() {
+        return oracleMin.clone();
     }
 
-    double oracleMax() {
-        return oracleMax;
+    double[] oracleMax() {
+        return oracleMax.clone();
     }
 
     double[] reference() {
         return reference.clone();
     }
 
-    void restore(double[] mins, double[] maxs, double oMin, double oMax, double[] ref, boolean wasSeen) {
+    void restore(double[] mins, double[] maxs, double[] oMin, double[] oMax, double[] ref, boolean wasSeen) {
         System.arraycopy(mins, 0, min, 0, n);
         System.arraycopy(maxs, 0, max, 0, n);
-        oracleMin = oMin;
-        oracleMax = oMax;
+        System.arraycopy(oMin, 0, oracleMin, 0, m);
+        System.arraycopy(oMax, 0, oracleMax, 0, m);
         seen = wasSeen;
         derive();
         System.arraycopy(ref, 0, reference, 0, n);

@@ -1,6 +1,6 @@
 package io.github.cnl.core;
 
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -8,7 +8,8 @@ import java.util.List;
  * The unproductive-situation rule (ALGORITHM.md §4, step 5), when no good valid context remains:
  * extend the closest context whose model is good at {@code P} and which can include {@code P}
  * without any range exceeding its maximum length; else create a new context centred on {@code P},
- * sized and initialised from the surviving neighbours.
+ * sized and initialised from the surviving neighbours. With several outputs, "good at {@code P}"
+ * means good on every output, each within its own error margin.
  */
 final class UnproductiveSituation {
 
@@ -28,7 +29,7 @@ final class UnproductiveSituation {
      *
      * @return the extended context, now the best, or null if none qualifies
      */
-    ContextAgent extend(double[] p, double oracle) {
+    ContextAgent extend(double[] p, double[] oracle) {
         Scales scales = learner.scales();
         double[] reach = scales.creationRadius();
         for (int i = 0; i < p.length; i++) {
@@ -55,13 +56,13 @@ final class UnproductiveSituation {
     /**
      * Creates a context centred on {@code P}: half-widths the mean of the surviving neighbours'
      * half-widths noted at perception (the creation radius if none survives), model a copy of the
-     * closest surviving neighbour's whose model is good at {@code P} (else the constant {@code O}),
-     * then updated with the situation.
+     * closest surviving neighbour's whose model is good at {@code P} on every output (else the
+     * constant {@code O}, output by output), then updated with the situation.
      *
      * @param neighbours the neighbourhood found at step 1, in id order
      * @return the new context, added to the learner at the end of the cycle
      */
-    ContextAgent create(double[] p, double oracle, List<ContextAgent> neighbours) {
+    ContextAgent create(double[] p, double[] oracle, List<ContextAgent> neighbours) {
         int n = p.length;
         double[] half = new double[n];
         int survivors = 0;
@@ -79,7 +80,7 @@ final class UnproductiveSituation {
         }
         ContextAgent source = Closest.among(neighbours, null, p, learner.scales().span(),
                 c -> learner.isGoodAt(c.model(), p, oracle));
-        MillerLocalModel model = source != null ? source.model().copy() : MillerLocalModel.constant(n, oracle);
+        LocalModel model = source != null ? source.model().copy() : LocalModel.constant(n, oracle);
         ContextAgent created = new ContextAgent(learner, ValidityBox.centred(p, half), model);
         learner.addAgent(created);
         learner.learnExogenous(created);

@@ -14,6 +14,8 @@ final class HandBuilt {
     private double[] max;
     private double oracleMin;
     private double oracleMax;
+    private double[] outputMin;
+    private double[] outputMax;
     private final List<ContextState> contexts = new ArrayList<>();
 
     private HandBuilt(LearnerConfig config) {
@@ -35,6 +37,19 @@ final class HandBuilt {
         max = perceptionMax.clone();
         oracleMin = oMin;
         oracleMax = oMax;
+        return this;
+    }
+
+    /** Scales of several outputs: output k seen over [min[k], max[k]]. */
+    HandBuilt outputScales(double[] min, double[] max) {
+        outputMin = min.clone();
+        outputMax = max.clone();
+        return this;
+    }
+
+    /** Adds an old context of several outputs, one row of coefficients per output. */
+    HandBuilt contextOfOutputs(double[] start, double[] end, int confidence, double[]... models) {
+        contexts.add(new ContextState(contexts.size(), start, end, confidence, models, 1000));
         return this;
     }
 
@@ -61,8 +76,10 @@ final class HandBuilt {
             span[i] = max[i] - min[i];
         }
         LearnerStatistics stats = new LearnerStatistics(1, contexts.size(), contexts.size(), 0, 0, 0, 0, 0, 0, 0, 0);
+        double[] oMin = outputMin != null ? outputMin : new double[] {oracleMin};
+        double[] oMax = outputMax != null ? outputMax : new double[] {oracleMax};
         return ContextLearner.fromState(new LearnerState(config, contexts.size(), new SeededRandom(config.seed()).state(),
-                min, max, oracleMin, oracleMax, span, stats, contexts));
+                min, max, oMin, oMax, span, stats, contexts));
     }
 
     static LearnerConfig.Builder oneD() {

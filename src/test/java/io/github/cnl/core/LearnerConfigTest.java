@@ -60,4 +60,52 @@ class LearnerConfigTest {
                 .predictionError(PredictionError.ORTHOGONAL).seed(99).build();
         assertEquals(c, c.toBuilder().build());
     }
+
+    @Test
+    void outputs_defaultToOneWithTheSameMarginForAll() {
+        LearnerConfig one = LearnerConfig.builder().perceptions(2).build();
+        assertEquals(1, one.outputs());
+        LearnerConfig three = LearnerConfig.builder().perceptions(2).outputs(3).errorMargin(0.5).build();
+        assertEquals(3, three.outputs());
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new double[] {0.5, 0.5, 0.5}, three.errorMargins());
+        assertEquals(0.5, three.errorMargin(2));
+    }
+
+    @Test
+    void errorMargins_onePerOutput_areKeptInOrderAndCopied() {
+        double[] margins = {0.1, 2};
+        LearnerConfig c = LearnerConfig.builder().perceptions(1).outputs(2).errorMargins(margins).build();
+        margins[0] = 9;
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new double[] {0.1, 2}, c.errorMargins());
+        c.errorMargins()[1] = 7;
+        assertEquals(2, c.errorMargin(1));
+        assertEquals(c, c.toBuilder().build());
+        assertEquals(c.hashCode(), c.toBuilder().build().hashCode());
+        assertTrue(c.toString().contains("errorMargins=[0.1, 2.0]"), c.toString());
+    }
+
+    @Test
+    void outputsAndMargins_outOfRange_areRefusedWithTheirRange() {
+        assertRefused("outputs must be >= 1, got 0", b -> b.outputs(0));
+        assertRefused("errorMargins[1] must be finite and > 0, got NaN", b -> b.errorMargins(1, Double.NaN));
+        assertRefused("errorMargins[0] must be finite and > 0, got -1.0", b -> b.errorMargins(-1));
+        assertRefused("errorMargins must hold at least one margin", b -> b.errorMargins());
+        IllegalStateException e = assertThrows(IllegalStateException.class,
+                () -> LearnerConfig.builder().perceptions(1).outputs(3).errorMargins(1, 2).build());
+        assertTrue(e.getMessage().contains("errorMargins gave 2 margins for 3 outputs"), e.getMessage());
+        IllegalArgumentException wrongLength = assertThrows(IllegalArgumentException.class, () -> new LearnerConfig(1,
+                2, new double[] {1}, 0.5, 0, 0.1, 0.1, 4, PredictionError.ABSOLUTE, 0));
+        assertTrue(wrongLength.getMessage().contains("one margin per output (2), got 1"), wrongLength.getMessage());
+        LearnerConfig two = LearnerConfig.builder().perceptions(1).outputs(2).build();
+        IllegalArgumentException index = assertThrows(IllegalArgumentException.class, () -> two.errorMargin(2));
+        assertEquals("output must be in [0, 2), got 2", index.getMessage());
+        IllegalStateException single = assertThrows(IllegalStateException.class, two::errorMargin);
+        assertTrue(single.getMessage().contains("errorMargin(int output)"), single.getMessage());
+    }
+
+    @Test
+    void errorMargin_afterErrorMargins_appliesToEveryOutput() {
+        LearnerConfig c = LearnerConfig.builder().perceptions(1).outputs(2).errorMargins(1, 2).errorMargin(3).build();
+        org.junit.jupiter.api.Assertions.assertArrayEquals(new double[] {3, 3}, c.errorMargins());
+    }
 }

@@ -3,38 +3,92 @@ package io.github.cnl.core.model;
 import java.util.random.RandomGenerator;
 
 /**
- * The local model of a context agent: predicts the output from a perception vector and learns a set
- * of situations with a weight. Implementations never throw from {@link #update}: a fit that fails
- * keeps the previous model and says so by returning {@code false}.
+ * The local model of a context agent: one affine function {@code f_k(P) = a_k,0 + sum a_k,i p_i}
+ * per output {@code k} of the same perception vector, learnt from situations given a weight
+ * (ALGORITHM.md §6). Implementations never throw from {@link #update}: an output whose fit fails
+ * keeps its previous function, and the update says how many did.
  */
 public interface LocalModel {
 
-    /** @return the number of perceptions */
+    /** @return the number of perceptions n */
     int dimension();
+
+    /** @return the number of outputs m */
+    int outputs();
+
+    /**
+     * @param output an output index in [0, m)
+     * @param perceptions a perception vector of {@link #dimension()} values (not modified)
+     * @return that output's prediction
+     */
+    double predict(int output, double[] perceptions);
 
     /**
      * @param perceptions a perception vector of {@link #dimension()} values (not modified)
-     * @return the prediction
+     * @param predictions where to write the m predictions (modified)
      */
-    double predict(double[] perceptions);
+    void predictAll(double[] perceptions, double[] predictions);
 
     /**
-     * Learns the first {@code count} situations {@code (xs[k], ys[k])} so that they make up the
-     * fraction {@code weight} of the fit, the rest being artificial situations drawn around the
-     * centre of the validity box {@code [start, end]} and labelled by the current model.
+     * @param output an output index in [0, m)
+     * @return {@code sqrt(1 + sum a_k,i^2)} for that output, the factor between the vertical and the
+     *     orthogonal distance of a point to its hyperplane
+     */
+    double slopeNorm(int output);
+
+    /**
+     * @param output an output index in [0, m)
+     * @return a copy of that output's coefficients {@code a_k,0, a_k,1, ..., a_k,n}
+     */
+    double[] coefficients(int output);
+
+    /**
+     * Learns the first {@code count} situations {@code (xs[s], ys[s])} so that they make up the
+     * fraction {@code weight} of each output's fit, the rest being artificial situations drawn once
+     * around the centre of the validity box {@code [start, end]} and labelled by each output's
+     * current function.
      *
      * @param xs perception vectors (not modified)
-     * @param ys their outputs (not modified)
+     * @param ys their outputs, {@code ys[s][k]} for output k (not modified)
      * @param count number of situations to use, at least 1
      * @param weight their weight, in (0, 1]
      * @param start starts of the validity ranges (not modified)
      * @param end ends of the validity ranges (not modified)
      * @param random the generator the artificial situations are drawn from
-     * @return {@code true} if the fit succeeded, {@code false} if it failed and the model is unchanged
+     * @return the number of outputs whose fit failed and which kept their previous function (0 when
+     *     every fit succeeded)
      */
-    boolean update(double[][] xs, double[] ys, int count, double weight, double[] start, double[] end,
+    int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
             RandomGenerator random);
 
-    /** @return a copy of the coefficients {@code a_0, a_1, ..., a_n} */
-    double[] coefficients();
+    /** @return an independent model with the same coefficients */
+    LocalModel copy();
+
+    /**
+     * The model of given coefficients: a {@link MillerLocalModel} for one output, an
+     * {@link AffineLocalModel} for several.
+     *
+     * @param coefficients one row {@code a_k,0, ..., a_k,n} per output, all of the same length &ge; 2
+     *     and finite (copied)
+     * @return the model
+     * @throws IllegalArgumentException if there is no output, the rows differ in length, or a
+     *     coefficient is not finite
+     */
+    static LocalModel of(double[][] coefficients) {
+        return coefficients.length == 1 ? new MillerLocalModel(coefficients[0]) : AffineLocalModel.of(coefficients);
+    }
+
+    /**
+     * The constant model: a {@link MillerLocalModel} for one output, an {@link AffineLocalModel} for
+     * several.
+     *
+     * @param dimension the number of perceptions n &ge; 1
+     * @param values the constant value of each output, at least one (not modified)
+     * @return the model {@code f_k(P) = values[k]}
+     * @throws IllegalArgumentException if there is no value or one is not finite
+     */
+    static LocalModel constant(int dimension, double[] values) {
+        return values.length == 1 ? MillerLocalModel.constant(dimension, values[0])
+                : AffineLocalModel.constant(dimension, values);
+    }
 }

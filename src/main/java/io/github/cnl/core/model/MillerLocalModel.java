@@ -5,7 +5,7 @@ import java.util.random.RandomGenerator;
 import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
 
 /**
- * The affine local model {@code f(P) = a_0 + sum a_i p_i} of a context agent, updated with a weight
+ * The affine model {@code f(P) = a_0 + sum a_i p_i} of one output of a context agent, updated with a weight
  * by least squares with Miller's AS 274 algorithm (A. J. Miller, "Algorithm AS 274: Least squares
  * routines to supplement those of Gentleman", JRSS C 41(2), 1992), through Commons Math's
  * {@link MillerUpdatingRegression}, as ALGORITHM.md §6 and the paper's §3.3 describe:
@@ -23,6 +23,9 @@ import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
  *
  * A fit that Commons Math refuses, or whose estimates are not all finite, keeps the previous
  * coefficients: {@link #update} returns {@code false} and never throws.
+ *
+ * <p>As a {@link LocalModel} it is the model of one output (output 0), the one a learner of one
+ * output gives its contexts; {@link AffineLocalModel} holds one per output.
  */
 public final class MillerLocalModel implements LocalModel {
 
@@ -63,13 +66,67 @@ public final class MillerLocalModel implements LocalModel {
         return coefficients.length - 1;
     }
 
-    @Override
+    /**
+     * @param perceptions a perception vector of {@link #dimension()} values (not modified)
+     * @return the prediction {@code a_0 + sum a_i p_i}
+     */
     public double predict(double[] perceptions) {
         double y = coefficients[0];
         for (int i = 1; i < coefficients.length; i++) {
             y += coefficients[i] * perceptions[i - 1];
         }
         return y;
+    }
+
+    /** @return 1: this is the model of one output */
+    @Override
+    public int outputs() {
+        return 1;
+    }
+
+    /**
+     * @param output 0, the only output
+     * @param perceptions a perception vector of {@link #dimension()} values (not modified)
+     * @return the prediction {@code a_0 + sum a_i p_i}
+     * @throws IllegalArgumentException if {@code output} is not 0
+     */
+    @Override
+    public double predict(int output, double[] perceptions) {
+        checkOutput(output);
+        return predict(perceptions);
+    }
+
+    @Override
+    public void predictAll(double[] perceptions, double[] predictions) {
+        predictions[0] = predict(perceptions);
+    }
+
+    /**
+     * @param output 0, the only output
+     * @return {@link #slopeNorm()}
+     * @throws IllegalArgumentException if {@code output} is not 0
+     */
+    @Override
+    public double slopeNorm(int output) {
+        checkOutput(output);
+        return slopeNorm();
+    }
+
+    /**
+     * @param output 0, the only output
+     * @return {@link #coefficients()}
+     * @throws IllegalArgumentException if {@code output} is not 0
+     */
+    @Override
+    public double[] coefficients(int output) {
+        checkOutput(output);
+        return coefficients();
+    }
+
+    private static void checkOutput(int output) {
+        if (output != 0) {
+            throw new IllegalArgumentException("output must be 0 for a model of one output, got " + output);
+        }
     }
 
     /**
@@ -114,39 +171,59 @@ public final class MillerLocalModel implements LocalModel {
         return (int) Math.max(1, Math.min(MAX_REPETITIONS, Math.round(exact)));
     }
 
-    @Override
+    /**
+     * Learns the first {@code count} situations {@code (xs[k], ys[k])} so that they make up the
+     * fraction {@code weight} of the fit, the rest being artificial situations drawn around the
+     * centre of the validity box {@code [start, end]} and labelled by the current model.
+     *
+     * @param xs perception vectors (not modified)
+     * @param ys their outputs (not modified)
+     * @param count number of situations to use, at least 1
+     * @param weight their weight, in (0, 1]
+     * @param start starts of the validity ranges (not modified)
+     * @param end ends of the validity ranges (not modified)
+     * @param random the generator the artificial situations are drawn from
+     * @return {@code true} if the fit succeeded, {@code false} if it failed and the model is unchanged
+     */
     public boolean update(double[][] xs, double[] ys, int count, double weight, double[] start, double[] end,
             RandomGenerator random) {
-        int n = dimension();
-        int artificial = artificialCount(count, weight, n);
-        int repetitions = repetitions(artificial, count, weight);
-        MillerUpdatingRegression regression = new MillerUpdatingRegression(n, true);
-        double[] centre = new double[n];
-        double[] sd = new double[n];
-        for (int i = 0; i < n; i++) {
-            centre[i] = (start[i] + end[i]) / 2;
-            sd[i] = Math.sqrt((end[i] - start[i]) / 10);
-        }
-        // All rows first, then one addObservations call: the same rows in the same order as one
+        WeightedRows rows = WeightedRows.draw(xs, count, weight, start, end, random);
+        return fit(rows.rows(), rows.label(this, ys));
+    }
+
+    /**
+     * {@link LocalModel#update} of one output: {@link #update(double[][], double[], int, double,
+     * double[], double[], RandomGenerator)} with the values {@code ys[s][0]}.
+     *
+     * @param xs perception vectors (not modified)
+     * @param ys their outputs, {@code ys[s][0]} (not modified)
+     * @param count number of situations to use, at least 1
+     * @param weight their weight, in (0, 1]
+     * @param start starts of the validity ranges (not modified)
+     * @param end ends of the validity ranges (not modified)
+     * @param random the generator the artificial situations are drawn from
+     * @return 0 if the fit succeeded, 1 if it failed and the model is unchanged
+     */
+    @Override
+    public int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
+            RandomGenerator random) {
+        WeightedRows rows = WeightedRows.draw(xs, count, weight, start, end, random);
+        return fit(rows.rows(), rows.label(this, ys, 0)) ? 0 : 1;
+    }
+
+    /**
+     * Replaces the coefficients by the least-squares fit, with intercept, of the given rows.
+     *
+     * @param rows the perception vectors (not modified)
+     * @param labels their labels (not modified)
+     * @return {@code true} if the fit succeeded, {@code false} if Commons Math refused it or gave a
+     *     non-finite estimate, and the model is unchanged
+     */
+    boolean fit(double[][] rows, double[] labels) {
+        // All rows in one addObservations call: the same rows in the same order as one
         // addObservation each, but the JIT compiles commons-math's loop as one hot method (measured:
         // two to two and a half times faster, and steadier between runs).
-        double[][] rows = new double[artificial + count * repetitions][];
-        double[] labels = new double[rows.length];
-        int row = 0;
-        for (int k = 0; k < artificial; k++) {
-            double[] x = new double[n];
-            for (int i = 0; i < n; i++) {
-                x[i] = centre[i] + sd[i] * random.nextGaussian();
-            }
-            rows[row] = x;
-            labels[row++] = predict(x);
-        }
-        for (int s = 0; s < count; s++) {
-            for (int r = 0; r < repetitions; r++) {
-                rows[row] = xs[s];
-                labels[row++] = ys[s];
-            }
-        }
+        MillerUpdatingRegression regression = new MillerUpdatingRegression(dimension(), true);
         double[] estimates;
         try {
             regression.addObservations(rows, labels);
@@ -166,7 +243,7 @@ public final class MillerLocalModel implements LocalModel {
         return true;
     }
 
-    @Override
+    /** @return a copy of the coefficients {@code a_0, a_1, ..., a_n} */
     public double[] coefficients() {
         return coefficients.clone();
     }
@@ -180,6 +257,7 @@ public final class MillerLocalModel implements LocalModel {
     }
 
     /** @return a new model with the same coefficients */
+    @Override
     public MillerLocalModel copy() {
         return new MillerLocalModel(coefficients);
     }

@@ -1,5 +1,8 @@
 /**
- * Local models of context agents: the affine model {@code f(P) = a_0 + sum a_i p_i} and its update
- * with a weight by Miller's incremental least squares (AS 274), ALGORITHM.md §6.
+ * Local models of context agents: {@link io.github.cnl.core.model.LocalModel}, one affine function
+ * {@code f_k(P) = a_k,0 + sum a_k,i p_i} per output, implemented by
+ * {@link io.github.cnl.core.model.AffineLocalModel} over one
+ * {@link io.github.cnl.core.model.MillerLocalModel} per output, and their update with a weight by
+ * Miller's incremental least squares (AS 274), ALGORITHM.md §6.
  */
 package io.github.cnl.core.model;
