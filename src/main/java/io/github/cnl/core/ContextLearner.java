@@ -302,8 +302,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
 
     /**
      * Saves this learner to a file in the versioned JSON format of
-     * {@link io.github.cnl.persist.LearnerFile}, atomically: a crash during the save leaves any
-     * previous file intact. Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
+     * {@link io.github.cnl.persist.LearnerFile}, with a checksum of its content, atomically: a crash
+     * during the save leaves any previous file intact. Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
      *
      * @param file the target file
      * @throws IOException if the file cannot be written
@@ -319,8 +319,9 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      *
      * @param file the file
      * @return the learner
-     * @throws IOException if the file cannot be read, or is truncated, corrupted, of another version
-     *     or not a cnl learner ({@link io.github.cnl.persist.InvalidLearnerFileException} says which)
+     * @throws IOException if the file cannot be read, or is truncated, corrupted, does not match its
+     *     checksum, is of another version or not a cnl learner
+     *     ({@link io.github.cnl.persist.InvalidLearnerFileException} says which)
      * @throws IllegalStateException if jackson-core is not on the class path
      */
     public static ContextLearner load(Path file) throws IOException {

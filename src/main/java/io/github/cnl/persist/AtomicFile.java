@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
+import java.nio.file.DirectoryStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.FileAlreadyExistsException;
@@ -12,13 +13,23 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
+import java.time.Instant;
+import java.util.Optional;
 
 /**
  * Replaces a file atomically: the content goes to a temporary file in the same directory, which is
  * forced to the device and then renamed over the target. A failure at any point leaves the previous
  * target untouched and removes the temporary file, so a crash during a save never destroys the last
- * good save (at worst a stale {@code .<name>.<pid>-<k>.tmp} file remains after a crash of the JVM).
- * Every file cnl writes (learners, CSV tables, pictures) goes through here.
+ * good save. Every file cnl writes (learners, CSV tables, pictures) goes through here.
+ *
+ * <p>The temporary file of a target {@code name} is {@code .<name>.cnl-tmp-<pid>-<k>}, {@code pid}
+ * the writing process and {@code k} the first number free. A process killed during a save (a crash
+ * of the JVM, {@code kill -9}) leaves its temporary file behind; the next save to the same target
+ * removes every such file whose process is no longer running, or whose process number now belongs
+ * to a process started after the file was last written (process numbers are reused, in containers
+ * above all), and those of the older naming {@code .<name>.<pid>-<k>.tmp}; so stale temporaries
+ * never pile up, while the temporaries of saves still running, in this process or another, are left
+ * alone.
  */
 public final class AtomicFile {
 
@@ -33,6 +44,7 @@ public final class AtomicFile {
     }
 
     private static final int MAX_ATTEMPTS = 1000;
+    private static final long CLOCK_SLACK_SECONDS = 2;
 
     private AtomicFile() {
     }
@@ -59,7 +71,9 @@ public final class AtomicFile {
         if (dir == null || absolute.getFileName() == null) {
             throw new IOException(target + " is not a file path");
         }
-        Path tmp = createTemporary(dir, "." + absolute.getFileName() + "." + ProcessHandle.current().pid() + "-");
+        String name = absolute.getFileName().toString();
+        removeStaleTemporaries(dir, name);
+        Path tmp = createTemporary(dir, temporaryPrefix(name) + ProcessHandle.current().pid() + "-");
         try {
             try (FileChannel channel = FileChannel.open(tmp, StandardOpenOption.WRITE);
                     OutputStream out = new BufferedOutputStream(Channels.newOutputStream(channel), 1 << 16)) {
@@ -83,10 +97,84 @@ public final class AtomicFile {
         forceDirectory(dir);
     }
 
+    private static String temporaryPrefix(String name) {
+        return "." + name + ".cnl-tmp-";
+    }
+
+    /**
+     * Removes the temporary files of earlier saves to {@code name} whose process is gone. A file that
+     * cannot be listed or removed is left; the save goes on.
+     */
+    private static void removeStaleTemporaries(Path dir, String name) {
+        String prefix = temporaryPrefix(name);
+        String legacy = "." + name + ".";
+        try (DirectoryStream<Path> entries = Files.newDirectoryStream(dir,
+                p -> p.getFileName().toString().startsWith(legacy))) {
+            for (Path entry : entries) {
+                String file = entry.getFileName().toString();
+                String id;
+                if (file.startsWith(prefix)) {
+                    id = file.substring(prefix.length());
+                } else if (file.endsWith(".tmp")) {
+                    id = file.substring(legacy.length(), file.length() - ".tmp".length());
+                } else {
+                    continue;
+                }
+                long pid = writerPid(id);
+                try {
+                    if (pid >= 0 && isStale(entry, pid)) {
+                        Files.deleteIfExists(entry);
+                    }
+                } catch (IOException e) {
+                    // left for a later save; it never stops this one
+                }
+            }
+        } catch (IOException | RuntimeException e) {
+            // the directory cannot be listed: nothing to clean, the save itself will say what is wrong
+        }
+    }
+
+    /**
+     * A temporary is stale when the process of its number is gone, or started more than
+     * {@value #CLOCK_SLACK_SECONDS} s after the file was last modified (then the number was reused,
+     * and the writer is gone); the slack covers file systems with coarse modification times.
+     */
+    private static boolean isStale(Path temporary, long pid) throws IOException {
+        Optional<ProcessHandle> process = ProcessHandle.of(pid);
+        if (process.isEmpty() || !process.get().isAlive()) {
+            return true;
+        }
+        Optional<Instant> started = process.get().info().startInstant();
+        if (started.isEmpty()) {
+            return false;
+        }
+        Instant modified = Files.getLastModifiedTime(temporary).toInstant();
+        return modified.isBefore(started.get().minusSeconds(CLOCK_SLACK_SECONDS));
+    }
+
+    /** @return the pid of a temporary's {@code <pid>-<k>} part, or -1 if it is not of that form */
+    private static long writerPid(String id) {
+        int dash = id.indexOf('-');
+        if (dash <= 0 || dash == id.length() - 1) {
+            return -1;
+        }
+        for (int i = 0; i < id.length(); i++) {
+            if (i != dash && !Character.isDigit(id.charAt(i))) {
+                return -1;
+            }
+        }
+        try {
+            Long.parseLong(id.substring(dash + 1));
+            return Long.parseLong(id.substring(0, dash));
+        } catch (NumberFormatException e) {
+            return -1;
+        }
+    }
+
     /** Creates an empty temporary file with the platform's default permissions (unlike Files.createTempFile). */
     private static Path createTemporary(Path dir, String prefix) throws IOException {
         for (int k = 0;; k++) {
-            Path tmp = dir.resolve(prefix + k + ".tmp");
+            Path tmp = dir.resolve(prefix + k);
             try {
                 Files.newByteChannel(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE).close();
                 return tmp;

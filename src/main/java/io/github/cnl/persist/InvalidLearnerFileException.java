@@ -21,6 +21,8 @@ public final class InvalidLearnerFileException extends IOException {
         UNSUPPORTED_VERSION,
         /** A field is missing, has the wrong type or a value out of range, or the parts disagree. */
         CORRUPTED,
+        /** The content does not match the checksum the file carries: it was changed after the save. */
+        CHECKSUM_MISMATCH,
         /** The learner has another number of perceptions than the caller expects. */
         WRONG_PERCEPTIONS
     }

@@ -10,6 +10,8 @@ final class JacksonCheck {
 
     /** The artifact a library user adds to save and load learners. */
     static final String ARTIFACT = "com.fasterxml.jackson.core:jackson-core";
+    /** The version cnl is built and tested with, the pom's {@code jackson.version} (a test checks it). */
+    static final String VERSION = "2.22.4";
 
     private JacksonCheck() {
     }
@@ -30,8 +32,8 @@ final class JacksonCheck {
      * @return the exception to throw instead, naming the artifact to add
      */
     static IllegalStateException missing(NoClassDefFoundError e) {
-        return new IllegalStateException("saving and loading learners needs " + ARTIFACT
-                + " (2.x) on the class path, an optional dependency of cnl: add it to your build (missing class: "
-                + e.getMessage() + ")", e);
+        return new IllegalStateException("saving and loading learners needs " + ARTIFACT + ":" + VERSION
+                + " (or another 2.x) on the class path, an optional dependency of cnl: add it to your build "
+                + "(missing class: " + e.getMessage() + ")", e);
     }
 }

@@ -50,6 +50,16 @@ final class JsonObject {
         return file;
     }
 
+    /** @return the members as read, in file order (not to be modified) */
+    Map<String, Object> members() {
+        return members;
+    }
+
+    /** @return the names of the members, in file order */
+    List<String> names() {
+        return new ArrayList<>(members.keySet());
+    }
+
     /**
      * @param name a field name
      * @return whether the field is present
@@ -123,6 +133,38 @@ final class JsonObject {
             a[i] = toDouble(items.get(i), path(name) + "[" + i + "]");
         }
         return a;
+    }
+
+    /** An array of arrays of doubles, such as {@code [[1.0, 2.0], [3.0, 4.0]]}. */
+    double[][] doubleArrays(String name) throws InvalidLearnerFileException {
+        List<Object> items = array(name);
+        double[][] a = new double[items.size()][];
+        for (int k = 0; k < a.length; k++) {
+            Object row = items.get(k);
+            String where = path(name) + "[" + k + "]";
+            if (!(row instanceof List)) {
+                throw wrongType(where, "an array", row);
+            }
+            List<?> values = (List<?>) row;
+            a[k] = new double[values.size()];
+            for (int i = 0; i < a[k].length; i++) {
+                a[k][i] = toDouble(values.get(i), where + "[" + i + "]");
+            }
+        }
+        return a;
+    }
+
+    List<String> strings(String name) throws InvalidLearnerFileException {
+        List<Object> items = array(name);
+        List<String> list = new ArrayList<>(items.size());
+        for (int i = 0; i < items.size(); i++) {
+            Object v = items.get(i);
+            if (!(v instanceof String)) {
+                throw wrongType(path(name) + "[" + i + "]", "a string", v);
+            }
+            list.add((String) v);
+        }
+        return list;
     }
 
     long[] longs(String name) throws InvalidLearnerFileException {

@@ -6,25 +6,38 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
+import java.util.TreeMap;
 
 /**
- * Saves and loads the complete state of a learner as a learner file: pretty-printed JSON of format
- * {@value #FORMAT}, version {@value #VERSION}, described in the {@linkplain io.github.cnl.persist
- * package documentation}. A learner restored from a file continues exactly as the saved one would
- * have ({@link io.github.cnl.core.ContextLearner#fromState}).
+ * Saves and loads learners as learner files: pretty-printed JSON of format {@value #FORMAT},
+ * version {@value #VERSION}, described in the {@linkplain io.github.cnl.persist package
+ * documentation}. A file holds one learner, and may also carry what a task needs to answer from it
+ * ({@link Contents}): a description of the task as string entries, other named learners and named
+ * numeric tables, so that a saved model is one file. A learner restored from a file continues
+ * exactly as the saved one would have ({@link io.github.cnl.core.ContextLearner#fromState}).
  *
  * <pre>{@code
  * LearnerFile.write(learner.exportState(), Path.of("model.json"));
  * ContextLearner again = ContextLearner.fromState(LearnerFile.read(Path.of("model.json"), 3));
  * }</pre>
  *
- * <p>Writing is atomic: the file is written to a temporary file in the same directory, forced to the
- * device and renamed over the target, so a failure or a crash during a save leaves the previous save
- * intact. Reading refuses, with an {@link InvalidLearnerFileException} whose message names the file
- * and the problem, a file that is truncated or not JSON, that is not a learner file, that has another
- * format version, whose fields are missing, mistyped, out of range or inconsistent, or that holds a
- * learner of another number of perceptions than expected.
+ * <p>Writing is atomic ({@link AtomicFile}): the file is written to a temporary file in the same
+ * directory, forced to the device and renamed over the target, so a failure or a crash during a
+ * save leaves the previous save intact. A file carries the SHA-256 checksum of its content, and
+ * reading refuses, with an {@link InvalidLearnerFileException} whose message names the file and the
+ * problem, a file whose content does not match its checksum, that is truncated or not JSON, that is
+ * not a learner file, that has a format version this cnl does not read, whose fields are missing,
+ * mistyped, out of range or inconsistent, or whose learner has another number of perceptions than
+ * expected. Files of version 1, written before checksums, still load, as learners of one output,
+ * with a warning through {@link System.Logger} that their content cannot be verified; saving again
+ * writes version 2.
  *
  * <p>Needs {@code com.fasterxml.jackson.core:jackson-core}, an optional dependency of cnl; without
  * it every method throws an {@link IllegalStateException} that says so.
@@ -33,14 +46,171 @@ public final class LearnerFile {
 
     /** The value of the {@code "format"} field of a learner file. */
     public static final String FORMAT = "cnl-learner";
-    /** The format version this cnl writes and reads. */
-    public static final int VERSION = 1;
+    /** The format version this cnl writes. */
+    public static final int VERSION = 2;
+    /** The oldest format version this cnl reads: version 1, of one output and no checksum. */
+    public static final int OLDEST_VERSION = 1;
 
     private LearnerFile() {
     }
 
     /**
-     * Writes a learner's state, atomically replacing {@code file} if it exists.
+     * A numeric table carried by a learner file, such as the situations a model was trained on.
+     *
+     * @param columns the names of the columns, at least one, none empty or repeated
+     * @param rows the rows, each of one value per column (a deep copy); any double, non-finite ones
+     *     included
+     */
+    public record Table(List<String> columns, double[][] rows) {
+
+        /**
+         * Copies and checks the columns and rows.
+         *
+         * @param columns the names of the columns, at least one, none empty or repeated (copied)
+         * @param rows the rows, each of one value per column (deep-copied)
+         * @throws IllegalArgumentException if there is no column, a name is empty or repeated, or a
+         *     row has not one value per column
+         */
+        public Table {
+            columns = List.copyOf(columns);
+            if (columns.isEmpty()) {
+                throw new IllegalArgumentException("a table needs at least one column, got none");
+            }
+            Set<String> seen = new HashSet<>();
+            for (String c : columns) {
+                if (c.isEmpty()) {
+                    throw new IllegalArgumentException("column names must not be empty, got " + columns);
+                }
+                if (!seen.add(c)) {
+                    throw new IllegalArgumentException("column \"" + c + "\" is named twice in " + columns);
+                }
+            }
+            double[][] copy = new double[rows.length][];
+            for (int r = 0; r < rows.length; r++) {
+                if (rows[r].length != columns.size()) {
+                    throw new IllegalArgumentException("row " + r + " has " + rows[r].length + " values for "
+                            + columns.size() + " columns");
+                }
+                copy[r] = rows[r].clone();
+            }
+            rows = copy;
+        }
+
+        /** @return the rows (a deep copy) */
+        @Override
+        public double[][] rows() {
+            double[][] copy = new double[rows.length][];
+            for (int r = 0; r < rows.length; r++) {
+                copy[r] = rows[r].clone();
+            }
+            return copy;
+        }
+
+        /** @return the number of rows */
+        public int rowCount() {
+            return rows.length;
+        }
+
+        /**
+         * @param row a row index in [0, rowCount())
+         * @param column a column index in [0, columns().size())
+         * @return the value
+         * @throws IndexOutOfBoundsException if an index is out of range
+         */
+        public double value(int row, int column) {
+            Objects.checkIndex(row, rows.length);
+            Objects.checkIndex(column, columns.size());
+            return rows[row][column];
+        }
+
+        /**
+         * @param name a column's name
+         * @return the column's values, one per row
+         * @throws IllegalArgumentException if the table has no such column
+         */
+        public double[] column(String name) {
+            int c = columns.indexOf(name);
+            if (c < 0) {
+                throw new IllegalArgumentException("no column \"" + name + "\"; the columns are " + columns);
+            }
+            double[] values = new double[rows.length];
+            for (int r = 0; r < rows.length; r++) {
+                values[r] = rows[r][c];
+            }
+            return values;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof Table t && columns.equals(t.columns) && Arrays.deepEquals(rows, t.rows);
+        }
+
+        @Override
+        public int hashCode() {
+            return 31 * columns.hashCode() + Arrays.deepHashCode(rows);
+        }
+
+        @Override
+        public String toString() {
+            return "Table[columns=" + columns + ", rows=" + rows.length + "]";
+        }
+    }
+
+    /**
+     * Everything a learner file holds: the learner, and what a task needs besides it. The maps are
+     * sorted by name, which is the order they are written in.
+     *
+     * @param learner the learner's state
+     * @param task a description of the task as string entries, such as {@code task=planar} (empty
+     *     if none)
+     * @param learners other learners by name, such as a forward model beside an inverse model (empty
+     *     if none)
+     * @param tables numeric tables by name, such as the training situations (empty if none)
+     */
+    public record Contents(LearnerState learner, Map<String, String> task, Map<String, LearnerState> learners,
+            Map<String, Table> tables) {
+
+        /**
+         * Copies the maps, sorted by name and unmodifiable.
+         *
+         * @param learner the learner's state
+         * @param task the task's entries (copied)
+         * @param learners other learners by name (copied)
+         * @param tables numeric tables by name (copied)
+         * @throws IllegalArgumentException if a name or key is empty
+         * @throws NullPointerException if anything is null
+         */
+        public Contents {
+            Objects.requireNonNull(learner, "learner");
+            task = sorted(task, "task");
+            learners = sorted(learners, "learners");
+            tables = sorted(tables, "tables");
+        }
+
+        /**
+         * @param learner the learner's state
+         * @return contents of that learner alone
+         */
+        public static Contents of(LearnerState learner) {
+            return new Contents(learner, Map.of(), Map.of(), Map.of());
+        }
+
+        private static <V> Map<String, V> sorted(Map<String, V> map, String what) {
+            Objects.requireNonNull(map, what);
+            TreeMap<String, V> copy = new TreeMap<>();
+            for (Map.Entry<String, V> e : map.entrySet()) {
+                String name = Objects.requireNonNull(e.getKey(), what + " name");
+                if (name.isEmpty()) {
+                    throw new IllegalArgumentException(what + " names must not be empty");
+                }
+                copy.put(name, Objects.requireNonNull(e.getValue(), what + " \"" + name + "\""));
+            }
+            return Collections.unmodifiableSortedMap(copy);
+        }
+    }
+
+    /**
+     * Writes a learner's state alone, atomically replacing {@code file} if it exists.
      *
      * @param state the state, from {@link io.github.cnl.core.ContextLearner#exportState()}
      * @param file the file to write; its directory must exist
@@ -49,13 +219,41 @@ public final class LearnerFile {
      */
     public static void write(LearnerState state, Path file) throws IOException {
         Objects.requireNonNull(state, "state");
+        write(Contents.of(state), file);
+    }
+
+    /**
+     * Writes a learner with what its task needs, atomically replacing {@code file} if it exists.
+     *
+     * @param contents the learner, the task's entries, other learners and tables
+     * @param file the file to write; its directory must exist
+     * @throws IOException if the file cannot be written; the previous file is then unchanged
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public static void write(Contents contents, Path file) throws IOException {
+        Objects.requireNonNull(contents, "contents");
         Objects.requireNonNull(file, "file");
         JacksonCheck.require();
         try {
-            AtomicFile.write(file, out -> LearnerJsonWriter.write(state, out));
+            AtomicFile.write(file, out -> LearnerFileWriter.write(contents, out));
         } catch (NoClassDefFoundError e) {
             throw JacksonCheck.missing(e);
         }
+    }
+
+    /**
+     * Reads everything a learner file holds.
+     *
+     * @param file a learner file
+     * @return the learner and what the file carries besides it (nothing for a file of version 1)
+     * @throws InvalidLearnerFileException if the file is refused; {@link InvalidLearnerFileException#reason()}
+     *     and the message say why
+     * @throws IOException if the file cannot be read
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public static Contents readContents(Path file) throws IOException {
+        Objects.requireNonNull(file, "file");
+        return decode(file, 0);
     }
 
     /**
@@ -70,7 +268,7 @@ public final class LearnerFile {
      */
     public static LearnerState read(Path file) throws IOException {
         Objects.requireNonNull(file, "file");
-        return decode(file, 0);
+        return decode(file, 0).learner();
     }
 
     /**
@@ -91,16 +289,28 @@ public final class LearnerFile {
         if (expectedPerceptions < 1) {
             throw new IllegalArgumentException("expectedPerceptions must be >= 1, got " + expectedPerceptions);
         }
-        return decode(file, expectedPerceptions);
+        return decode(file, expectedPerceptions).learner();
     }
 
-    private static LearnerState decode(Path file, int expectedPerceptions) throws IOException {
+    private static Contents decode(Path file, int expectedPerceptions) throws IOException {
         JacksonCheck.require();
-        try {
-            return LearnerJsonDecoder.decode(readRoot(file, "a cnl learner file"), expectedPerceptions);
+        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+            return decode(in, file.toString(), expectedPerceptions);
         } catch (NoClassDefFoundError e) {
             throw JacksonCheck.missing(e);
         }
+    }
+
+    /**
+     * @param in a learner file's bytes (not closed)
+     * @param name the file's name, for messages
+     * @param expectedPerceptions the number of perceptions required of the learner, or 0 for any
+     * @return the contents
+     * @throws IOException if the file is refused or cannot be read
+     */
+    static Contents decode(InputStream in, String name, int expectedPerceptions) throws IOException {
+        return LearnerFileReader.read(JsonObject.root(JsonInput.parse(in, name), name, "a cnl learner file"),
+                expectedPerceptions);
     }
 
     /**

@@ -12,9 +12,11 @@ import java.util.Arrays;
 import java.util.List;
 
 /**
- * Turns the root object of a learner file into a {@link LearnerState}, checking in this order: the
- * format name, the version, the configuration, the number of perceptions the caller expects, then
- * every other part. The validation of the core's records is reused and reported as corruption.
+ * Turns one learner object of a learner file into a {@link LearnerState}, checking in this order:
+ * the configuration, the number of perceptions the caller expects, then every other part. Version 2
+ * holds m outputs (margins, output scales and one row of coefficients per output); version 1 one
+ * output (a single margin, oracle scales and one row of coefficients), with its learner at the root
+ * of the file. The validation of the core's records is reused and reported as corruption.
  */
 final class LearnerJsonDecoder {
 
@@ -22,50 +24,58 @@ final class LearnerJsonDecoder {
     }
 
     /**
-     * @param root the root object
+     * @param o the learner object (the root itself in version 1)
+     * @param version the file's format version, 1 or 2
      * @param expectedPerceptions the number of perceptions required, or 0 for any
      * @return the state
-     * @throws InvalidLearnerFileException if the file is refused; the message says why
+     * @throws InvalidLearnerFileException if the learner is refused; the message says why
      */
-    static LearnerState decode(JsonObject root, int expectedPerceptions) throws InvalidLearnerFileException {
-        checkFormat(root, LearnerFile.FORMAT, LearnerFile.VERSION);
-        LearnerConfig config = config(root.object("config"));
+    static LearnerState learner(JsonObject o, int version, int expectedPerceptions)
+            throws InvalidLearnerFileException {
+        LearnerConfig config = config(o.object("config"), version);
         if (expectedPerceptions > 0 && config.perceptions() != expectedPerceptions) {
-            throw new InvalidLearnerFileException(Reason.WRONG_PERCEPTIONS, root.file() + " holds a learner of "
+            throw new InvalidLearnerFileException(Reason.WRONG_PERCEPTIONS, o.file() + " holds a learner of "
                     + config.perceptions() + " perceptions; expected " + expectedPerceptions, null);
         }
-        long nextContextId = root.nonNegativeLong("nextContextId");
-        long[] random = root.longs("random");
+        long nextContextId = o.nonNegativeLong("nextContextId");
+        long[] random = o.longs("random");
         try {
             SeededRandom.fromState(random);
         } catch (IllegalArgumentException e) {
-            throw root.corrupted("random: " + e.getMessage(), e);
+            throw o.corrupted(o.path("random") + ": " + e.getMessage(), e);
         }
-        JsonObject scales = root.object("scales");
+        JsonObject scales = o.object("scales");
         double[] perceptionMin = scales.doubles("perceptionMin");
         double[] perceptionMax = scales.doubles("perceptionMax");
-        double oracleMin = scales.doubleValue("oracleMin");
-        double oracleMax = scales.doubleValue("oracleMax");
+        double[] outputMin;
+        double[] outputMax;
+        if (version == 1) {
+            outputMin = new double[] {scales.doubleValue("oracleMin")};
+            outputMax = new double[] {scales.doubleValue("oracleMax")};
+        } else {
+            outputMin = scales.doubles("outputMin");
+            outputMax = scales.doubles("outputMax");
+        }
         double[] referenceSpans = scales.doubles("referenceSpans");
         scales.requireNoOtherFields();
-        LearnerStatistics statistics = statistics(root.object("statistics"));
-        checkScales(scales, statistics.learningCycles() > 0, perceptionMin, perceptionMax, oracleMin, oracleMax,
-                referenceSpans);
+        LearnerStatistics statistics = statistics(o.object("statistics"));
+        checkScales(scales, version, statistics.learningCycles() > 0, perceptionMin, perceptionMax, outputMin,
+                outputMax, referenceSpans);
         List<ContextState> contexts = new ArrayList<>();
-        for (JsonObject c : root.objects("contexts")) {
-            contexts.add(context(c));
+        for (JsonObject c : o.objects("contexts")) {
+            contexts.add(context(c, version));
         }
-        root.requireNoOtherFields();
+        o.requireNoOtherFields();
         try {
-            return new LearnerState(config, nextContextId, random, perceptionMin, perceptionMax, oracleMin, oracleMax,
+            return new LearnerState(config, nextContextId, random, perceptionMin, perceptionMax, outputMin, outputMax,
                     referenceSpans, statistics, contexts);
         } catch (IllegalArgumentException e) {
-            throw root.corrupted(e.getMessage(), e);
+            throw o.corrupted((o.where().equals("(root)") ? "" : o.where() + ": ") + e.getMessage(), e);
         }
     }
 
     /**
-     * Checks the {@code "format"} and {@code "version"} fields of a cnl file.
+     * Checks the {@code "format"} and {@code "version"} fields of a cnl file of one version.
      *
      * @param root the root object
      * @param format the expected format name
@@ -73,6 +83,21 @@ final class LearnerJsonDecoder {
      * @throws InvalidLearnerFileException if the format is missing or another, or the version another
      */
     static void checkFormat(JsonObject root, String format, int version) throws InvalidLearnerFileException {
+        checkFormat(root, format, version, version);
+    }
+
+    /**
+     * Checks the {@code "format"} and {@code "version"} fields of a cnl file.
+     *
+     * @param root the root object
+     * @param format the expected format name
+     * @param oldest the oldest version this cnl reads
+     * @param newest the newest version this cnl reads
+     * @return the file's version
+     * @throws InvalidLearnerFileException if the format is missing or another, or the version out of range
+     */
+    static int checkFormat(JsonObject root, String format, int oldest, int newest)
+            throws InvalidLearnerFileException {
         String kind = "a cnl file of format \"" + format + "\"";
         if (!root.has("format")) {
             throw new InvalidLearnerFileException(Reason.NOT_A_CNL_FILE,
@@ -90,15 +115,19 @@ final class LearnerJsonDecoder {
                     root.file() + " is not " + kind + ": its \"format\" is \"" + actual + "\"", null);
         }
         int actualVersion = root.intValue("version");
-        if (actualVersion != version) {
+        if (actualVersion < oldest || actualVersion > newest) {
+            String reads = oldest == newest ? "version " + newest
+                    : "versions " + oldest + (newest == oldest + 1 ? " and " : " to ") + newest;
             throw new InvalidLearnerFileException(Reason.UNSUPPORTED_VERSION, root.file() + " has format version "
-                    + actualVersion + "; this cnl reads version " + version, null);
+                    + actualVersion + "; this cnl reads " + reads, null);
         }
+        return actualVersion;
     }
 
-    private static LearnerConfig config(JsonObject c) throws InvalidLearnerFileException {
+    private static LearnerConfig config(JsonObject c, int version) throws InvalidLearnerFileException {
         int perceptions = c.intValue("perceptions");
-        double errorMargin = c.doubleValue("errorMargin");
+        int outputs = version == 1 ? 1 : c.intValue("outputs");
+        double[] errorMargins = version == 1 ? new double[] {c.doubleValue("errorMargin")} : c.doubles("errorMargins");
         double precisionRange = c.doubleValue("precisionRange");
         double neighborhoodMultiplier = c.doubleValue("neighborhoodMultiplier");
         double endogenousWeight = c.doubleValue("endogenousWeight");
@@ -115,10 +144,10 @@ final class LearnerJsonDecoder {
         long seed = c.longValue("seed");
         c.requireNoOtherFields();
         try {
-            return new LearnerConfig(perceptions, errorMargin, precisionRange, neighborhoodMultiplier, endogenousWeight,
-                    learningWeight, youngSituations, predictionError, seed);
+            return new LearnerConfig(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier,
+                    endogenousWeight, learningWeight, youngSituations, predictionError, seed);
         } catch (IllegalArgumentException e) {
-            throw c.corrupted("config: " + e.getMessage(), e);
+            throw c.corrupted(c.where() + ": " + e.getMessage(), e);
         }
     }
 
@@ -151,8 +180,8 @@ final class LearnerJsonDecoder {
      * The spans must be finite and positive; once a situation was seen, the minima and maxima must be
      * finite and ordered. Before that they are meaningless and anything is accepted.
      */
-    private static void checkScales(JsonObject scales, boolean seen, double[] min, double[] max, double oracleMin,
-            double oracleMax, double[] spans) throws InvalidLearnerFileException {
+    private static void checkScales(JsonObject scales, int version, boolean seen, double[] min, double[] max,
+            double[] outputMin, double[] outputMax, double[] spans) throws InvalidLearnerFileException {
         for (int i = 0; i < spans.length; i++) {
             if (!(spans[i] > 0) || !Double.isFinite(spans[i])) {
                 throw scales.corrupted(scales.path("referenceSpans") + "[" + i + "] must be finite and > 0, got "
@@ -165,7 +194,13 @@ final class LearnerJsonDecoder {
         for (int i = 0; i < Math.min(min.length, max.length); i++) {
             checkOrdered(scales, "perceptionMin[" + i + "]", min[i], "perceptionMax[" + i + "]", max[i]);
         }
-        checkOrdered(scales, "oracleMin", oracleMin, "oracleMax", oracleMax);
+        for (int k = 0; k < Math.min(outputMin.length, outputMax.length); k++) {
+            if (version == 1) {
+                checkOrdered(scales, "oracleMin", outputMin[k], "oracleMax", outputMax[k]);
+            } else {
+                checkOrdered(scales, "outputMin[" + k + "]", outputMin[k], "outputMax[" + k + "]", outputMax[k]);
+            }
+        }
     }
 
     private static void checkOrdered(JsonObject scales, String lowName, double low, String highName, double high)
@@ -176,13 +211,14 @@ final class LearnerJsonDecoder {
         }
     }
 
-    private static ContextState context(JsonObject c) throws InvalidLearnerFileException {
+    private static ContextState context(JsonObject c, int version) throws InvalidLearnerFileException {
         long id = c.nonNegativeLong("id");
         int confidence = c.intValue("confidence");
         int absorbed = c.intValue("absorbed");
         double[] start = c.doubles("start");
         double[] end = c.doubles("end");
-        double[] coefficients = c.doubles("coefficients");
+        double[][] coefficients = version == 1 ? new double[][] {c.doubles("coefficients")}
+                : c.doubleArrays("coefficients");
         c.requireNoOtherFields();
         try {
             return new ContextState(id, start, end, confidence, coefficients, absorbed);

@@ -1,14 +1,23 @@
 package io.github.cnl.persist;
 
-import com.fasterxml.jackson.core.JsonGenerator;
+import static io.github.cnl.persist.JsonOutput.integer;
+import static io.github.cnl.persist.JsonOutput.value;
+import static io.github.cnl.persist.JsonOutput.values;
+
 import io.github.cnl.core.ContextState;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
-import java.io.IOException;
-import java.io.OutputStream;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
 
-/** Writes a {@link LearnerState} as a learner file of version {@link LearnerFile#VERSION}. */
+/**
+ * Builds the JSON tree of one learner of a learner file of version {@link LearnerFile#VERSION}: the
+ * object {@code {"config", "nextContextId", "random", "scales", "statistics", "contexts"}}, the
+ * fields in that order.
+ */
 final class LearnerJsonWriter {
 
     private LearnerJsonWriter() {
@@ -16,77 +25,76 @@ final class LearnerJsonWriter {
 
     /**
      * @param state the state
-     * @param out where to write (flushed, not closed)
-     * @throws IOException if writing fails
+     * @return its tree, for {@link JsonOutput#writeTree}
      */
-    static void write(LearnerState state, OutputStream out) throws IOException {
-        try (JsonGenerator g = JsonOutput.open(out)) {
-            g.writeStartObject();
-            g.writeStringField("format", LearnerFile.FORMAT);
-            g.writeNumberField("version", LearnerFile.VERSION);
-            config(g, state.config());
-            g.writeNumberField("nextContextId", state.nextContextId());
-            g.writeArrayFieldStart("random");
-            for (long word : state.randomState()) {
-                g.writeString(Long.toString(word));
-            }
-            g.writeEndArray();
-            g.writeObjectFieldStart("scales");
-            JsonOutput.writeDoubles(g, "perceptionMin", state.perceptionMin());
-            JsonOutput.writeDoubles(g, "perceptionMax", state.perceptionMax());
-            JsonOutput.writeDouble(g, "oracleMin", state.oracleMin());
-            JsonOutput.writeDouble(g, "oracleMax", state.oracleMax());
-            JsonOutput.writeDoubles(g, "referenceSpans", state.referenceSpans());
-            g.writeEndObject();
-            statistics(g, state.statistics());
-            g.writeArrayFieldStart("contexts");
-            for (ContextState c : state.contexts()) {
-                context(g, c);
-            }
-            g.writeEndArray();
-            g.writeEndObject();
-            g.writeRaw('\n');
+    static Map<String, Object> learner(LearnerState state) {
+        Map<String, Object> o = new LinkedHashMap<>();
+        o.put("config", config(state.config()));
+        o.put("nextContextId", integer(state.nextContextId()));
+        List<Object> random = new ArrayList<>();
+        for (long word : state.randomState()) {
+            random.add(Long.toString(word));
         }
+        o.put("random", random);
+        Map<String, Object> scales = new LinkedHashMap<>();
+        scales.put("perceptionMin", values(state.perceptionMin()));
+        scales.put("perceptionMax", values(state.perceptionMax()));
+        scales.put("outputMin", values(state.outputMin()));
+        scales.put("outputMax", values(state.outputMax()));
+        scales.put("referenceSpans", values(state.referenceSpans()));
+        o.put("scales", scales);
+        o.put("statistics", statistics(state.statistics()));
+        List<Object> contexts = new ArrayList<>(state.contexts().size());
+        for (ContextState c : state.contexts()) {
+            contexts.add(context(c));
+        }
+        o.put("contexts", contexts);
+        return o;
     }
 
-    private static void config(JsonGenerator g, LearnerConfig c) throws IOException {
-        g.writeObjectFieldStart("config");
-        g.writeNumberField("perceptions", c.perceptions());
-        JsonOutput.writeDouble(g, "errorMargin", c.errorMargin());
-        JsonOutput.writeDouble(g, "precisionRange", c.precisionRange());
-        JsonOutput.writeDouble(g, "neighborhoodMultiplier", c.neighborhoodMultiplier());
-        JsonOutput.writeDouble(g, "endogenousWeight", c.endogenousWeight());
-        JsonOutput.writeDouble(g, "learningWeight", c.learningWeight());
-        g.writeNumberField("youngSituations", c.youngSituations());
-        g.writeStringField("predictionError", c.predictionError().name());
-        JsonOutput.writeLongAsString(g, "seed", c.seed());
-        g.writeEndObject();
+    private static Map<String, Object> config(LearnerConfig c) {
+        Map<String, Object> o = new LinkedHashMap<>();
+        o.put("perceptions", integer(c.perceptions()));
+        o.put("outputs", integer(c.outputs()));
+        o.put("errorMargins", values(c.errorMargins()));
+        o.put("precisionRange", value(c.precisionRange()));
+        o.put("neighborhoodMultiplier", value(c.neighborhoodMultiplier()));
+        o.put("endogenousWeight", value(c.endogenousWeight()));
+        o.put("learningWeight", value(c.learningWeight()));
+        o.put("youngSituations", integer(c.youngSituations()));
+        o.put("predictionError", c.predictionError().name());
+        o.put("seed", Long.toString(c.seed()));
+        return o;
     }
 
-    private static void statistics(JsonGenerator g, LearnerStatistics s) throws IOException {
-        g.writeObjectFieldStart("statistics");
-        g.writeNumberField("learningCycles", s.learningCycles());
-        g.writeNumberField("contextsAlive", s.contextsAlive());
-        g.writeNumberField("contextsCreated", s.contextsCreated());
-        g.writeNumberField("contextsDestroyed", s.contextsDestroyed());
-        g.writeNumberField("extensions", s.extensions());
-        g.writeNumberField("goodPredictions", s.goodPredictions());
-        g.writeNumberField("badPredictions", s.badPredictions());
-        g.writeNumberField("endogenousProposed", s.endogenousProposed());
-        g.writeNumberField("endogenousKept", s.endogenousKept());
-        g.writeNumberField("neighborhoodSizeSum", s.neighborhoodSizeSum());
-        g.writeNumberField("failedFits", s.failedFits());
-        g.writeEndObject();
+    private static Map<String, Object> statistics(LearnerStatistics s) {
+        Map<String, Object> o = new LinkedHashMap<>();
+        o.put("learningCycles", integer(s.learningCycles()));
+        o.put("contextsAlive", integer(s.contextsAlive()));
+        o.put("contextsCreated", integer(s.contextsCreated()));
+        o.put("contextsDestroyed", integer(s.contextsDestroyed()));
+        o.put("extensions", integer(s.extensions()));
+        o.put("goodPredictions", integer(s.goodPredictions()));
+        o.put("badPredictions", integer(s.badPredictions()));
+        o.put("endogenousProposed", integer(s.endogenousProposed()));
+        o.put("endogenousKept", integer(s.endogenousKept()));
+        o.put("neighborhoodSizeSum", integer(s.neighborhoodSizeSum()));
+        o.put("failedFits", integer(s.failedFits()));
+        return o;
     }
 
-    private static void context(JsonGenerator g, ContextState c) throws IOException {
-        g.writeStartObject();
-        g.writeNumberField("id", c.id());
-        g.writeNumberField("confidence", c.confidence());
-        g.writeNumberField("absorbed", c.absorbed());
-        JsonOutput.writeDoubles(g, "start", c.start());
-        JsonOutput.writeDoubles(g, "end", c.end());
-        JsonOutput.writeDoubles(g, "coefficients", c.coefficients());
-        g.writeEndObject();
+    private static Map<String, Object> context(ContextState c) {
+        Map<String, Object> o = new LinkedHashMap<>();
+        o.put("id", integer(c.id()));
+        o.put("confidence", integer(c.confidence()));
+        o.put("absorbed", integer(c.absorbed()));
+        o.put("start", values(c.start()));
+        o.put("end", values(c.end()));
+        List<Object> models = new ArrayList<>();
+        for (double[] row : c.models()) {
+            models.add(values(row));
+        }
+        o.put("coefficients", models);
+        return o;
     }
 }

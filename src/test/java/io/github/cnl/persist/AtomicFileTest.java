@@ -3,12 +3,16 @@ package io.github.cnl.persist;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.time.Duration;
+import java.time.Instant;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -70,12 +74,44 @@ class AtomicFileTest {
     }
 
     @Test
-    void write_staleTemporaryOfACrashedSave_isLeftAloneAndAnotherNameUsed() throws IOException {
+    void write_temporaryOfASaveStillRunning_isLeftAloneAndAnotherNameUsed() throws IOException {
         Path target = dir.resolve("m.json");
-        Path stale = dir.resolve(".m.json." + ProcessHandle.current().pid() + "-0.tmp");
-        Files.writeString(stale, "stale");
+        Path running = dir.resolve(".m.json.cnl-tmp-" + ProcessHandle.current().pid() + "-0");
+        Files.writeString(running, "being written");
         AtomicFile.write(target, out -> out.write('x'));
         assertEquals("x", Files.readString(target));
-        assertEquals(List.of(stale, target), files());
+        assertEquals(List.of(running, target), files());
+    }
+
+    /** A process number no process has. */
+    private static long gone() {
+        long pid = Long.MAX_VALUE;
+        while (ProcessHandle.of(pid).isPresent()) {
+            pid--;
+        }
+        return pid;
+    }
+
+    @Test
+    void write_staleTemporariesOfKilledSaves_areRemovedAndOthersKept() throws IOException {
+        Path target = dir.resolve("m.json");
+        long self = ProcessHandle.current().pid();
+        Path killed = Files.writeString(dir.resolve(".m.json.cnl-tmp-" + gone() + "-0"), "half a save");
+        Path killedToo = Files.writeString(dir.resolve(".m.json.cnl-tmp-" + gone() + "-3"), "another");
+        Path older = Files.writeString(dir.resolve(".m.json." + gone() + "-1.tmp"), "of the older naming");
+        Path reused = Files.writeString(dir.resolve(".m.json.cnl-tmp-" + self + "-7"), "before this process");
+        Files.setLastModifiedTime(reused, FileTime.from(Instant.now().minus(Duration.ofDays(1))));
+        Path running = Files.writeString(dir.resolve(".m.json.cnl-tmp-" + self + "-0"), "being written");
+        Path otherTarget = Files.writeString(dir.resolve(".n.json.cnl-tmp-" + gone() + "-0"), "not this target's");
+        Path notOurs = Files.writeString(dir.resolve(".m.json.cnl-tmp-notes"), "a user's file");
+        Path backup = Files.writeString(dir.resolve(".m.json.backup"), "a user's file");
+        AtomicFile.write(target, out -> out.write('x'));
+        assertEquals("x", Files.readString(target));
+        for (Path removed : List.of(killed, killedToo, older, reused)) {
+            assertTrue(Files.notExists(removed), removed + " was removed");
+        }
+        for (Path kept : List.of(running, otherTarget, notOurs, backup)) {
+            assertTrue(Files.exists(kept), kept + " was kept");
+        }
     }
 }

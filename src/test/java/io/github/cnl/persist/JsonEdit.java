@@ -37,7 +37,17 @@ final class JsonEdit {
         return new JsonNumber(text, !text.contains(".") && !text.contains("e") && !text.contains("E"));
     }
 
+    /** Writes the tree, with its checksum recomputed if it has one, so that only the edit is wrong. */
+    @SuppressWarnings("unchecked")
     static void save(Object root, Path file) throws IOException {
+        if (root instanceof Map<?, ?> map && map.containsKey(JsonChecksum.FIELD)) {
+            ((Map<String, Object>) map).put(JsonChecksum.FIELD, JsonChecksum.of((Map<String, Object>) map));
+        }
+        saveUnsealed(root, file);
+    }
+
+    /** Writes the tree as it is, its checksum (if any) left as it was. */
+    static void saveUnsealed(Object root, Path file) throws IOException {
         try (OutputStream out = Files.newOutputStream(file); JsonGenerator g = JsonOutput.open(out)) {
             write(g, root);
         }

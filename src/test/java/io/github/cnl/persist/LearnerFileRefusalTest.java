@@ -91,7 +91,7 @@ class LearnerFileRefusalTest {
 
     @Test
     void read_duplicateField_isRefused() throws IOException {
-        Files.writeString(bad, Files.readString(good).replace("\"version\" : 1,", "\"version\" : 1, \"version\" : 1,"));
+        Files.writeString(bad, Files.readString(good).replace("\"version\" : 2,", "\"version\" : 2, \"version\" : 2,"));
         assertTrue(refused(Reason.NOT_JSON, bad).getMessage().contains("version"));
     }
 
@@ -117,8 +117,8 @@ class LearnerFileRefusalTest {
 
     @Test
     void read_otherVersion_isRefusedNamingBoth() throws IOException {
-        String message = refusedEdit(Reason.UNSUPPORTED_VERSION, root -> root.put("version", number("2")));
-        assertEquals(bad + " has format version 2; this cnl reads version 1", message);
+        String message = refusedEdit(Reason.UNSUPPORTED_VERSION, root -> root.put("version", number("3")));
+        assertEquals(bad + " has format version 3; this cnl reads versions 1 and 2", message);
     }
 
     @Test
@@ -131,8 +131,8 @@ class LearnerFileRefusalTest {
 
     @Test
     void read_missingField_namesIt() throws IOException {
-        assertTrue(corrupted(root -> object(root, "config").remove("errorMargin"))
-                .endsWith("field config.errorMargin is missing"));
+        assertTrue(corrupted(root -> object(learner(root), "config").remove("errorMargins"))
+                .endsWith("field learner.config.errorMargins is missing"));
     }
 
     @Test
@@ -149,26 +149,26 @@ class LearnerFileRefusalTest {
 
     @Test
     void read_configOutOfRange_givesTheCoreMessage() throws IOException {
-        assertTrue(corrupted(root -> object(root, "config").put("errorMargin", number("-1.0")))
-                .endsWith("config: errorMargin must be finite and > 0, got -1.0"));
+        assertTrue(corrupted(root -> object(learner(root), "config").put("errorMargins",
+                new ArrayList<>(List.of(number("-1.0"))))).endsWith("config: errorMargin must be finite and > 0, got -1.0"));
     }
 
     @Test
     void read_unknownPredictionError_namesTheChoices() throws IOException {
-        assertTrue(corrupted(root -> object(root, "config").put("predictionError", "SQUARED"))
+        assertTrue(corrupted(root -> object(learner(root), "config").put("predictionError", "SQUARED"))
                 .endsWith("config.predictionError must be one of [ABSOLUTE, ORTHOGONAL], got \"SQUARED\""));
     }
 
     @Test
     void read_seedBeyondLong_isRefused() throws IOException {
-        assertTrue(corrupted(root -> object(root, "config").put("seed", "9223372036854775808"))
+        assertTrue(corrupted(root -> object(learner(root), "config").put("seed", "9223372036854775808"))
                 .endsWith("config.seed must be a 64-bit integer, got \"9223372036854775808\""));
     }
 
     @Test
     void read_numberBeyondDouble_isRefused() throws IOException {
-        assertTrue(corrupted(root -> object(root, "scales").put("oracleMax", number("1e400")))
-                .endsWith("scales.oracleMax = 1e400 is beyond the range of a double"));
+        assertTrue(corrupted(root -> object(learner(root), "scales").put("outputMax",
+                new ArrayList<>(List.of(number("1e400"))))).endsWith("scales.outputMax[0] = 1e400 is beyond the range of a double"));
     }
 
     @Test
@@ -184,70 +184,70 @@ class LearnerFileRefusalTest {
 
     @Test
     void read_wrongNumberOfCoefficients_isRefused() throws IOException {
-        String message = corrupted(root -> array(firstContext(root), "coefficients").remove(0));
+        String message = corrupted(root -> ((List<?>) array(firstContext(root), "coefficients").get(0)).remove(0));
         assertTrue(message.contains("3 starts, 3 ends and 3 coefficients do not fit one dimension"), message);
     }
 
     @Test
     void read_allZeroRandomState_isRefused() throws IOException {
-        assertTrue(corrupted(root -> root.put("random", new ArrayList<>(List.of("0", "0", "0", "0"))))
+        assertTrue(corrupted(root -> learner(root).put("random", new ArrayList<>(List.of("0", "0", "0", "0"))))
                 .endsWith("random: random state must not be all zero"));
     }
 
     @Test
     void read_threeRandomWords_isRefused() throws IOException {
-        assertTrue(corrupted(root -> array(root, "random").remove(3))
+        assertTrue(corrupted(root -> array(learner(root), "random").remove(3))
                 .endsWith("random: random state must be 4 longs, got 3"));
     }
 
     @Test
     void read_contextCountDisagreeingWithStatistics_isRefused() throws IOException {
-        assertTrue(corrupted(root -> array(root, "contexts").remove(0))
+        assertTrue(corrupted(root -> array(learner(root), "contexts").remove(0))
                 .contains("learner state: statistics count "));
     }
 
     @Test
     void read_negativeCounter_isRefused() throws IOException {
-        assertTrue(corrupted(root -> object(root, "statistics").put("badPredictions", number("-3")))
+        assertTrue(corrupted(root -> object(learner(root), "statistics").put("badPredictions", number("-3")))
                 .endsWith("statistics.badPredictions must be >= 0, got -3"));
     }
 
     @Test
     void read_scalesOfTheWrongLength_areRefused() throws IOException {
-        assertTrue(corrupted(root -> array(object(root, "scales"), "perceptionMin").remove(0))
+        assertTrue(corrupted(root -> array(object(learner(root), "scales"), "perceptionMin").remove(0))
                 .contains("scales must have 3 perceptions, got 2, 3 and 3"));
     }
 
     @Test
     void read_minAboveMaxAfterLearning_isRefused() throws IOException {
-        assertTrue(corrupted(root -> object(root, "scales").put("oracleMin", number("1e300")))
-                .contains("scales.oracleMin = 1.0E300 and scales.oracleMax = "));
+        assertTrue(corrupted(root -> object(learner(root), "scales").put("outputMin",
+                new ArrayList<>(List.of(number("1e300"))))).contains("scales.outputMin[0] = 1.0E300 and learner.scales.outputMax[0] = "));
     }
 
     @Test
     void read_nonPositiveReferenceSpan_isRefused() throws IOException {
-        assertTrue(corrupted(root -> array(object(root, "scales"), "referenceSpans").set(2, number("0")))
+        assertTrue(corrupted(root -> array(object(learner(root), "scales"), "referenceSpans").set(2, number("0")))
                 .endsWith("scales.referenceSpans[2] must be finite and > 0, got 0.0"));
     }
 
     @Test
     void read_unknownField_isRefused() throws IOException {
         assertTrue(corrupted(root -> firstContext(root).put("colour", "red"))
-                .endsWith("unknown field contexts[0].colour"));
+                .endsWith("unknown field learner.contexts[0].colour"));
     }
 
     @Test
     void read_fractionalInteger_isRefused() throws IOException {
-        assertTrue(corrupted(root -> object(root, "config").put("perceptions", number("3.0")))
+        assertTrue(corrupted(root -> object(learner(root), "config").put("perceptions", number("3.0")))
                 .endsWith("config.perceptions must be an integer, got the number 3.0"));
     }
 
     @Test
     void read_longsWrittenAsNumbers_areAccepted() throws IOException {
         Map<String, Object> root = JsonEdit.load(good);
-        List<Object> random = array(root, "random");
+        List<Object> random = array(learner(root), "random");
         random.replaceAll(word -> number((String) word));
-        object(root, "config").put("seed", number("5"));
+        object(learner(root), "config").put("seed", number("5"));
         JsonEdit.save(root, bad);
         assertEquals(new String(Files.readAllBytes(good), StandardCharsets.UTF_8), readAndWriteAgain(bad));
     }
@@ -260,7 +260,11 @@ class LearnerFileRefusalTest {
 
     private static Map<String, Object> firstContext(Map<String, Object> root) {
         @SuppressWarnings("unchecked")
-        Map<String, Object> c = (Map<String, Object>) array(root, "contexts").get(0);
+        Map<String, Object> c = (Map<String, Object>) array(learner(root), "contexts").get(0);
         return c;
+    }
+
+    private static Map<String, Object> learner(Map<String, Object> root) {
+        return object(root, "learner");
     }
 }

@@ -24,9 +24,8 @@ class LearnerFileRoundTripProperties {
 
     private static LearnerState roundTrip(LearnerState state) throws IOException {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
-        LearnerJsonWriter.write(state, out);
-        Object root = JsonInput.parse(new ByteArrayInputStream(out.toByteArray()), "memory");
-        return LearnerJsonDecoder.decode(JsonObject.root(root, "memory", "a learner file"), 0);
+        LearnerFileWriter.write(LearnerFile.Contents.of(state), out);
+        return LearnerFile.decode(new ByteArrayInputStream(out.toByteArray()), "memory", 0).learner();
     }
 
     /** A learnt-looking state with one context of the given model and range. */

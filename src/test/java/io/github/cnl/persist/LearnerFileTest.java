@@ -106,10 +106,12 @@ class LearnerFileTest {
         Path file = dir.resolve("fields.json");
         LearnerFile.write(learner.exportState(), file);
         String text = Files.readString(file);
-        assertTrue(text.startsWith("{\n  \"format\" : \"cnl-learner\",\n  \"version\" : 1,"), text);
-        for (String field : List.of("config", "perceptions", "errorMargin", "precisionRange", "neighborhoodMultiplier",
-                "endogenousWeight", "learningWeight", "youngSituations", "predictionError", "seed", "nextContextId",
-                "random", "scales", "perceptionMin", "perceptionMax", "oracleMin", "oracleMax", "referenceSpans",
+        assertTrue(text.matches("(?s)\\{\n  \"format\" : \"cnl-learner\",\n  \"version\" : 2,\n"
+                + "  \"checksum\" : \"sha256:[0-9a-f]{64}\",\n  \"learner\" : \\{\n.*"), text);
+        for (String field : List.of("config", "perceptions", "outputs", "errorMargins", "precisionRange",
+                "neighborhoodMultiplier", "endogenousWeight", "learningWeight", "youngSituations", "predictionError",
+                "seed", "nextContextId", "random", "scales", "perceptionMin", "perceptionMax", "outputMin", "outputMax",
+                "referenceSpans",
                 "statistics", "learningCycles", "contextsAlive", "contextsCreated", "contextsDestroyed", "extensions",
                 "goodPredictions", "badPredictions", "endogenousProposed", "endogenousKept", "neighborhoodSizeSum",
                 "failedFits", "contexts", "id", "confidence", "absorbed", "start", "end", "coefficients")) {

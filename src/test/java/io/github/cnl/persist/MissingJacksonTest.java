@@ -40,9 +40,19 @@ class MissingJacksonTest {
             assertEquals(5, outcomes.size());
             for (String outcome : outcomes) {
                 assertTrue(outcome.startsWith("java.lang.IllegalStateException: saving and loading learners needs "
-                        + "com.fasterxml.jackson.core:jackson-core (2.x) on the class path"), outcome);
+                        + "com.fasterxml.jackson.core:jackson-core:" + JacksonCheck.VERSION
+                        + " (or another 2.x) on the class path"), outcome);
             }
         }
         assertEquals("{}", Files.readString(dir.resolve("a.json")), "the failed save left the file alone");
+    }
+
+    @Test
+    void versionNamed_isThePomsJacksonVersion() throws Exception {
+        String pom = Files.readString(Path.of("pom.xml"));
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("<jackson\\.version>([^<]+)</jackson\\.version>")
+                .matcher(pom);
+        assertTrue(m.find(), "the pom names jackson.version");
+        assertEquals(m.group(1), JacksonCheck.VERSION);
     }
 }
