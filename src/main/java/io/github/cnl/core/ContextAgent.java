@@ -5,7 +5,7 @@ import io.github.cnl.core.model.LocalModel;
 
 /**
  * A context agent {@code C = {R, f, c}}: validity ranges, a local model of one affine function per
- * output and an integer confidence (ALGORITHM.md §1). In a learning cycle it is activated only if it is valid for the
+ * output and an integer confidence (docs/SPECIFICATION.md §2). In a learning cycle it is activated only if it is valid for the
  * situation or in its neighbourhood; then it is judged if valid ({@link #onDecide()}, which first
  * notes its half-widths for a creation), applies its judgement and destroys itself if it became
  * useless ({@link #onAct()}). The learner's system-level rules (best context, extension, creation,
@@ -53,8 +53,9 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
                 notedHalfWidths[i] = box.halfWidth(i);
             }
             double[] oracle = environment().oracle();
-            error = amas().errorOf(model, p, oracle);
-            judgement = amas().isGood(model, p, oracle, error) ? Judgement.GOOD : Judgement.BAD;
+            Judge judge = amas().judge();
+            error = judge.error(model, p, oracle);
+            judgement = judge.isGood(model, p, oracle, error) ? Judgement.GOOD : Judgement.BAD;
             judgedInCycle = amas().cycles();
         }
     }

@@ -3,7 +3,6 @@ package io.github.cnl.core;
 import io.github.cnl.amas.Agent;
 import io.github.cnl.amas.Amas;
 import io.github.cnl.amas.ExecutionPolicy;
-import io.github.cnl.core.model.LocalModel;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,8 +13,8 @@ import java.util.Objects;
 
 /**
  * A context learner with cooperative neighbourhood learning: an AMAS of {@link ContextAgent}s that
- * learns a function of n perceptions to m outputs from exogenous learning situations (ALGORITHM.md
- * §1-6; the paper's §2.3-3.4).
+ * learns a function of n perceptions to m outputs from exogenous learning situations
+ * (docs/SPECIFICATION.md §2-8; the paper's §2.3-3.4).
  *
  * <p>Each {@link #learn} is one AMAS cycle that activates only the contexts the situation concerns:
  * the valid ones and the neighbourhood, found through a spatial index. Step 1 (perceive, scales,
@@ -31,7 +30,7 @@ import java.util.Objects;
  * double y = learner.predict(new double[] {0.1, 0.2});
  * }</pre>
  *
- * <p>With m &gt; 1 outputs ({@link LearnerConfig#outputs()}) every context has one box, one
+ * <p>With m &gt; 1 outputs ({@link LearnerConfig#outputs()}, docs/SPECIFICATION.md §8) every context has one box, one
  * confidence and one affine function per output, and the rules read: a context's prediction is good
  * when every output is within its own error margin, so one output that misses makes it bad; where
  * the rules compare errors (the best context among equally confident ones), the error of a
@@ -62,6 +61,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final Scales scales;
     private final ContextIndex index;
     private final Counters counters = new Counters();
+    private final Judge judge;
     private final List<LearnerListener> listeners = new ArrayList<>();
     private final UnproductiveSituation unproductive;
     private final CooperativeNeighborhood cooperation;
@@ -91,6 +91,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         this.m = config.outputs();
         this.oracle = new double[m];
         this.lastPrediction = new double[m];
+        this.judge = new Judge(config);
         this.scales = new Scales(config);
         this.index = new ContextIndex(n);
         this.unproductive = new UnproductiveSituation(this, n);
@@ -168,7 +169,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     /**
-     * Predicts the output of a learner of one output for a full perception vector (ALGORITHM.md §5).
+     * Predicts the output of a learner of one output for a full perception vector (docs/SPECIFICATION.md §6).
      *
      * @param perceptions n finite values (not modified)
      * @return the prediction of the answering context
@@ -182,7 +183,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     /**
-     * Predicts every output for a full perception vector (ALGORITHM.md §5): the answering context's
+     * Predicts every output for a full perception vector (docs/SPECIFICATION.md §6): the answering context's
      * m predictions.
      *
      * @param perceptions n finite values (not modified)
@@ -213,8 +214,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     /**
-     * Exploits the learnt contexts with only some perceptions given (sub-perceptions, ALGORITHM.md
-     * §5): the others are completed with the centres of the answering context's ranges.
+     * Exploits the learnt contexts with only some perceptions given (sub-perceptions, docs/SPECIFICATION.md
+     * §6): the others are completed with the centres of the answering context's ranges.
      *
      * @param givenIndices the perceptions given, each in [0, n), none repeated (not modified)
      * @param givenValues their finite values, in the same order (not modified)
@@ -417,45 +418,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         return index;
     }
 
-    /** The error of output {@code k}'s prediction at {@code (p, oracle)}, absolute or orthogonal. */
-    private double outputError(LocalModel model, double[] p, double[] oracle, int k) {
-        double e = Math.abs(model.predict(k, p) - oracle[k]);
-        return config.predictionError() == PredictionError.ORTHOGONAL ? e / model.slopeNorm(k) : e;
-    }
-
-    /**
-     * The error by which the rules compare predictions: with one output the output's error; with
-     * several, the largest ratio {@code error_k / margin_k}.
-     */
-    double errorOf(LocalModel model, double[] p, double[] oracle) {
-        if (m == 1) {
-            return outputError(model, p, oracle, 0);
-        }
-        double[] margins = config.errorMarginsView();
-        double worst = 0;
-        for (int k = 0; k < m; k++) {
-            worst = Math.max(worst, outputError(model, p, oracle, k) / margins[k]);
-        }
-        return worst;
-    }
-
-    /**
-     * @param error {@link #errorOf} of the same arguments
-     * @return whether every output is within its own margin
-     */
-    boolean isGood(LocalModel model, double[] p, double[] oracle, double error) {
-        return m == 1 ? error <= config.errorMarginsView()[0] : isGoodAt(model, p, oracle);
-    }
-
-    /** @return whether every output's error is at most its own margin */
-    boolean isGoodAt(LocalModel model, double[] p, double[] oracle) {
-        double[] margins = config.errorMarginsView();
-        for (int k = 0; k < m; k++) {
-            if (!(outputError(model, p, oracle, k) <= margins[k])) {
-                return false;
-            }
-        }
-        return true;
+    Judge judge() {
+        return judge;
     }
 
     /** Updates a context's model with the current exogenous situation at the learning weight. */

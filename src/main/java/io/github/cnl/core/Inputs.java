@@ -7,15 +7,20 @@ final class Inputs {
     }
 
     static void perceptions(double[] p, int n, String name) {
-        vector(p, n, name, name, name.substring(0, name.length() - 1));
+        vector(p, n, name, name, true);
     }
 
     /** Checks an oracle vector of {@code m} values; messages say "oracle" and "oracle k". */
     static void oracle(double[] o, int m) {
-        vector(o, m, "oracle", m == 1 ? "oracle value" : "oracle values", "oracle");
+        vector(o, m, "oracle", m == 1 ? "oracle value" : "oracle values", false);
     }
 
-    private static void vector(double[] v, int length, String name, String plural, String element) {
+    /**
+     * @param plural how a count of values is named ("expected 3 perceptions")
+     * @param singularFromPlural whether a value is named by the plural less its "s" ("perception 2"),
+     *     else by {@code name} ("oracle 1"); built only for a message, so a valid call allocates nothing
+     */
+    private static void vector(double[] v, int length, String name, String plural, boolean singularFromPlural) {
         if (v == null) {
             throw new IllegalArgumentException(name + " must not be null");
         }
@@ -24,6 +29,7 @@ final class Inputs {
         }
         for (int i = 0; i < length; i++) {
             if (!Double.isFinite(v[i])) {
+                String element = singularFromPlural ? plural.substring(0, plural.length() - 1) : name;
                 finite(v[i], element + " " + i);
             }
         }

@@ -5,7 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The unproductive-situation rule (ALGORITHM.md §4, step 5), when no good valid context remains:
+ * The unproductive-situation rule (docs/SPECIFICATION.md §5, step 5), when no good valid context remains:
  * extend the closest context whose model is good at {@code P} and which can include {@code P}
  * without any range exceeding its maximum length; else create a new context centred on {@code P},
  * sized and initialised from the surviving neighbours. With several outputs, "good at {@code P}"
@@ -41,7 +41,7 @@ final class UnproductiveSituation {
         double[] maxLength = scales.maxLength();
         ContextAgent chosen = Closest.among(nearby, null, p, scales.span(),
                 c -> c.judgement() != Judgement.BAD
-                        && learner.isGoodAt(c.model(), p, oracle)
+                        && learner.judge().isGood(c.model(), p, oracle)
                         && c.box().canInclude(p, maxLength));
         if (chosen != null) {
             chosen.box().include(p);
@@ -79,7 +79,7 @@ final class UnproductiveSituation {
             half[i] = survivors == 0 ? radius[i] : half[i] / survivors;
         }
         ContextAgent source = Closest.among(neighbours, null, p, learner.scales().span(),
-                c -> learner.isGoodAt(c.model(), p, oracle));
+                c -> learner.judge().isGood(c.model(), p, oracle));
         LocalModel model = source != null ? source.model().copy() : LocalModel.constant(n, oracle);
         ContextAgent created = new ContextAgent(learner, ValidityBox.centred(p, half), model);
         learner.addAgent(created);

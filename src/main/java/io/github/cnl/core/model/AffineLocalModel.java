@@ -94,10 +94,12 @@ public final class AffineLocalModel implements LocalModel {
     @Override
     public int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
             RandomGenerator random) {
-        WeightedRows rows = WeightedRows.draw(xs, count, weight, start, end, random);
+        int artificial = MillerLocalModel.artificialCount(count, weight, dimension());
+        int repetitions = MillerLocalModel.repetitions(artificial, count, weight);
+        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
         int failed = 0;
         for (int k = 0; k < outputs.length; k++) {
-            if (!outputs[k].fit(rows.rows(), rows.label(outputs[k], ys, k))) {
+            if (!outputs[k].fit(rows, WeightedRows.label(rows, artificial, count, repetitions, outputs[k], ys, k))) {
                 failed++;
             }
         }

@@ -8,7 +8,7 @@ import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
  * The affine model {@code f(P) = a_0 + sum a_i p_i} of one output of a context agent, updated with a weight
  * by least squares with Miller's AS 274 algorithm (A. J. Miller, "Algorithm AS 274: Least squares
  * routines to supplement those of Gentleman", JRSS C 41(2), 1992), through Commons Math's
- * {@link MillerUpdatingRegression}, as ALGORITHM.md §6 and the paper's §3.3 describe:
+ * {@link MillerUpdatingRegression}, as docs/SPECIFICATION.md §7 and the paper's §3.3 describe:
  *
  * <ul>
  *   <li>for {@code m} situations of weight {@code w}, {@code N_a = max(ceil(m (1 - w) / w), n + 2)}
@@ -187,8 +187,10 @@ public final class MillerLocalModel implements LocalModel {
      */
     public boolean update(double[][] xs, double[] ys, int count, double weight, double[] start, double[] end,
             RandomGenerator random) {
-        WeightedRows rows = WeightedRows.draw(xs, count, weight, start, end, random);
-        return fit(rows.rows(), rows.label(this, ys));
+        int artificial = artificialCount(count, weight, dimension());
+        int repetitions = repetitions(artificial, count, weight);
+        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
+        return fit(rows, WeightedRows.label(rows, artificial, count, repetitions, this, ys));
     }
 
     /**
@@ -207,8 +209,10 @@ public final class MillerLocalModel implements LocalModel {
     @Override
     public int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
             RandomGenerator random) {
-        WeightedRows rows = WeightedRows.draw(xs, count, weight, start, end, random);
-        return fit(rows.rows(), rows.label(this, ys, 0)) ? 0 : 1;
+        int artificial = artificialCount(count, weight, dimension());
+        int repetitions = repetitions(artificial, count, weight);
+        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
+        return fit(rows, WeightedRows.label(rows, artificial, count, repetitions, this, ys, 0)) ? 0 : 1;
     }
 
     /**

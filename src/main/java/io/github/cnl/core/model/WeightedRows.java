@@ -3,23 +3,15 @@ package io.github.cnl.core.model;
 import java.util.random.RandomGenerator;
 
 /**
- * The design rows of one weighted update (ALGORITHM.md §6): {@code N_a} artificial perception
- * vectors drawn around the centre of the validity box, then each real situation's perceptions
- * repeated so that the real situations make up the fraction {@code w} of the rows. The rows are the
- * same for every output of a context; only their labels differ ({@link #label}).
+ * The design rows of one weighted update (docs/SPECIFICATION.md §7): {@code N_a} artificial
+ * perception vectors drawn around the centre of the validity box, then each real situation's
+ * perceptions repeated so that the real situations make up the fraction {@code w} of the rows. The
+ * rows are the same for every output of a context; only their labels differ ({@link #label}).
+ * Static, so that an update allocates nothing beyond its rows and labels.
  */
 final class WeightedRows {
 
-    private final double[][] rows;
-    private final int artificial;
-    private final int count;
-    private final int repetitions;
-
-    private WeightedRows(double[][] rows, int artificial, int count, int repetitions) {
-        this.rows = rows;
-        this.artificial = artificial;
-        this.count = count;
-        this.repetitions = repetitions;
+    private WeightedRows() {
     }
 
     /**
@@ -29,17 +21,16 @@ final class WeightedRows {
      *
      * @param xs the real perception vectors (not modified)
      * @param count how many of them to use
-     * @param weight their weight
+     * @param artificial the number of artificial vectors, {@link MillerLocalModel#artificialCount}
+     * @param repetitions the repetitions of each real vector, {@link MillerLocalModel#repetitions}
      * @param start starts of the validity ranges (not modified)
      * @param end ends of the validity ranges (not modified)
      * @param random the generator of the artificial vectors
-     * @return the rows
+     * @return the rows: the artificial vectors first, then the real ones repeated
      */
-    static WeightedRows draw(double[][] xs, int count, double weight, double[] start, double[] end,
+    static double[][] draw(double[][] xs, int count, int artificial, int repetitions, double[] start, double[] end,
             RandomGenerator random) {
         int n = start.length;
-        int artificial = MillerLocalModel.artificialCount(count, weight, n);
-        int repetitions = MillerLocalModel.repetitions(artificial, count, weight);
         double[] centre = new double[n];
         double[] sd = new double[n];
         for (int i = 0; i < n; i++) {
@@ -60,44 +51,28 @@ final class WeightedRows {
                 rows[row++] = xs[s];
             }
         }
-        return new WeightedRows(rows, artificial, count, repetitions);
-    }
-
-    /** @return the rows: the artificial vectors first, then the real ones repeated (not to be modified) */
-    double[][] rows() {
         return rows;
     }
 
     /**
      * The labels of the rows for one output: the artificial vectors labelled by that output's
-     * current model, the real ones by their own values.
+     * current model, the real ones by their own values {@code ys[s][output]}.
      *
+     * @param rows the rows of {@link #draw} (not modified)
+     * @param artificial the number of artificial vectors at their head
+     * @param count the number of real situations
+     * @param repetitions the repetitions of each real situation
      * @param model the output's model before the update
-     * @param ys the real situations' values for this output (not modified)
-     * @return one label per row
-     */
-    double[] label(MillerLocalModel model, double[] ys) {
-        double[] labels = labelArtificial(model);
-        int row = artificial;
-        for (int s = 0; s < count; s++) {
-            for (int r = 0; r < repetitions; r++) {
-                labels[row++] = ys[s];
-            }
-        }
-        return labels;
-    }
-
-    /**
-     * The labels of the rows for output {@code output} of situations given one array of outputs
-     * each.
-     *
-     * @param model the output's model before the update
-     * @param ys the real situations' outputs, {@code ys[s][output]} (not modified)
+     * @param ys the real situations' outputs (not modified)
      * @param output the output
      * @return one label per row
      */
-    double[] label(MillerLocalModel model, double[][] ys, int output) {
-        double[] labels = labelArtificial(model);
+    static double[] label(double[][] rows, int artificial, int count, int repetitions, MillerLocalModel model,
+            double[][] ys, int output) {
+        double[] labels = new double[rows.length];
+        for (int k = 0; k < artificial; k++) {
+            labels[k] = model.predict(rows[k]);
+        }
         int row = artificial;
         for (int s = 0; s < count; s++) {
             double y = ys[s][output];
@@ -108,10 +83,29 @@ final class WeightedRows {
         return labels;
     }
 
-    private double[] labelArtificial(MillerLocalModel model) {
+    /**
+     * {@link #label(double[][], int, int, int, MillerLocalModel, double[][], int)} for situations
+     * of one output given as one value each.
+     *
+     * @param rows the rows of {@link #draw} (not modified)
+     * @param artificial the number of artificial vectors at their head
+     * @param count the number of real situations
+     * @param repetitions the repetitions of each real situation
+     * @param model the model before the update
+     * @param ys the real situations' values (not modified)
+     * @return one label per row
+     */
+    static double[] label(double[][] rows, int artificial, int count, int repetitions, MillerLocalModel model,
+            double[] ys) {
         double[] labels = new double[rows.length];
         for (int k = 0; k < artificial; k++) {
             labels[k] = model.predict(rows[k]);
+        }
+        int row = artificial;
+        for (int s = 0; s < count; s++) {
+            for (int r = 0; r < repetitions; r++) {
+                labels[row++] = ys[s];
+            }
         }
         return labels;
     }
