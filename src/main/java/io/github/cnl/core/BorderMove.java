@@ -1,7 +1,7 @@
 package io.github.cnl.core;
 
 /**
- * The bad-prediction rule's border move (ALGORITHM.md §4, step 2): a context that predicted badly
+ * The bad-prediction rule's border move (docs/SPECIFICATION.md §5, step 2): a context that predicted badly
  * at {@code P} moves one border just past {@code p_i} to exclude it, choosing the move that removes
  * the least volume.
  *

@@ -3,7 +3,7 @@ package io.github.cnl.core;
 import java.util.function.Predicate;
 
 /**
- * Chooses "the closest" context to a point (ALGORITHM.md §3): smallest Euclidean distance to the
+ * Chooses "the closest" context to a point (docs/SPECIFICATION.md §4): smallest Euclidean distance to the
  * box over the perceptions concerned, each coordinate divided by its span; ties broken by the
  * distance to the centre, then by creation order.
  */

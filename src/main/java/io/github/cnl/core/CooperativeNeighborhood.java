@@ -4,14 +4,14 @@ import java.util.List;
 import java.util.random.RandomGenerator;
 
 /**
- * Cooperative neighbourhood learning (ALGORITHM.md §4, step 6; the paper's §3.3): the best context
+ * Cooperative neighbourhood learning (docs/SPECIFICATION.md §5, step 6; the paper's §3.3): the best context
  * asks each of its neighbours for an endogenous learning situation, drawn uniformly in the
  * intersection of the neighbourhood box and the neighbour's box and labelled by the neighbour's
  * model; those within the prediction neighbourhood radius of the best context's last prediction
  * are kept and learnt together at the endogenous weight. With several outputs a situation is
  * labelled on every output by the neighbour's model, and kept only when every output is within its
  * own radius {@code k_N * span_O,k * rho} of the best context's last prediction of that output. Neighbours destroyed as useless at step 3
- * of the same cycle take no part (ALGORITHM.md does not say; a destroyed context has no say), and a
+ * of the same cycle take no part (the paper does not say; a destroyed context has no say), and a
  * neighbour whose box, moved by its judgement, no longer meets the neighbourhood box proposes nothing.
  */
 final class CooperativeNeighborhood {

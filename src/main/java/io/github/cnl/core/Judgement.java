@@ -1,6 +1,6 @@
 package io.github.cnl.core;
 
-/** The judgement of a context in one learning cycle (ALGORITHM.md §4, step 2). */
+/** The judgement of a context in one learning cycle (docs/SPECIFICATION.md §5, step 2). */
 enum Judgement {
     /** Not valid for the situation: not judged. */
     NONE,

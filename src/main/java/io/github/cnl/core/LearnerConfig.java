@@ -4,7 +4,7 @@ import java.util.Arrays;
 import java.util.Objects;
 
 /**
- * The parameters of a {@link ContextLearner} (ALGORITHM.md §2): immutable, validated by
+ * The parameters of a {@link ContextLearner} (docs/SPECIFICATION.md §3): immutable, validated by
  * {@link #builder()} and by the canonical constructor alike.
  *
  * <p>A learner learns m &ge; 1 outputs of the same n perceptions; each output k has its own error

@@ -16,7 +16,7 @@ import java.util.Objects;
  * @param perceptionMax maximum seen of each perception
  * @param outputMin minimum oracle value seen of each output
  * @param outputMax maximum oracle value seen of each output
- * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
+ * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
  * @param statistics the counters
  * @param contexts every living context, in creation order
  */
@@ -42,7 +42,7 @@ public record LearnerState(
      * @param perceptionMax maximum seen of each perception
      * @param outputMin minimum oracle value seen of each output
      * @param outputMax maximum oracle value seen of each output
-     * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
+     * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
      * @param statistics the counters
      * @param contexts every living context, in creation order
      * @throws IllegalArgumentException if a part has not the configuration's number of perceptions
@@ -102,7 +102,7 @@ public record LearnerState(
      * @param perceptionMax maximum seen of each perception
      * @param oracleMin minimum oracle value seen
      * @param oracleMax maximum oracle value seen
-     * @param referenceSpans the spans at the last full uselessness pass (ALGORITHM.md §3)
+     * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
      * @param statistics the counters
      * @param contexts every living context, in creation order
      * @throws IllegalArgumentException as the canonical constructor

@@ -1,7 +1,7 @@
 package io.github.cnl.core;
 
 /**
- * The counters of a learner (ALGORITHM.md §7): what its rules did over all learning cycles.
+ * The counters of a learner (docs/SPECIFICATION.md §11): what its rules did over all learning cycles.
  *
  * @param learningCycles exogenous learning situations learnt
  * @param contextsAlive contexts alive now

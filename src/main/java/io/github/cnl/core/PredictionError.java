@@ -2,7 +2,7 @@ package io.github.cnl.core;
 
 /**
  * How the error of a context's prediction against a learning situation {@code (P, O)} is measured
- * when it is judged good or bad (ALGORITHM.md §4, step 2).
+ * when it is judged good or bad (docs/SPECIFICATION.md §5, step 2).
  */
 public enum PredictionError {
     /** {@code |f(P) - O|}: the paper's "distance to the learning situation". The default. */

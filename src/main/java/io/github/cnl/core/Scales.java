@@ -1,7 +1,7 @@
 package io.github.cnl.core;
 
 /**
- * The scales a learner derives from what it has seen (ALGORITHM.md §3): the minimum and maximum of
+ * The scales a learner derives from what it has seen (docs/SPECIFICATION.md §4): the minimum and maximum of
  * each perception and of each output over exogenous situations, and from their spans the creation
  * radius, the maximum range length, the approximation error distance, the neighbourhood radii and
  * the prediction neighbourhood radius of each output. A zero span counts as 1. It also tracks the

@@ -29,7 +29,7 @@
  *       "youngSituations" : 6, "predictionError" : "ABSOLUTE", "seed" : "42" },
  *     "nextContextId" : 57,              // the id of the next context created
  *     "random" : [ "-3916...", "...", "...", "..." ],   // the 4 state words of SeededRandom
- *     "scales" : {                       // what the learner has seen (ALGORITHM.md §3)
+ *     "scales" : {                       // what the learner has seen (docs/SPECIFICATION.md §4)
  *       "perceptionMin" : [ ... ], "perceptionMax" : [ ... ],   // n values each
  *       "outputMin" : [ ... ], "outputMax" : [ ... ],           // m values each
  *       "referenceSpans" : [ ... ] },    // n spans of the last full uselessness pass

@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Nested;
 import org.junit.jupiter.api.Test;
 
 /**
- * Each rule of ALGORITHM.md §4 on a hand-built 1-D learner whose outcome is worked out here. Scales:
+ * Each rule of docs/SPECIFICATION.md §5 on a hand-built 1-D learner whose outcome is worked out here. Scales:
  * perceptions seen over [0, 100] and the oracle over [0, 10]; with ρ = 0.03 the creation radius is
  * 3, the maximum length 6 and the approximation error distance 0.75; ε = 1.
  */

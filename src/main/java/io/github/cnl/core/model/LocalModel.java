@@ -5,7 +5,7 @@ import java.util.random.RandomGenerator;
 /**
  * The local model of a context agent: one affine function {@code f_k(P) = a_k,0 + sum a_k,i p_i}
  * per output {@code k} of the same perception vector, learnt from situations given a weight
- * (ALGORITHM.md §6). Implementations never throw from {@link #update}: an output whose fit fails
+ * (docs/SPECIFICATION.md §7). Implementations never throw from {@link #update}: an output whose fit fails
  * keeps its previous function, and the update says how many did.
  */
 public interface LocalModel {

@@ -9,7 +9,7 @@ import java.util.Objects;
 import java.util.Optional;
 
 /**
- * The paper's Figures 5 to 9 (ALGORITHM.md §8) drawn from any sweep's {@code episodes.csv}: the
+ * The paper's Figures 5 to 9 (docs/SPECIFICATION.md §12) drawn from any sweep's {@code episodes.csv}: the
  * per-cell means and sample standard deviations are computed here from the episodes, so a sweep
  * with fewer cells or episodes than the paper's still gives the figures it can.
  *

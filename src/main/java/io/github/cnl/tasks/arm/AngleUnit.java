@@ -2,7 +2,7 @@ package io.github.cnl.tasks.arm;
 
 /**
  * The unit in which a task hands angles to the learner. It matters because the learner's error
- * margin and the spread of its artificial situations are absolute (ALGORITHM.md §6-7): the paper's
+ * margin and the spread of its artificial situations are absolute (docs/SPECIFICATION.md §7 and §11): the paper's
  * margin of 1 was set for hundredths of a radian.
  */
 public enum AngleUnit {

@@ -3,7 +3,7 @@ package io.github.cnl.tasks.arm;
 import java.util.Objects;
 
 /**
- * The parameters of one learning experience of the arm study (ALGORITHM.md §7): the arm, the
+ * The parameters of one learning experience of the arm study (docs/SPECIFICATION.md §11): the arm, the
  * learner's parameters, the protocol and the seed. Immutable, validated by {@link #builder()} and
  * by the canonical constructor alike.
  *

@@ -3,7 +3,7 @@ package io.github.cnl.tasks.arm;
 import java.util.Objects;
 
 /**
- * What one learning experience measured (ALGORITHM.md §7): the goal error E<sub>T</sub> over the
+ * What one learning experience measured (docs/SPECIFICATION.md §11): the goal error E<sub>T</sub> over the
  * goals, as a fraction of the reachable diameter, the learner's state and counters at the end of
  * the training, and the wall time of each phase.
  *

@@ -4,7 +4,7 @@ import java.util.Objects;
 import java.util.random.RandomGenerator;
 
 /**
- * The random postures of the training (paper §4, ALGORITHM.md §7): θ<sub>1</sub> uniform in
+ * The random postures of the training (paper §4, docs/SPECIFICATION.md §11): θ<sub>1</sub> uniform in
  * [0, 2π) and θ<sub>i</sub> normal, centred on 0 (the outstretched arm), with standard deviation σ
  * for i ≥ 2. Each call draws a fresh posture, independent of the previous ones. Not thread-safe: it
  * advances its generator.

@@ -4,7 +4,7 @@ import io.github.cnl.core.Exploitation;
 import java.util.Objects;
 
 /**
- * The inverse kinematics of a planar arm as a learning task (paper §4, ALGORITHM.md §7): a posture
+ * The inverse kinematics of a planar arm as a learning task (paper §4, docs/SPECIFICATION.md §11): a posture
  * θ<sub>1</sub>..θ<sub>n</sub> gives the perceptions (x, y, θ<sub>1</sub>, ..., θ<sub>n−1</sub>),
  * (x, y) being the end effector, and the oracle θ<sub>n</sub>. Angles enter the learner wrapped to
  * [−π, π) and expressed in the task's {@link AngleUnit}; the positions stay in the arm's length

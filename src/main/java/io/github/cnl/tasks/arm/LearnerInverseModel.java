@@ -8,7 +8,7 @@ import io.github.cnl.core.SeededRandom;
 import java.util.Objects;
 
 /**
- * The context learner as an inverse model, set up as in the paper's arm study (ALGORITHM.md §7):
+ * The context learner as an inverse model, set up as in the paper's arm study (docs/SPECIFICATION.md §11):
  * an {@link InverseKinematicsTask} in centiradians, perceptions {@code (x, y, θ1..θ_{n−1})}, oracle
  * {@code θn}, and exploitation with the goal's {@code (x, y)} as sub-perceptions. It needs the data
  * only.

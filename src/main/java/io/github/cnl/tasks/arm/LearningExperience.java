@@ -10,7 +10,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One learning experience of the arm study (paper §5, ALGORITHM.md §7): a learner is trained on
+ * One learning experience of the arm study (paper §5, docs/SPECIFICATION.md §11): a learner is trained on
  * random postures of an arm of equal segments, then asked for postures reaching goals drawn in
  * the reachable zone; each answer is applied once, without correction, and scored by the goal
  * error E<sub>T</sub>.

@@ -4,7 +4,7 @@ import java.util.Arrays;
 import java.util.Objects;
 
 /**
- * A planar arm of n revolute joints in series, its base at the origin (ALGORITHM.md §7). Joint k
+ * A planar arm of n revolute joints in series, its base at the origin (docs/SPECIFICATION.md §11). Joint k
  * turns segment k by θ<sub>k</sub> relative to segment k − 1, so the absolute angle of segment k is
  * θ<sub>1</sub> + ... + θ<sub>k</sub>, and the end effector is
  * Σ<sub>k</sub> l<sub>k</sub> (cos, sin)(θ<sub>1</sub> + ... + θ<sub>k</sub>). Angles are in radians.

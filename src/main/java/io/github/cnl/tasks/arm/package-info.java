@@ -1,5 +1,5 @@
 /**
- * The inverse kinematics case study of the paper (ALGORITHM.md §7): planar arms of revolute joints
+ * The inverse kinematics case study of the paper (docs/SPECIFICATION.md §11): planar arms of revolute joints
  * and their forward model ({@link io.github.cnl.tasks.arm.PlanarArm}), the reachable zone and the goals
  * drawn in it ({@link io.github.cnl.tasks.arm.ReachableZone}), the random exploration of postures
  * ({@link io.github.cnl.tasks.arm.Exploration}), the mapping between a posture and a learner's
