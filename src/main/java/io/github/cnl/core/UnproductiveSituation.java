@@ -1,14 +1,15 @@
 package io.github.cnl.core;
 
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The unproductive-situation rule (ALGORITHM.md §4, step 5), when no good valid context remains:
+ * The unproductive-situation rule (docs/SPECIFICATION.md §5, step 5), when no good valid context remains:
  * extend the closest context whose model is good at {@code P} and which can include {@code P}
  * without any range exceeding its maximum length; else create a new context centred on {@code P},
- * sized and initialised from the surviving neighbours.
+ * sized and initialised from the surviving neighbours. With several outputs, "good at {@code P}"
+ * means good on every output, each within its own error margin.
  */
 final class UnproductiveSituation {
 
@@ -28,7 +29,7 @@ final class UnproductiveSituation {
      *
      * @return the extended context, now the best, or null if none qualifies
      */
-    ContextAgent extend(double[] p, double oracle) {
+    ContextAgent extend(double[] p, double[] oracle) {
         Scales scales = learner.scales();
         double[] reach = scales.creationRadius();
         for (int i = 0; i < p.length; i++) {
@@ -40,7 +41,7 @@ final class UnproductiveSituation {
         double[] maxLength = scales.maxLength();
         ContextAgent chosen = Closest.among(nearby, null, p, scales.span(),
                 c -> c.judgement() != Judgement.BAD
-                        && learner.isGoodAt(c.model(), p, oracle)
+                        && learner.judge().isGood(c.model(), p, oracle)
                         && c.box().canInclude(p, maxLength));
         if (chosen != null) {
             chosen.box().include(p);
@@ -55,13 +56,13 @@ final class UnproductiveSituation {
     /**
      * Creates a context centred on {@code P}: half-widths the mean of the surviving neighbours'
      * half-widths noted at perception (the creation radius if none survives), model a copy of the
-     * closest surviving neighbour's whose model is good at {@code P} (else the constant {@code O}),
-     * then updated with the situation.
+     * closest surviving neighbour's whose model is good at {@code P} on every output (else the
+     * constant {@code O}, output by output), then updated with the situation.
      *
      * @param neighbours the neighbourhood found at step 1, in id order
      * @return the new context, added to the learner at the end of the cycle
      */
-    ContextAgent create(double[] p, double oracle, List<ContextAgent> neighbours) {
+    ContextAgent create(double[] p, double[] oracle, List<ContextAgent> neighbours) {
         int n = p.length;
         double[] half = new double[n];
         int survivors = 0;
@@ -78,8 +79,8 @@ final class UnproductiveSituation {
             half[i] = survivors == 0 ? radius[i] : half[i] / survivors;
         }
         ContextAgent source = Closest.among(neighbours, null, p, learner.scales().span(),
-                c -> learner.isGoodAt(c.model(), p, oracle));
-        MillerLocalModel model = source != null ? source.model().copy() : MillerLocalModel.constant(n, oracle);
+                c -> learner.judge().isGood(c.model(), p, oracle));
+        LocalModel model = source != null ? source.model().copy() : LocalModel.constant(n, oracle);
         ContextAgent created = new ContextAgent(learner, ValidityBox.centred(p, half), model);
         learner.addAgent(created);
         learner.learnExogenous(created);

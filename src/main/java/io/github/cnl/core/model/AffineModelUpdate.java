@@ -4,7 +4,7 @@ import java.util.Objects;
 import java.util.random.RandomGenerator;
 
 /**
- * The update with a weight of an affine model {@code f(P) = a_0 + sum a_i p_i} (ALGORITHM.md §6) on
+ * The update with a weight of an affine model {@code f(P) = a_0 + sum a_i p_i} (docs/SPECIFICATION.md §7) on
  * the lean {@link WeightedMillerRegression}: the current model is represented by artificial
  * situations drawn around the centre of the validity box (each coordinate from a normal law of
  * standard deviation {@code sqrt((end_i - start_i) / 10)}) and labelled by it, the real situations

@@ -3,7 +3,7 @@ package io.github.cnl.core.model;
 /**
  * How a model update gives {@code m} situations the weight {@code w} against the current model, which
  * is represented by artificial situations drawn around the centre of the validity box and labelled by
- * it (ALGORITHM.md §6).
+ * it (docs/SPECIFICATION.md §7).
  */
 public enum UpdateWeighting {
 

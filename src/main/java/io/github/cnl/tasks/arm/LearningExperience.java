@@ -12,7 +12,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One learning experience of the planar arm study (paper §5, ALGORITHM.md §7), in the terms of
+ * One learning experience of the planar arm study (paper §5, docs/SPECIFICATION.md §11), in the terms of
  * {@link ExperienceParameters}: a learner is trained on random postures of an arm of equal
  * segments, then asked for postures reaching goals drawn in the reachable zone; each answer is
  * applied once, without correction, and scored by the goal error E<sub>T</sub>. It is the

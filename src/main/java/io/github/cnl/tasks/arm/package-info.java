@@ -1,5 +1,5 @@
 /**
- * The inverse kinematics case study of the paper (ALGORITHM.md §7) and its 3-D counterpart. Arms of
+ * The inverse kinematics case study of the paper (docs/SPECIFICATION.md §11) and its 3-D counterpart. Arms of
  * revolute joints and their forward models ({@link io.github.cnl.tasks.arm.ArmKinematics}): the
  * planar arm ({@link io.github.cnl.tasks.arm.PlanarArm}) and the spatial arm
  * ({@link io.github.cnl.tasks.arm.SpatialArm}); the regions they reach and the goals drawn in them
