@@ -126,25 +126,25 @@ class PlanarArmTest {
             assertArrayEquals(new double[] {0, 1, 2, 7}, xs, EPS);
             assertArrayEquals(new double[] {0, 0, 0, 7}, ys, EPS);
         }
+    }
 
-        @Property(seed = "3885")
-        void lastPoint_isTheEndEffector_andSegmentsKeepTheirLengths(@ForAll("postures") double[] angles) {
-            double[] lengths = new double[angles.length];
-            for (int k = 0; k < lengths.length; k++) {
-                lengths[k] = 1 + k % 3;
-            }
-            PlanarArm arm = new PlanarArm(lengths);
-            double[] xs = new double[angles.length + 1];
-            double[] ys = new double[angles.length + 1];
-            arm.jointPositions(angles, xs, ys);
-            Point2 end = arm.endEffector(angles);
-            assertEquals(0, xs[0]);
-            assertEquals(0, ys[0]);
-            assertEquals(end.x(), xs[angles.length], 1e-12);
-            assertEquals(end.y(), ys[angles.length], 1e-12);
-            for (int k = 0; k < lengths.length; k++) {
-                assertEquals(lengths[k], Math.hypot(xs[k + 1] - xs[k], ys[k + 1] - ys[k]), 1e-9);
-            }
+    @Property(seed = "3885")
+    void jointPositions_lastPointIsTheEndEffector_andSegmentsKeepTheirLengths(@ForAll("postures") double[] angles) {
+        double[] lengths = new double[angles.length];
+        for (int k = 0; k < lengths.length; k++) {
+            lengths[k] = 1 + k % 3;
+        }
+        PlanarArm arm = new PlanarArm(lengths);
+        double[] xs = new double[angles.length + 1];
+        double[] ys = new double[angles.length + 1];
+        arm.jointPositions(angles, xs, ys);
+        Point2 end = arm.endEffector(angles);
+        assertEquals(0, xs[0]);
+        assertEquals(0, ys[0]);
+        assertEquals(end.x(), xs[angles.length], 1e-12);
+        assertEquals(end.y(), ys[angles.length], 1e-12);
+        for (int k = 0; k < lengths.length; k++) {
+            assertEquals(lengths[k], Math.hypot(xs[k + 1] - xs[k], ys[k + 1] - ys[k]), 1e-9);
         }
     }
 

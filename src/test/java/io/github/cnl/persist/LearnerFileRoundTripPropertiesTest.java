@@ -18,7 +18,7 @@ import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
 
 /** Every value of a state survives writing and reading bit for bit. */
-class LearnerFileRoundTripProperties {
+class LearnerFileRoundTripPropertiesTest {
 
     private static final LearnerConfig CONFIG = LearnerConfig.builder().perceptions(2).seed(3).build();
 
