@@ -100,6 +100,25 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <!-- Versions from this build: the command line's version and the figures' dependency check. -->
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes>
+          <include>io/github/cnl/experiment/cli/version.properties</include>
+          <include>io/github/cnl/experiment/figures/jfreechart.properties</include>
+        </includes>
+      </resource>
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>false</filtering>
+        <excludes>
+          <exclude>io/github/cnl/experiment/cli/version.properties</exclude>
+          <exclude>io/github/cnl/experiment/figures/jfreechart.properties</exclude>
+        </excludes>
+      </resource>
+    </resources>
     <pluginManagement>
       <plugins>
         <plugin>

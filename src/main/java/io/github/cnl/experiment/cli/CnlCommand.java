@@ -22,7 +22,7 @@ import picocli.CommandLine.Spec;
  * writable), with one line on standard error and nothing written; 1 failure while running (an
  * experience failed, a file could not be written), with one line on standard error.
  */
-@Command(name = "cnl", mixinStandardHelpOptions = true, versionProvider = CnlCommand.Version.class,
+@Command(name = "cnl", mixinStandardHelpOptions = true, versionProvider = BuildVersion.class,
         description = "Cooperative Neighborhood Learning: the arm experiments.")
 public final class CnlCommand implements Callable<Integer> {
 
@@ -123,14 +123,5 @@ public final class CnlCommand implements Callable<Integer> {
     public Integer call() {
         spec.commandLine().usage(spec.commandLine().getErr());
         return USAGE;
-    }
-
-    /** The version: the jar's implementation version, if it has one. */
-    static final class Version implements CommandLine.IVersionProvider {
-        @Override
-        public String[] getVersion() {
-            String v = CnlCommand.class.getPackage().getImplementationVersion();
-            return new String[] {"cnl " + (v == null ? "(development build)" : v)};
-        }
     }
 }
