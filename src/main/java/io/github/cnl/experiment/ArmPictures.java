@@ -46,7 +46,8 @@ public final class ArmPictures {
         ExperienceRun run = LearningExperience.runDetailed(parameters);
         PlanarArm arm = run.arm();
         LearnerSnapshot snapshot = run.learner().snapshot();
-        String subtitle = String.format(Locale.ROOT, "%d joints, ρ = %s, k_N = %s, %d postures; mean goal error %.2f %%",
+        String subtitle = String.format(Locale.ROOT,
+                "%d joints, ρ = %s, k_N = %s, %d postures; mean goal error %.2f %% of the reach diameter 2L",
                 arm.joints(), parameters.precisionRange(), parameters.neighborhoodMultiplier(),
                 parameters.trainingCycles(), 100 * run.result().meanError());
 
@@ -71,7 +72,7 @@ public final class ArmPictures {
         List<Path> written = new ArrayList<>();
         written.add(figure.build().write(dir.resolve(prefix + "-arm.png")));
         written.add(ContextProjectionFigure.write(snapshot, 0, 1, dir.resolve(prefix + "-contexts-xy.png"),
-                "Contexts projected onto (x, y), by confidence", "x", "y"));
+                "Contexts projected onto (x, y), by confidence", "x (length units)", "y (length units)"));
         written.add(SnapshotCsv.write(snapshot, dir.resolve(prefix + "-contexts.csv")));
         return written;
     }

@@ -4,6 +4,7 @@ import io.github.cnl.tasks.arm.ComparisonResult;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.InverseModelComparison;
 import io.github.cnl.experiment.MeanStd;
+import io.github.cnl.experiment.figures.ComparisonFigure;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.io.IOException;
@@ -130,7 +131,7 @@ public final class CompareCommand implements Callable<Integer> {
         PrintWriter outWriter = spec.commandLine().getOut();
         List<ComparisonResult> rows;
         try {
-            rows = comparison.writeOutputs(out, CompareCommand::writeChart);
+            rows = comparison.writeOutputs(out, (r, png) -> ComparisonFigure.write(out.resolve(InverseModelComparison.CSV_FILE), png));
         } catch (IOException e) {
             err.println("compare: cannot write to " + out + ": " + e.getMessage());
             err.flush();

@@ -80,8 +80,10 @@ public final class ArmFigure {
     /**
      * @param reachRadius the radius of the reachable disk (the arm's total length), finite and &gt; 0
      * @return a builder with nothing drawn yet
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      */
     public static Builder builder(double reachRadius) {
+        JFreeChartCheck.require();
         return new Builder(reachRadius);
     }
 
@@ -99,154 +101,165 @@ public final class ArmFigure {
 
     /** @return the chart, laid out with equal units per pixel at this figure's size */
     JFreeChart chart() {
-        PngFiles.headless();
-        XYSeriesCollection goalData = new XYSeriesCollection();
-        XYSeriesCollection postureData = new XYSeriesCollection();
-        XYSeriesCollection pointData = new XYSeriesCollection();
-        XYSeries points = new XYSeries("training end points", false, true);
-        endPoints.forEach(p -> points.add(p[0], p[1]));
-        pointData.addSeries(points);
-        for (int g = 0; g < goals.size(); g++) {
-            Goal goal = goals.get(g);
-            XYSeries cross = new XYSeries("goal " + g, false, true);
-            cross.add(goal.x(), goal.y());
-            goalData.addSeries(cross);
-            XYSeries posture = new XYSeries("posture " + g, false, true);
-            for (int j = 0; j < goal.xs().length; j++) {
-                posture.add(goal.xs()[j], goal.ys()[j]);
+        return new Drawing().chart();
+    }
+
+    /**
+     * The picture drawn with JFreeChart. Only this nested class refers to JFreeChart's class hierarchy, so the enclosing class
+     * loads without JFreeChart and its entry points can say what is missing ({@link JFreeChartCheck}).
+     */
+    private final class Drawing {
+
+        JFreeChart chart() {
+            PngFiles.headless();
+            XYSeriesCollection goalData = new XYSeriesCollection();
+            XYSeriesCollection postureData = new XYSeriesCollection();
+            XYSeriesCollection pointData = new XYSeriesCollection();
+            XYSeries points = new XYSeries("training end points", false, true);
+            endPoints.forEach(p -> points.add(p[0], p[1]));
+            pointData.addSeries(points);
+            for (int g = 0; g < goals.size(); g++) {
+                Goal goal = goals.get(g);
+                XYSeries cross = new XYSeries("goal " + g, false, true);
+                cross.add(goal.x(), goal.y());
+                goalData.addSeries(cross);
+                XYSeries posture = new XYSeries("posture " + g, false, true);
+                for (int j = 0; j < goal.xs().length; j++) {
+                    posture.add(goal.xs()[j], goal.ys()[j]);
+                }
+                postureData.addSeries(posture);
             }
-            postureData.addSeries(posture);
+
+            double extent = 1.08 * Math.max(reachRadius, extentOfData());
+            NumberAxis xAxis = new NumberAxis("x (length units)");
+            NumberAxis yAxis = new NumberAxis("y (length units)");
+            xAxis.setRange(-extent, extent);
+            yAxis.setRange(-extent, extent);
+
+            XYPlot plot = new XYPlot();
+            plot.setDomainAxis(xAxis);
+            plot.setRangeAxis(yAxis);
+            plot.setDatasetRenderingOrder(DatasetRenderingOrder.REVERSE);
+            plot.setDataset(0, goalData);
+            plot.setRenderer(0, goalRenderer());
+            plot.setDataset(1, postureData);
+            plot.setRenderer(1, postureRenderer());
+            plot.setDataset(2, pointData);
+            XYLineAndShapeRenderer pointRenderer = pointRenderer();
+            plot.setRenderer(2, pointRenderer);
+            ConfidenceScale scale = contexts.isEmpty() ? null : scale();
+            addBackground(pointRenderer, scale);
+            plot.setFixedLegendItems(legend(scale));
+
+            JFreeChart chart = new JFreeChart(title, ChartStyle.TITLE, plot, true);
+            ChartStyle.apply(chart, subtitle);
+            if (scale != null) {
+                chart.addSubtitle(scale.legend());
+            }
+            EqualAspect.apply(chart, width, height);
+            return chart;
         }
 
-        double extent = 1.08 * Math.max(reachRadius, extentOfData());
-        NumberAxis xAxis = new NumberAxis("x (length units)");
-        NumberAxis yAxis = new NumberAxis("y (length units)");
-        xAxis.setRange(-extent, extent);
-        yAxis.setRange(-extent, extent);
-
-        XYPlot plot = new XYPlot();
-        plot.setDomainAxis(xAxis);
-        plot.setRangeAxis(yAxis);
-        plot.setDatasetRenderingOrder(DatasetRenderingOrder.REVERSE);
-        plot.setDataset(0, goalData);
-        plot.setRenderer(0, goalRenderer());
-        plot.setDataset(1, postureData);
-        plot.setRenderer(1, postureRenderer());
-        plot.setDataset(2, pointData);
-        XYLineAndShapeRenderer pointRenderer = pointRenderer();
-        plot.setRenderer(2, pointRenderer);
-        ConfidenceScale scale = contexts.isEmpty() ? null : scale();
-        addBackground(pointRenderer, scale);
-        plot.setFixedLegendItems(legend(scale));
-
-        JFreeChart chart = new JFreeChart(title, ChartStyle.TITLE, plot, true);
-        ChartStyle.apply(chart, subtitle);
-        if (scale != null) {
-            chart.addSubtitle(scale.legend());
+        private double extentOfData() {
+            double m = 0;
+            for (double[] p : endPoints) {
+                m = Math.max(m, Math.max(Math.abs(p[0]), Math.abs(p[1])));
+            }
+            for (Goal g : goals) {
+                m = Math.max(m, Math.max(Math.abs(g.x()), Math.abs(g.y())));
+                for (int j = 0; j < g.xs().length; j++) {
+                    m = Math.max(m, Math.max(Math.abs(g.xs()[j]), Math.abs(g.ys()[j])));
+                }
+            }
+            return m;
         }
-        EqualAspect.apply(chart, width, height);
-        return chart;
-    }
 
-    private double extentOfData() {
-        double m = 0;
-        for (double[] p : endPoints) {
-            m = Math.max(m, Math.max(Math.abs(p[0]), Math.abs(p[1])));
+        private ConfidenceScale scale() {
+            int lo = contexts.stream().mapToInt(Box::confidence).min().orElse(0);
+            int hi = contexts.stream().mapToInt(Box::confidence).max().orElse(0);
+            return new ConfidenceScale(lo, hi);
         }
-        for (Goal g : goals) {
-            m = Math.max(m, Math.max(Math.abs(g.x()), Math.abs(g.y())));
-            for (int j = 0; j < g.xs().length; j++) {
-                m = Math.max(m, Math.max(Math.abs(g.xs()[j]), Math.abs(g.ys()[j])));
+
+        /** The disk and the context boxes, under every data point, least confident first. */
+        private void addBackground(XYLineAndShapeRenderer renderer, ConfidenceScale scale) {
+            double r = reachRadius;
+            renderer.addAnnotation(new XYShapeAnnotation(new Ellipse2D.Double(-r, -r, 2 * r, 2 * r),
+                    new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {6f, 4f}, 0f),
+                    DISK), Layer.BACKGROUND);
+            if (scale == null) {
+                return;
+            }
+            List<Box> ordered = new ArrayList<>(contexts);
+            ordered.sort(Comparator.comparingInt(Box::confidence));
+            BasicStroke thin = new BasicStroke(0.8f);
+            for (Box b : ordered) {
+                Rectangle2D rect = new Rectangle2D.Double(b.x0(), b.y0(), b.x1() - b.x0(), b.y1() - b.y0());
+                renderer.addAnnotation(new XYShapeAnnotation(rect, thin, scale.color(b.confidence(), BOX_LINE_ALPHA),
+                        scale.color(b.confidence(), BOX_FILL_ALPHA)), Layer.BACKGROUND);
             }
         }
-        return m;
-    }
 
-    private ConfidenceScale scale() {
-        int lo = contexts.stream().mapToInt(Box::confidence).min().orElse(0);
-        int hi = contexts.stream().mapToInt(Box::confidence).max().orElse(0);
-        return new ConfidenceScale(lo, hi);
-    }
+        private XYLineAndShapeRenderer goalRenderer() {
+            XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
+            r.setDefaultShape(cross(7));
+            r.setDefaultOutlineStroke(new BasicStroke(3f));
+            r.setUseOutlinePaint(true);
+            r.setDrawOutlines(true);
+            r.setUseFillPaint(true);
+            r.setDefaultShapesFilled(false);
+            for (int g = 0; g < goals.size(); g++) {
+                r.setSeriesShape(g, cross(7));
+                r.setSeriesOutlinePaint(g, ChartStyle.color(g));
+                r.setSeriesPaint(g, ChartStyle.color(g));
+            }
+            return r;
+        }
 
-    /** The disk and the context boxes, under every data point, least confident first. */
-    private void addBackground(XYLineAndShapeRenderer renderer, ConfidenceScale scale) {
-        double r = reachRadius;
-        renderer.addAnnotation(new XYShapeAnnotation(new Ellipse2D.Double(-r, -r, 2 * r, 2 * r),
-                new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {6f, 4f}, 0f),
-                DISK), Layer.BACKGROUND);
-        if (scale == null) {
-            return;
+        private XYLineAndShapeRenderer postureRenderer() {
+            XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
+            Shape joint = new Ellipse2D.Double(-3, -3, 6, 6);
+            for (int g = 0; g < goals.size(); g++) {
+                r.setSeriesPaint(g, ChartStyle.color(g));
+                r.setSeriesStroke(g, new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+                r.setSeriesShape(g, joint);
+            }
+            return r;
         }
-        List<Box> ordered = new ArrayList<>(contexts);
-        ordered.sort(Comparator.comparingInt(Box::confidence));
-        BasicStroke thin = new BasicStroke(0.8f);
-        for (Box b : ordered) {
-            Rectangle2D rect = new Rectangle2D.Double(b.x0(), b.y0(), b.x1() - b.x0(), b.y1() - b.y0());
-            renderer.addAnnotation(new XYShapeAnnotation(rect, thin, scale.color(b.confidence(), BOX_LINE_ALPHA),
-                    scale.color(b.confidence(), BOX_FILL_ALPHA)), Layer.BACKGROUND);
-        }
-    }
 
-    private XYLineAndShapeRenderer goalRenderer() {
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
-        r.setDefaultShape(cross(7));
-        r.setDefaultOutlineStroke(new BasicStroke(3f));
-        r.setUseOutlinePaint(true);
-        r.setDrawOutlines(true);
-        r.setUseFillPaint(true);
-        r.setDefaultShapesFilled(false);
-        for (int g = 0; g < goals.size(); g++) {
-            r.setSeriesShape(g, cross(7));
-            r.setSeriesOutlinePaint(g, ChartStyle.color(g));
-            r.setSeriesPaint(g, ChartStyle.color(g));
+        private static XYLineAndShapeRenderer pointRenderer() {
+            XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
+            r.setSeriesShape(0, new Ellipse2D.Double(-1.75, -1.75, 3.5, 3.5));
+            r.setSeriesPaint(0, POINT);
+            return r;
         }
-        return r;
-    }
 
-    private XYLineAndShapeRenderer postureRenderer() {
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
-        Shape joint = new Ellipse2D.Double(-3, -3, 6, 6);
-        for (int g = 0; g < goals.size(); g++) {
-            r.setSeriesPaint(g, ChartStyle.color(g));
-            r.setSeriesStroke(g, new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-            r.setSeriesShape(g, joint);
+        private LegendItemCollection legend(ConfidenceScale scale) {
+            LegendItemCollection items = new LegendItemCollection();
+            if (!endPoints.isEmpty()) {
+                items.add(new LegendItem("training end points (" + endPoints.size() + ")", null, null, null,
+                        new Ellipse2D.Double(-3, -3, 6, 6), POINT));
+            }
+            if (scale != null) {
+                LegendItem box = new LegendItem("context (x, y) ranges (" + contexts.size() + ")", null, null, null,
+                        new Rectangle2D.Double(-6, -5, 12, 10), scale.color(scale.getUpperBound() / 2
+                        + scale.getLowerBound() / 2, 110));
+                items.add(box);
+            }
+            if (!goals.isEmpty()) {
+                Color ink = (Color) ChartStyle.color(0);
+                LegendItem goal = new LegendItem("goals", null, null, null, true, cross(6), false, ink, true, ink,
+                        new BasicStroke(2.5f), false, new Line2D.Double(-7, 0, 7, 0), new BasicStroke(1f), ink);
+                items.add(goal);
+                items.add(new LegendItem("reached postures (joints)", null, null, null, false,
+                        new Ellipse2D.Double(-3, -3, 6, 6), true, ink, false, ink, new BasicStroke(1f), true,
+                        new Line2D.Double(-9, 0, 9, 0), new BasicStroke(2.5f), ink));
+            }
+            items.add(new LegendItem("reachable disk", null, null, null, false, new Rectangle2D.Double(), false, DISK,
+                    false, DISK, new BasicStroke(1f), true, new Line2D.Double(-9, 0, 9, 0),
+                    new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {6f, 4f}, 0f),
+                    DISK));
+            return items;
         }
-        return r;
-    }
-
-    private static XYLineAndShapeRenderer pointRenderer() {
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
-        r.setSeriesShape(0, new Ellipse2D.Double(-1.75, -1.75, 3.5, 3.5));
-        r.setSeriesPaint(0, POINT);
-        return r;
-    }
-
-    private LegendItemCollection legend(ConfidenceScale scale) {
-        LegendItemCollection items = new LegendItemCollection();
-        if (!endPoints.isEmpty()) {
-            items.add(new LegendItem("training end points (" + endPoints.size() + ")", null, null, null,
-                    new Ellipse2D.Double(-3, -3, 6, 6), POINT));
-        }
-        if (scale != null) {
-            LegendItem box = new LegendItem("context (x, y) ranges (" + contexts.size() + ")", null, null, null,
-                    new Rectangle2D.Double(-6, -5, 12, 10), scale.color(scale.getUpperBound() / 2
-                    + scale.getLowerBound() / 2, 110));
-            items.add(box);
-        }
-        if (!goals.isEmpty()) {
-            Color ink = (Color) ChartStyle.color(0);
-            LegendItem goal = new LegendItem("goals", null, null, null, true, cross(6), false, ink, true, ink,
-                    new BasicStroke(2.5f), false, new Line2D.Double(-7, 0, 7, 0), new BasicStroke(1f), ink);
-            items.add(goal);
-            items.add(new LegendItem("reached postures (joints)", null, null, null, false,
-                    new Ellipse2D.Double(-3, -3, 6, 6), true, ink, false, ink, new BasicStroke(1f), true,
-                    new Line2D.Double(-9, 0, 9, 0), new BasicStroke(2.5f), ink));
-        }
-        items.add(new LegendItem("reachable disk", null, null, null, false, new Rectangle2D.Double(), false, DISK,
-                false, DISK, new BasicStroke(1f), true, new Line2D.Double(-9, 0, 9, 0),
-                new BasicStroke(1.5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {6f, 4f}, 0f),
-                DISK));
-        return items;
     }
 
     private static Shape cross(double h) {

@@ -23,9 +23,9 @@ final class Columns {
             case "endogenous_weight" -> "endogenous weight w_endo";
             case "train" -> "learning cycles";
             case "exploit" -> "exploitation cycles";
-            case "mean_error" -> "mean goal error (% of reachable diameter)";
-            case "median_error" -> "median goal error (% of reachable diameter)";
-            case "std_error" -> "std of goal error (% of reachable diameter)";
+            case "mean_error" -> "mean goal error (% of the reach diameter 2L)";
+            case "median_error" -> "median goal error (% of the reach diameter 2L)";
+            case "std_error" -> "std of goal error (% of the reach diameter 2L)";
             case "contexts" -> "contexts at the end of learning";
             case "endogenous_kept" -> "endogenous learning situations kept (per experience)";
             case "endogenous_proposed" -> "endogenous learning situations proposed (per experience)";

@@ -46,6 +46,7 @@ public final class ContextProjectionFigure {
      * @param png the PNG file (parent folders are created; an existing file is replaced)
      * @return {@code png}
      * @throws IllegalArgumentException if the snapshot has no context or an index is out of range
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      * @throws IOException if writing fails
      */
     public static Path write(LearnerSnapshot snapshot, int perceptionX, int perceptionY, Path png) throws IOException {
@@ -64,87 +65,105 @@ public final class ContextProjectionFigure {
      * @param yLabel the y axis label, or null for "perception " + perceptionY
      * @return {@code png}
      * @throws IllegalArgumentException if the snapshot has no context or an index is out of range
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      * @throws IOException if writing fails
      */
     public static Path write(LearnerSnapshot snapshot, int perceptionX, int perceptionY, Path png, String title,
             String xLabel, String yLabel) throws IOException {
+        JFreeChartCheck.require();
         Objects.requireNonNull(png, "png");
-        JFreeChart chart = chart(snapshot, perceptionX, perceptionY, title, xLabel, yLabel);
-        return PngFiles.save(chart, WIDTH, HEIGHT, png);
+        return PngFiles.save(chart(snapshot, perceptionX, perceptionY, title, xLabel, yLabel), WIDTH, HEIGHT, png);
     }
 
+    /**
+     * @return the chart of {@link #write(LearnerSnapshot, int, int, Path, String, String, String)}
+     */
     static JFreeChart chart(LearnerSnapshot snapshot, int px, int py, String title, String xLabel, String yLabel) {
-        Objects.requireNonNull(snapshot, "snapshot");
-        List<ContextSnapshot> contexts = snapshot.contexts();
-        if (contexts.isEmpty()) {
-            throw new IllegalArgumentException("snapshot must hold at least one context, got none");
-        }
-        int dimension = contexts.get(0).dimension();
-        checkIndex("perceptionX", px, dimension);
-        checkIndex("perceptionY", py, dimension);
-        if (px == py) {
-            throw new IllegalArgumentException("perceptionY must differ from perceptionX, both are " + px);
-        }
-        PngFiles.headless();
-        double[] bounds = {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
-            Double.NEGATIVE_INFINITY};
-        int lo = Integer.MAX_VALUE;
-        int hi = Integer.MIN_VALUE;
-        for (ContextSnapshot c : contexts) {
-            if (c.dimension() != dimension) {
-                throw new IllegalArgumentException("every context must have " + dimension
-                        + " perceptions, context " + c.id() + " has " + c.dimension());
-            }
-            bounds[0] = Math.min(bounds[0], c.start(px));
-            bounds[1] = Math.max(bounds[1], c.end(px));
-            bounds[2] = Math.min(bounds[2], c.start(py));
-            bounds[3] = Math.max(bounds[3], c.end(py));
-            lo = Math.min(lo, c.confidence());
-            hi = Math.max(hi, c.confidence());
-        }
-        for (double b : bounds) {
-            if (!Double.isFinite(b)) {
-                throw new IllegalArgumentException("validity ranges on perceptions " + px + " and " + py
-                        + " must be finite to be drawn, got bounds " + java.util.Arrays.toString(bounds));
-            }
-        }
-        ConfidenceScale scale = new ConfidenceScale(lo, hi);
-
-        NumberAxis xAxis = new NumberAxis(xLabel == null ? "perception " + px : xLabel);
-        NumberAxis yAxis = new NumberAxis(yLabel == null ? "perception " + py : yLabel);
-        range(xAxis, bounds[0], bounds[1]);
-        range(yAxis, bounds[2], bounds[3]);
-        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(false, false);
-        List<ContextSnapshot> ordered = new ArrayList<>(contexts);
-        ordered.sort(Comparator.comparingInt(ContextSnapshot::confidence));
-        BasicStroke stroke = new BasicStroke(1f);
-        for (ContextSnapshot c : ordered) {
-            Rectangle2D box = new Rectangle2D.Double(c.start(px), c.start(py), c.end(px) - c.start(px),
-                    c.end(py) - c.start(py));
-            renderer.addAnnotation(new XYShapeAnnotation(box, stroke, scale.color(c.confidence(), LINE_ALPHA),
-                    scale.color(c.confidence(), FILL_ALPHA)), Layer.BACKGROUND);
-        }
-        XYPlot plot = new XYPlot(new XYSeriesCollection(), xAxis, yAxis, renderer);
-        String heading = title == null ? "Validity ranges of " + contexts.size()
-                + (contexts.size() == 1 ? " context" : " contexts") : title;
-        JFreeChart chart = new JFreeChart(heading, ChartStyle.TITLE, plot, false);
-        ChartStyle.apply(chart, "projection on perceptions " + px + " and " + py + "; colour = confidence, from "
-                + lo + " to " + hi);
-        chart.addSubtitle(scale.legend());
-        return chart;
+        return Drawing.chart(snapshot, px, py, title, xLabel, yLabel);
     }
 
-    private static void checkIndex(String name, int index, int dimension) {
-        if (index < 0 || index >= dimension) {
-            throw new IllegalArgumentException(name + " must be in [0, " + (dimension - 1) + "] (the snapshot has "
-                    + dimension + " perceptions), got " + index);
-        }
-    }
+    /**
+     * The projection drawn with JFreeChart. Only this nested class refers to JFreeChart's class hierarchy, so the enclosing class
+     * loads without JFreeChart and its entry points can say what is missing ({@link JFreeChartCheck}).
+     */
+    private static final class Drawing {
 
-    private static void range(NumberAxis axis, double lo, double hi) {
-        double span = hi - lo;
-        double margin = span > 0 ? 0.04 * span : Math.max(1, Math.abs(lo) * 0.1);
-        axis.setRange(lo - margin, hi + margin);
-        axis.setAutoRangeIncludesZero(false);
+        private Drawing() {
+        }
+
+        static JFreeChart chart(LearnerSnapshot snapshot, int px, int py, String title, String xLabel, String yLabel) {
+            Objects.requireNonNull(snapshot, "snapshot");
+            List<ContextSnapshot> contexts = snapshot.contexts();
+            if (contexts.isEmpty()) {
+                throw new IllegalArgumentException("snapshot must hold at least one context, got none");
+            }
+            int dimension = contexts.get(0).dimension();
+            checkIndex("perceptionX", px, dimension);
+            checkIndex("perceptionY", py, dimension);
+            if (px == py) {
+                throw new IllegalArgumentException("perceptionY must differ from perceptionX, both are " + px);
+            }
+            PngFiles.headless();
+            double[] bounds = {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
+                Double.NEGATIVE_INFINITY};
+            int lo = Integer.MAX_VALUE;
+            int hi = Integer.MIN_VALUE;
+            for (ContextSnapshot c : contexts) {
+                if (c.dimension() != dimension) {
+                    throw new IllegalArgumentException("every context must have " + dimension
+                            + " perceptions, context " + c.id() + " has " + c.dimension());
+                }
+                bounds[0] = Math.min(bounds[0], c.start(px));
+                bounds[1] = Math.max(bounds[1], c.end(px));
+                bounds[2] = Math.min(bounds[2], c.start(py));
+                bounds[3] = Math.max(bounds[3], c.end(py));
+                lo = Math.min(lo, c.confidence());
+                hi = Math.max(hi, c.confidence());
+            }
+            for (double b : bounds) {
+                if (!Double.isFinite(b)) {
+                    throw new IllegalArgumentException("validity ranges on perceptions " + px + " and " + py
+                            + " must be finite to be drawn, got bounds " + java.util.Arrays.toString(bounds));
+                }
+            }
+            ConfidenceScale scale = new ConfidenceScale(lo, hi);
+
+            NumberAxis xAxis = new NumberAxis(xLabel == null ? "perception " + px : xLabel);
+            NumberAxis yAxis = new NumberAxis(yLabel == null ? "perception " + py : yLabel);
+            range(xAxis, bounds[0], bounds[1]);
+            range(yAxis, bounds[2], bounds[3]);
+            XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(false, false);
+            List<ContextSnapshot> ordered = new ArrayList<>(contexts);
+            ordered.sort(Comparator.comparingInt(ContextSnapshot::confidence));
+            BasicStroke stroke = new BasicStroke(1f);
+            for (ContextSnapshot c : ordered) {
+                Rectangle2D box = new Rectangle2D.Double(c.start(px), c.start(py), c.end(px) - c.start(px),
+                        c.end(py) - c.start(py));
+                renderer.addAnnotation(new XYShapeAnnotation(box, stroke, scale.color(c.confidence(), LINE_ALPHA),
+                        scale.color(c.confidence(), FILL_ALPHA)), Layer.BACKGROUND);
+            }
+            XYPlot plot = new XYPlot(new XYSeriesCollection(), xAxis, yAxis, renderer);
+            String heading = title == null ? "Validity ranges of " + contexts.size()
+                    + (contexts.size() == 1 ? " context" : " contexts") : title;
+            JFreeChart chart = new JFreeChart(heading, ChartStyle.TITLE, plot, false);
+            ChartStyle.apply(chart, "projection on perceptions " + px + " and " + py + "; colour = confidence, from "
+                    + lo + " to " + hi);
+            chart.addSubtitle(scale.legend());
+            return chart;
+        }
+
+        private static void checkIndex(String name, int index, int dimension) {
+            if (index < 0 || index >= dimension) {
+                throw new IllegalArgumentException(name + " must be in [0, " + (dimension - 1) + "] (the snapshot has "
+                        + dimension + " perceptions), got " + index);
+            }
+        }
+
+        private static void range(NumberAxis axis, double lo, double hi) {
+            double span = hi - lo;
+            double margin = span > 0 ? 0.04 * span : Math.max(1, Math.abs(lo) * 0.1);
+            axis.setRange(lo - margin, hi + margin);
+            axis.setAutoRangeIncludesZero(false);
+        }
     }
 }

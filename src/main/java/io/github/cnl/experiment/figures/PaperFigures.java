@@ -15,14 +15,16 @@ import java.util.Optional;
  *
  * <ul>
  *   <li>{@code fig5-error-vs-joints.png}: mean goal error against joints at k_N = 0, one series per
- *       precision range (1 % and 3 %);</li>
+ *       precision range (1 % and 3 %); drawn only for a sweep with at least two arm sizes;</li>
  *   <li>{@code fig6-error-vs-neighborhood-2-3-6.png}, {@code fig7-error-vs-neighborhood-10-20-30.png}:
  *       at &rho; = 3 %, mean error against the cell's mean neighbourhood size, one series per
  *       number of joints, points in the order of k_N;</li>
  *   <li>{@code fig8-error-vs-endogenous-2-3-6.png}, {@code fig9-error-vs-endogenous-10-20-30.png}:
  *       the same against the mean number of endogenous learning situations kept.</li>
  * </ul>
- * Error bars are one sample standard deviation over the cell's experiences.
+ * Figures 6 to 9 have a logarithmic x axis of 1 + x, since their points span decades; their titles
+ * name the arms actually drawn. Goal errors are drawn in % of the reach diameter 2L (the CSV files
+ * hold fractions). Error bars are one sample standard deviation over the cell's experiences.
  */
 public final class PaperFigures {
 
@@ -44,9 +46,11 @@ public final class PaperFigures {
      * @return the files written, in figure order
      * @throws IllegalArgumentException if {@code episodes.csv} does not exist, is malformed or lacks
      *     a column the figures need
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      * @throws IOException if reading or writing fails
      */
     public static List<Path> writeAll(Path sweepDir, Path outDir) throws IOException {
+        JFreeChartCheck.require();
         Objects.requireNonNull(sweepDir, "sweepDir");
         Objects.requireNonNull(outDir, "outDir");
         CsvTable episodes = CsvTable.read(sweepDir.resolve("episodes.csv"));
@@ -66,10 +70,11 @@ public final class PaperFigures {
     /** @return the five figures, in order */
     static List<Spec> specs() {
         return List.of(
-                new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03",
+                new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03 for two arm sizes or more",
                         SweepFigure.builder("joints", "precision")
                                 .where("neighborhood", 0)
                                 .where("precision", 0.01, 0.03)
+                                .minimumXValues(2)
                                 .dodge(0.3)
                                 .title("Goal error against arm size, without cooperation (k_N = 0)")
                                 .build()),
@@ -81,19 +86,20 @@ public final class PaperFigures {
 
     private static Spec neighbourhood(String file, double... joints) {
         return new Spec(file, cells(joints), at3Percent("mean_neighborhood", joints)
-                .title("Goal error against neighbourhood size, " + jointList(joints) + " joints")
+                .title("Goal error against neighbourhood size, " + SweepFigure.SERIES_PLACEHOLDER)
                 .build());
     }
 
     private static Spec endogenous(String file, double... joints) {
         return new Spec(file, cells(joints), at3Percent("endogenous_kept", joints)
-                .title("Goal error against endogenous learning situations, " + jointList(joints) + " joints")
+                .title("Goal error against endogenous learning situations, " + SweepFigure.SERIES_PLACEHOLDER)
                 .xLabel("mean endogenous learning situations kept per experience")
                 .build());
     }
 
     private static SweepFigure.Builder at3Percent(String x, double... joints) {
-        return SweepFigure.builder(x, "joints").orderBy("neighborhood").where("precision", 0.03).where("joints", joints);
+        return SweepFigure.builder(x, "joints").orderBy("neighborhood").where("precision", 0.03).where("joints", joints)
+                .logX();
     }
 
     private static String cells(double... joints) {

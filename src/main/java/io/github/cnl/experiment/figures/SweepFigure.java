@@ -33,6 +33,12 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
  * parameter other than x, series and order, the series are split by it too, so no two cells fall
  * silently on one point.
  *
+ * <p>A title may hold {@value #SERIES_PLACEHOLDER}, replaced by the series actually drawn (e.g. "2,
+ * 3 and 6 joints", or "3 joints" for a sweep that has only those). An outcome spread over decades
+ * (neighbourhood sizes, endogenous situations) reads better on a {@linkplain Builder#logX()
+ * logarithmic x axis of 1 + x}, which keeps 0 on the axis. Both axes have margins, so a marker at
+ * the lowest or highest value is drawn whole.
+ *
  * <pre>{@code
  * SweepFigure.builder("neighborhood", "joints").where("precision", 0.03).build()
  *     .write(sweepDir.resolve("episodes.csv"), out.resolve("error-vs-kN.png"));
@@ -45,8 +51,13 @@ public final class SweepFigure {
     /** Default picture height in pixels. */
     public static final int DEFAULT_HEIGHT = 600;
 
+    /** In a title, the list of the series drawn. */
+    public static final String SERIES_PLACEHOLDER = "{series}";
+
     /** A parameter on x with at most this many values gets a tick at each value. */
     private static final int MAX_VALUE_TICKS = 12;
+    /** Space left on each side of the data, as a fraction of the axis length. */
+    private static final double AXIS_MARGIN = 0.03;
 
     private final String x;
     private final String series;
@@ -59,6 +70,8 @@ public final class SweepFigure {
     private final String yLabel;
     private final double yScale;
     private final double dodge;
+    private final boolean logX;
+    private final int minimumXValues;
     private final int width;
     private final int height;
 
@@ -70,10 +83,13 @@ public final class SweepFigure {
         filters = Map.copyOf(b.filters);
         title = b.title == null ? defaultTitle(y, x) : b.title;
         subtitle = b.subtitle;
-        xLabel = b.xLabel == null ? Columns.axisLabel(x) : b.xLabel;
+        String label = b.xLabel == null ? Columns.axisLabel(x) : b.xLabel;
+        xLabel = b.logX ? label + ", logarithmic axis" : label;
         yLabel = b.yLabel == null ? Columns.axisLabel(y) : b.yLabel;
         yScale = Double.isNaN(b.yScale) ? Columns.scale(y) : b.yScale;
         dodge = b.dodge;
+        logX = b.logX;
+        minimumXValues = b.minimumXValues;
         width = b.width;
         height = b.height;
     }
@@ -92,8 +108,10 @@ public final class SweepFigure {
      * @param xColumn the column on the x axis (a parameter, or an outcome averaged per cell)
      * @param seriesColumn the parameter column that splits the series
      * @return a builder with the defaults: y = mean_error in percent, order = x, no filter
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      */
     public static Builder builder(String xColumn, String seriesColumn) {
+        JFreeChartCheck.require();
         return new Builder(xColumn, seriesColumn);
     }
 
@@ -112,7 +130,8 @@ public final class SweepFigure {
      *
      * @param episodesCsv an episodes.csv file (columns in any order)
      * @param png the PNG to write (parent folders are created; an existing file is replaced)
-     * @return {@code png} if written, empty if no episode passes the filters
+     * @return {@code png} if written, empty if no episode passes the filters or the cells have fewer
+     *     distinct x values than {@linkplain Builder#minimumXValues(int) required}
      * @throws IllegalArgumentException if the file does not exist, is malformed or lacks a column
      *     the figure needs
      * @throws IOException if reading or writing fails
@@ -132,7 +151,7 @@ public final class SweepFigure {
 
     /**
      * @param table episodes
-     * @return the chart, or empty if no cell passes the filters
+     * @return the chart, or empty if no cell passes the filters or there are too few x values
      */
     Optional<JFreeChart> chart(CsvTable table) {
         PngFiles.headless();
@@ -140,7 +159,7 @@ public final class SweepFigure {
         needed.addAll(filters.keySet());
         table.require(needed);
         List<SweepCells.Cell> cells = selected(table);
-        if (cells.isEmpty()) {
+        if (cells.isEmpty() || cells.stream().mapToDouble(c -> value(c, x)).distinct().count() < minimumXValues) {
             return Optional.empty();
         }
         List<String> splitters = splitters(cells);
@@ -156,7 +175,28 @@ public final class SweepFigure {
             index++;
         }
         double[] xValues = cells.stream().mapToDouble(c -> value(c, x)).distinct().sorted().toArray();
-        return Optional.of(render(data, xValues, subtitle == null ? automaticSubtitle(cells) : subtitle));
+        String heading = title.replace(SERIES_PLACEHOLDER, seriesList(cells));
+        return Optional.of(render(heading, data, xValues, subtitle == null ? automaticSubtitle(cells) : subtitle));
+    }
+
+    /** The series column's values among the cells, in words: "2, 3 and 6 joints", "ρ = 1 % and ρ = 3 %". */
+    private String seriesList(List<SweepCells.Cell> cells) {
+        List<Object> values = cells.stream().map(c -> c.parameters().get(series)).distinct()
+                .sorted(SweepFigure::compare).toList();
+        boolean joints = series.equals("joints") && values.stream().allMatch(v -> v instanceof Double);
+        List<String> words = values.stream()
+                .map(v -> joints ? Columns.number((Double) v) : Columns.describe(series, v)).toList();
+        StringBuilder list = new StringBuilder();
+        for (int i = 0; i < words.size(); i++) {
+            if (i > 0) {
+                list.append(i == words.size() - 1 ? " and " : ", ");
+            }
+            list.append(words.get(i));
+        }
+        if (joints) {
+            list.append(values.size() == 1 && (Double) values.get(0) == 1 ? " joint" : " joints");
+        }
+        return list.toString();
     }
 
     private List<SweepCells.Cell> selected(CsvTable table) {
@@ -204,9 +244,20 @@ public final class SweepFigure {
         for (SweepCells.Cell cell : ordered) {
             double mean = cell.mean(y) * yScale;
             double std = cell.std(y) * yScale;
-            s.add(value(cell, x) + offset, mean, mean - std, mean + std);
+            s.add(position(value(cell, x)) + offset, mean, mean - std, mean + std);
         }
         return s;
+    }
+
+    /** Where a value of x is drawn: itself, or log10(1 + x) on a logarithmic axis. */
+    private double position(double value) {
+        if (!logX) {
+            return value;
+        }
+        if (!(value >= 0)) {
+            throw new IllegalArgumentException("column '" + x + "' must be >= 0 on a logarithmic axis, got " + value);
+        }
+        return Math.log10(1 + value);
     }
 
     /** A parameter's value in the cell, or the cell's mean of an outcome column. */
@@ -246,45 +297,67 @@ public final class SweepFigure {
         return text.toString();
     }
 
-    private JFreeChart render(YIntervalSeriesCollection data, double[] xValues, String sub) {
-        boolean parameter = SweepCells.CELL_COLUMNS.contains(x);
-        NumberAxis xAxis = parameter && xValues.length <= MAX_VALUE_TICKS ? new ValueTicksAxis(xLabel, xValues)
-                : new NumberAxis(xLabel);
-        xAxis.setAutoRangeIncludesZero(false);
-        if (parameter && integral(data)) {
-            xAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
-        }
-        NumberAxis yAxis = new NumberAxis(yLabel);
-        yAxis.setAutoRangeIncludesZero(true);
-        XYErrorRenderer renderer = new XYErrorRenderer();
-        renderer.setDefaultLinesVisible(true);
-        renderer.setDefaultShapesVisible(true);
-        renderer.setCapLength(8);
-        renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
-        for (int i = 0; i < data.getSeriesCount(); i++) {
-            renderer.setSeriesPaint(i, ChartStyle.color(i));
-            renderer.setSeriesShape(i, ChartStyle.shape(i));
-            renderer.setSeriesStroke(i, ChartStyle.line());
-        }
-        XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
-        plot.setOrientation(PlotOrientation.VERTICAL);
-        JFreeChart chart = new JFreeChart(title, ChartStyle.TITLE, plot, true);
-        return ChartStyle.apply(chart, sub);
+    private JFreeChart render(String heading, YIntervalSeriesCollection data, double[] xValues, String sub) {
+        return new Drawing().render(heading, data, xValues, sub);
     }
 
-    private boolean integral(YIntervalSeriesCollection data) {
-        if (dodge != 0) {
-            return true;
+    /**
+     * The axes, renderer and chart. Only this nested class refers to JFreeChart's class hierarchy, so the enclosing class
+     * loads without JFreeChart and its entry points can say what is missing ({@link JFreeChartCheck}).
+     */
+    private final class Drawing {
+
+        JFreeChart render(String heading, YIntervalSeriesCollection data, double[] xValues, String sub) {
+            boolean parameter = SweepCells.CELL_COLUMNS.contains(x);
+            NumberAxis xAxis;
+            if (logX) {
+                xAxis = new LogOnePlusAxis(xLabel);
+            } else if (parameter && xValues.length <= MAX_VALUE_TICKS) {
+                xAxis = new ValueTicksAxis(xLabel, xValues);
+            } else {
+                xAxis = new NumberAxis(xLabel);
+            }
+            xAxis.setAutoRangeIncludesZero(false);
+            if (!logX && parameter && integral(data)) {
+                xAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+            }
+            NumberAxis yAxis = new NumberAxis(yLabel);
+            yAxis.setAutoRangeIncludesZero(true);
+            for (NumberAxis axis : List.of(xAxis, yAxis)) {
+                axis.setAutoRangeStickyZero(false);
+                axis.setLowerMargin(AXIS_MARGIN);
+                axis.setUpperMargin(AXIS_MARGIN);
+            }
+            XYErrorRenderer renderer = new XYErrorRenderer();
+            renderer.setDefaultLinesVisible(true);
+            renderer.setDefaultShapesVisible(true);
+            renderer.setCapLength(8);
+            renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
+            for (int i = 0; i < data.getSeriesCount(); i++) {
+                renderer.setSeriesPaint(i, ChartStyle.color(i));
+                renderer.setSeriesShape(i, ChartStyle.shape(i));
+                renderer.setSeriesStroke(i, ChartStyle.line());
+            }
+            XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
+            plot.setOrientation(PlotOrientation.VERTICAL);
+            JFreeChart chart = new JFreeChart(heading, ChartStyle.TITLE, plot, true);
+            return ChartStyle.apply(chart, sub);
         }
-        for (int s = 0; s < data.getSeriesCount(); s++) {
-            for (int i = 0; i < data.getItemCount(s); i++) {
-                double v = data.getXValue(s, i);
-                if (v != Math.rint(v)) {
-                    return false;
+
+        private boolean integral(YIntervalSeriesCollection data) {
+            if (dodge != 0) {
+                return true;
+            }
+            for (int s = 0; s < data.getSeriesCount(); s++) {
+                for (int i = 0; i < data.getItemCount(s); i++) {
+                    double v = data.getXValue(s, i);
+                    if (v != Math.rint(v)) {
+                        return false;
+                    }
                 }
             }
+            return true;
         }
-        return true;
     }
 
     @SuppressWarnings({"unchecked", "rawtypes"})
@@ -309,6 +382,8 @@ public final class SweepFigure {
         private String yLabel;
         private double yScale = Double.NaN;
         private double dodge;
+        private boolean logX;
+        private int minimumXValues = 1;
         private int width = DEFAULT_WIDTH;
         private int height = DEFAULT_HEIGHT;
 
@@ -386,7 +461,8 @@ public final class SweepFigure {
         }
 
         /**
-         * @param text the title; by default built from the column names
+         * @param text the title, where {@value SweepFigure#SERIES_PLACEHOLDER} stands for the series
+         *     drawn; by default built from the column names
          * @return this builder
          */
         public Builder title(String text) {
@@ -443,6 +519,30 @@ public final class SweepFigure {
                 throw new IllegalArgumentException("dodge must be finite and >= 0, got " + offset);
             }
             dodge = offset;
+            return this;
+        }
+
+        /**
+         * Draws x on a logarithmic axis of 1 + x (0 stays on the axis; ticks are labelled with x
+         * itself), for outcomes that span decades. x must then be &ge; 0 in every cell drawn.
+         *
+         * @return this builder
+         */
+        public Builder logX() {
+            logX = true;
+            return this;
+        }
+
+        /**
+         * @param count the fewest distinct x values worth a figure, at least 1 (the default); with
+         *     fewer the figure is not written (a line through one point says nothing)
+         * @return this builder
+         */
+        public Builder minimumXValues(int count) {
+            if (count < 1) {
+                throw new IllegalArgumentException("minimumXValues must be >= 1, got " + count);
+            }
+            minimumXValues = count;
             return this;
         }
 

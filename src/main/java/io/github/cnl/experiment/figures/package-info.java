@@ -10,6 +10,9 @@
  * <p>The package reads CSV files by header name, so their column order does not matter; it depends
  * on the core's snapshot types only, never on the arm or experiment classes. Every PNG is written to
  * a temporary file in the target folder and then moved into place, so a reader never sees half a
- * picture. JFreeChart is an optional dependency of the library: only this package needs it.
+ * picture. JFreeChart is an optional dependency of the library: only this package needs it, and
+ * without it every entry point that draws throws an {@link java.lang.IllegalStateException} that
+ * names the artifact and version to add ({@code org.jfree:jfreechart}, the version in the pom),
+ * before doing any work.
  */
 package io.github.cnl.experiment.figures;

@@ -41,6 +41,21 @@ class PaperFiguresTest {
     }
 
     @Test
+    void writeAll_oneArmSize_skipsFigureFiveAndTitlesTheOthersWithThatArmOnly() throws IOException {
+        SyntheticEpisodes.write(dir.resolve("episodes.csv"), new int[] {3}, new double[] {0.03}, new int[] {0, 8}, 2,
+                false);
+        List<Path> written = PaperFigures.writeAll(dir, dir.resolve("out"));
+        assertEquals(List.of("fig6-error-vs-neighborhood-2-3-6.png", "fig8-error-vs-endogenous-2-3-6.png"),
+                names(written), "Fig. 5 of one arm size would be a single point");
+        for (PaperFigures.Spec spec : PaperFigures.specs()) {
+            if (spec.fileName().startsWith("fig6")) {
+                assertEquals("Goal error against neighbourhood size, 3 joints", spec.figure()
+                        .chart(CsvTable.read(dir.resolve("episodes.csv"))).orElseThrow().getTitle().getText());
+            }
+        }
+    }
+
+    @Test
     void writeAll_columnsInAnotherOrder_sameFigures() throws IOException {
         SyntheticEpisodes.write(dir.resolve("episodes.csv"), new int[] {2, 10}, new double[] {0.03},
                 new int[] {0, 4}, 2, true);

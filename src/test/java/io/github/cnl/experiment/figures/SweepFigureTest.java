@@ -117,7 +117,58 @@ class SweepFigureTest {
         CsvTable t = table("2,0.03,0,area,0,0.05,9\n");
         JFreeChart chart = SweepFigure.builder("neighborhood", "joints").build().chart(t).orElseThrow();
         assertEquals("Mean goal error against neighbourhood multiplier k_N", chart.getTitle().getText());
-        assertEquals("mean goal error (% of reachable diameter)", chart.getXYPlot().getRangeAxis().getLabel());
+        assertEquals("mean goal error (% of the reach diameter 2L)", chart.getXYPlot().getRangeAxis().getLabel());
+    }
+
+    @Test
+    void chart_logX_drawsLog10OfOnePlusX_andTicksAtRoundValuesOfX() throws IOException {
+        CsvTable t = table("2,0.03,0,area,0,0.05,0\n2,0.03,4,area,0,0.04,9\n2,0.03,8,area,0,0.03,99\n");
+        JFreeChart chart = SweepFigure.builder("mean_neighborhood", "joints").orderBy("neighborhood").logX().build()
+                .chart(t).orElseThrow();
+        YIntervalSeriesCollection d = (YIntervalSeriesCollection) chart.getXYPlot().getDataset();
+        assertEquals(List.of(0.0, 1.0, 2.0), List.of(d.getXValue(0, 0), d.getXValue(0, 1), d.getXValue(0, 2)));
+        assertTrue(chart.getXYPlot().getDomainAxis() instanceof LogOnePlusAxis);
+        assertTrue(chart.getXYPlot().getDomainAxis().getLabel().endsWith(", logarithmic axis"));
+        assertEquals(List.of(0.0, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0), LogOnePlusAxis.tickValues(0, 2), "up to 99");
+        assertEquals(100.0, LogOnePlusAxis.tickValues(0, Math.log10(101)).get(7));
+        assertEquals(List.of(0.0, 1.0, 10.0, 100.0, 1000.0, 10_000.0, 100_000.0), LogOnePlusAxis.tickValues(-0.1, 5.3),
+                "over more than three decades only the powers of ten");
+    }
+
+    @Test
+    void chart_logX_negativeX_isRefusedNamingTheColumn() throws IOException {
+        CsvTable t = table("2,0.03,0,area,0,0.05,-1\n");
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> SweepFigure.builder("mean_neighborhood", "joints").logX().build().chart(t));
+        assertTrue(e.getMessage().contains("mean_neighborhood") && e.getMessage().contains(">= 0"), e.getMessage());
+    }
+
+    @Test
+    void chart_titlePlaceholder_namesTheSeriesDrawn() throws IOException {
+        CsvTable three = table("3,0.03,0,area,0,0.05,0\n3,0.03,8,area,0,0.04,50\n");
+        SweepFigure figure = SweepFigure.builder("mean_neighborhood", "joints").where("joints", 2, 3, 6)
+                .title("Error, " + SweepFigure.SERIES_PLACEHOLDER).build();
+        assertEquals("Error, 3 joints", figure.chart(three).orElseThrow().getTitle().getText());
+        CsvTable several = table("2,0.03,0,area,0,0.05,0\n3,0.03,0,area,0,0.05,0\n6,0.03,0,area,0,0.05,0\n");
+        assertEquals("Error, 2, 3 and 6 joints", figure.chart(several).orElseThrow().getTitle().getText());
+    }
+
+    @Test
+    void chart_fewerDistinctXThanRequired_drawsNothing() throws IOException {
+        CsvTable one = table("3,0.01,0,area,0,0.05,0\n3,0.03,0,area,0,0.05,0\n");
+        SweepFigure figure = SweepFigure.builder("joints", "precision").minimumXValues(2).build();
+        assertTrue(figure.chart(one).isEmpty(), "one arm size: a point per series is no curve");
+        CsvTable two = table("3,0.03,0,area,0,0.05,0\n6,0.03,0,area,0,0.05,0\n");
+        assertTrue(figure.chart(two).isPresent());
+        assertThrows(IllegalArgumentException.class, () -> SweepFigure.builder("joints", "precision").minimumXValues(0));
+    }
+
+    @Test
+    void chart_axesLeaveRoomAroundTheData_soMarkersAtZeroAreWhole() throws IOException {
+        CsvTable t = table("2,0.03,0,area,0,0.05,0\n2,0.03,4,area,0,0.04,20\n");
+        JFreeChart chart = SweepFigure.builder("mean_neighborhood", "joints").build().chart(t).orElseThrow();
+        assertTrue(chart.getXYPlot().getDomainAxis().getLowerBound() < 0, "room left of x = 0");
+        assertTrue(chart.getXYPlot().getDomainAxis().getUpperBound() > 20, "room right of the last point");
     }
 
     @Test

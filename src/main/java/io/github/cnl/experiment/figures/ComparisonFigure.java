@@ -1,0 +1,204 @@
+package io.github.cnl.experiment.figures;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.TreeMap;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.data.xy.YIntervalSeries;
+import org.jfree.data.xy.YIntervalSeriesCollection;
+
+/**
+ * A comparison's {@code compare.csv} as a picture ({@code compare.png}): the mean goal error in %
+ * of the reach diameter against the number of joints, one line per method under a human label
+ * (the CSV keeps its code names), error bars of one sample standard deviation of the experiences'
+ * mean errors, and a subtitle saying how many experiences each point averages. The CSV is read by
+ * header name; it needs the columns {@code method}, {@code joints}, {@code episode} and
+ * {@code mean_error} (a fraction), and when it has a column {@code attempts}, rows with attempts
+ * &gt; 0 are drawn as one line per method and number of attempts.
+ */
+public final class ComparisonFigure {
+
+    /** Picture width in pixels. */
+    public static final int WIDTH = 900;
+    /** Picture height in pixels. */
+    public static final int HEIGHT = 600;
+
+    /** The methods in the order they are drawn, with their labels; others follow, alphabetically. */
+    private static final Map<String, String> LABELS = labels();
+    private static final double DODGE = 0.25;
+    private static final double AXIS_MARGIN = 0.03;
+
+    private ComparisonFigure() {
+    }
+
+    private static Map<String, String> labels() {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put("nearest-neighbour", "nearest neighbour (the data only)");
+        m.put("learner-kN0", "cnl without cooperation (k_N = 0)");
+        m.put("learner-kN-best", "cnl with cooperation (best k_N per arm)");
+        m.put("learner", "cnl, the paper's exploitation");
+        m.put("jacobian", "cnl, Jacobian exploitation");
+        m.put("closed-loop", "cnl, closed loop");
+        m.put("damped-least-squares", "damped least squares (needs the arm's model)");
+        return Map.copyOf(m);
+    }
+
+    /**
+     * @param method a method's name in {@code compare.csv}
+     * @return its label in the legend: words for the project's methods, the name with spaces for
+     *     hyphens otherwise
+     */
+    static String label(String method) {
+        Objects.requireNonNull(method, "method");
+        String known = LABELS.get(method);
+        return known != null ? known : method.replace('-', ' ');
+    }
+
+    private static int rank(String method) {
+        List<String> order = List.of("nearest-neighbour", "learner-kN0", "learner-kN-best", "learner", "jacobian",
+                "closed-loop", "damped-least-squares");
+        int i = order.indexOf(method);
+        return i < 0 ? order.size() : i;
+    }
+
+    /**
+     * Reads {@code compare.csv} and writes the figure.
+     *
+     * @param compareCsv the comparison's CSV file (columns in any order)
+     * @param png the PNG file (parent folders are created; an existing file is replaced)
+     * @return {@code png}
+     * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
+     * @throws IllegalArgumentException if the file does not exist, has no row, lacks a column or holds
+     *     a field that is not a number where one is needed
+     * @throws IOException if reading or writing fails
+     */
+    public static Path write(Path compareCsv, Path png) throws IOException {
+        JFreeChartCheck.require();
+        Objects.requireNonNull(compareCsv, "compareCsv");
+        Objects.requireNonNull(png, "png");
+        return PngFiles.save(chart(CsvTable.read(compareCsv)), WIDTH, HEIGHT, png);
+    }
+
+    /** One line of the figure: a method, and the number of attempts for methods that execute. */
+    private record Line(String method, int attempts) {
+
+        String label() {
+            return ComparisonFigure.label(method) + (attempts > 0 ? ", after " + attempts
+                    + (attempts == 1 ? " attempt" : " attempts") : "");
+        }
+    }
+
+    static JFreeChart chart(CsvTable table) {
+        PngFiles.headless();
+        table.require(List.of("method", "joints", "episode", "mean_error"));
+        if (table.size() == 0) {
+            throw new IllegalArgumentException(table.name() + " has no row to draw");
+        }
+        boolean withAttempts = table.has("attempts");
+        Map<Line, Map<Double, List<Double>>> lines = new TreeMap<>(Comparator.comparingInt((Line l) -> rank(l.method()))
+                .thenComparing(Line::method).thenComparingInt(Line::attempts));
+        for (int row = 0; row < table.size(); row++) {
+            int attempts = withAttempts ? (int) table.number(row, "attempts") : 0;
+            Line line = new Line(table.text(row, "method"), attempts);
+            lines.computeIfAbsent(line, l -> new TreeMap<>()).computeIfAbsent(table.number(row, "joints"),
+                    j -> new ArrayList<>()).add(100 * table.number(row, "mean_error"));
+        }
+        YIntervalSeriesCollection data = new YIntervalSeriesCollection();
+        List<Double> joints = new ArrayList<>();
+        int fewest = Integer.MAX_VALUE;
+        int most = 0;
+        int index = 0;
+        for (Map.Entry<Line, Map<Double, List<Double>>> e : lines.entrySet()) {
+            double offset = (index++ - (lines.size() - 1) / 2.0) * DODGE;
+            YIntervalSeries series = new YIntervalSeries(e.getKey().label(), false, true);
+            for (Map.Entry<Double, List<Double>> point : e.getValue().entrySet()) {
+                double[] errors = point.getValue().stream().mapToDouble(Double::doubleValue).toArray();
+                double mean = mean(errors);
+                double std = std(errors, mean);
+                series.add(point.getKey() + offset, mean, mean - std, mean + std);
+                if (!joints.contains(point.getKey())) {
+                    joints.add(point.getKey());
+                }
+                fewest = Math.min(fewest, errors.length);
+                most = Math.max(most, errors.length);
+            }
+            data.addSeries(series);
+        }
+        double[] ticks = joints.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        return render(data, ticks, subtitle(fewest, most));
+    }
+
+    private static String subtitle(int fewest, int most) {
+        String count = fewest == most ? Integer.toString(most) : fewest + " to " + most;
+        return "mean \u00b1 std over " + count + (most == 1 ? " experience" : " experiences")
+                + " per point; every method learns the same postures and answers the same goals";
+    }
+
+    private static double mean(double[] values) {
+        double sum = 0;
+        for (double v : values) {
+            sum += v;
+        }
+        return sum / values.length;
+    }
+
+    private static double std(double[] values, double mean) {
+        if (values.length < 2) {
+            return 0;
+        }
+        double sum = 0;
+        for (double v : values) {
+            sum += (v - mean) * (v - mean);
+        }
+        return Math.sqrt(sum / (values.length - 1));
+    }
+
+    private static JFreeChart render(YIntervalSeriesCollection data, double[] joints, String subtitle) {
+        return Drawing.render(data, joints, subtitle);
+    }
+
+    /**
+     * The axes, renderer and chart. Only this nested class refers to JFreeChart's class hierarchy, so the enclosing class
+     * loads without JFreeChart and its entry points can say what is missing ({@link JFreeChartCheck}).
+     */
+    private static final class Drawing {
+
+        private Drawing() {
+        }
+
+        static JFreeChart render(YIntervalSeriesCollection data, double[] joints, String subtitle) {
+            NumberAxis xAxis = new ValueTicksAxis(Columns.axisLabel("joints"), joints);
+            NumberAxis yAxis = new NumberAxis(Columns.axisLabel("mean_error"));
+            xAxis.setAutoRangeIncludesZero(false);
+            yAxis.setAutoRangeIncludesZero(true);
+            for (NumberAxis axis : List.of(xAxis, yAxis)) {
+                axis.setAutoRangeStickyZero(false);
+                axis.setLowerMargin(AXIS_MARGIN);
+                axis.setUpperMargin(AXIS_MARGIN);
+            }
+            XYErrorRenderer renderer = new XYErrorRenderer();
+            renderer.setDrawXError(false);
+            renderer.setDefaultLinesVisible(true);
+            renderer.setDefaultShapesVisible(true);
+            renderer.setCapLength(8);
+            renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
+            for (int i = 0; i < data.getSeriesCount(); i++) {
+                renderer.setSeriesPaint(i, ChartStyle.color(i));
+                renderer.setSeriesShape(i, ChartStyle.shape(i));
+                renderer.setSeriesStroke(i, ChartStyle.line());
+            }
+            XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
+            JFreeChart chart = new JFreeChart("Inverse kinematics: goal error by method", ChartStyle.TITLE, plot, true);
+            return ChartStyle.apply(chart, subtitle);
+        }
+    }
+}
