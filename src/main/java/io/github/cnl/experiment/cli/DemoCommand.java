@@ -17,13 +17,19 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
-/** {@code cnl demo}: a short arm study, without and with cooperation. */
+/**
+ * {@code cnl demo}: a short arm study, without and with cooperation. After the table it says what
+ * its error column measures: the goal error in % of the reach diameter 2L (the CSV files hold the
+ * same error as a fraction).
+ */
 @Command(name = "demo", header = "A short arm demo: 3 joints without and with cooperation, in a few seconds.",
         mixinStandardHelpOptions = true, sortOptions = false,
         description = "A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation "
                 + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. "
-                + "Prints the goal error table and writes OUT/episodes.csv and OUT/summary.csv afresh (and "
-                + "the figures, with a picture of one learnt arm).")
+                + "Prints the goal error table (error %%: the mean distance from the goal to the end effector, "
+                + "in %% of the reach diameter 2L = 100 length units) and writes OUT/episodes.csv and "
+                + "OUT/summary.csv afresh, where errors are fractions (0.0148 for 1.48 %%), and the figures, "
+                + "with a picture of one learnt arm.")
 public final class DemoCommand implements Callable<Integer> {
 
     @Spec
@@ -54,10 +60,17 @@ public final class DemoCommand implements Callable<Integer> {
         return new SweepSpec(grid, new SeedPlan(0, 3), ShardSpec.WHOLE);
     }
 
+    /** What the table's error column measures, printed under it. */
+    static final String ERROR_NOTE = "error %: mean goal error, the distance from the goal to the end effector in %"
+            + " of the reach diameter 2L = 100 (arm length L = 50); ± std: over the experiences;"
+            + " the CSV files hold the same errors as fractions (0.0148 for 1.48 %)";
+
     /** Runs the demo; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
         SweepExecution.run(spec, demoSweep(), out, true, execution, runner);
+        spec.commandLine().getOut().println(ERROR_NOTE);
+        spec.commandLine().getOut().flush();
         if (figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
             Cli.drawArm(spec, ExperienceParameters.builder().joints(3).precisionRange(0.03).neighborhoodMultiplier(8)
