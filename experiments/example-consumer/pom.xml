@@ -4,21 +4,21 @@
          xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
   <modelVersion>4.0.0</modelVersion>
 
-  <!-- A project that uses cnl as a library, as a user would: only the required dependencies come along. -->
+  <!-- A project that uses cnl as a library: only cnl's required dependencies come along. -->
   <groupId>io.github.cnl.example</groupId>
   <artifactId>example-consumer</artifactId>
   <version>0.1.0-SNAPSHOT</version>
-  <packaging>jar</packaging>
-
-  <name>cnl example consumer</name>
 
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
+    <!-- what mvn exec:java runs; -Dexec.mainClass=... runs another class -->
+    <exec.mainClass>io.github.cnl.example.QuickStart</exec.mainClass>
   </properties>
 
   <dependencies>
     <dependency>
+      <!-- not on Maven Central: run "mvn install -DskipTests" in a clone of cnl first -->
       <groupId>io.github.cnl</groupId>
       <artifactId>cnl</artifactId>
       <version>0.1.0-SNAPSHOT</version>
@@ -28,27 +28,15 @@
   <build>
     <plugins>
       <plugin>
-        <groupId>org.apache.maven.plugins</groupId>
-        <artifactId>maven-resources-plugin</artifactId>
-        <version>3.3.1</version>
-      </plugin>
-      <plugin>
+        <!-- pinned: older Maven versions default to a compiler plugin that ignores maven.compiler.release -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <version>3.13.0</version>
-        <configuration>
-          <compilerArgs>
-            <arg>-Xlint:all</arg>
-          </compilerArgs>
-        </configuration>
       </plugin>
       <plugin>
         <groupId>org.codehaus.mojo</groupId>
         <artifactId>exec-maven-plugin</artifactId>
         <version>3.5.0</version>
-        <configuration>
-          <mainClass>io.github.cnl.example.LearnAFunction</mainClass>
-        </configuration>
       </plugin>
     </plugins>
   </build>

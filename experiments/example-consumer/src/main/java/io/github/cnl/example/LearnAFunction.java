@@ -37,6 +37,19 @@ public final class LearnAFunction {
      * @param args none
      */
     public static void main(String[] args) {
+        double meanError = learnAndMeasure();
+        if (!(meanError <= MAX_MEAN_ERROR)) {
+            System.err.printf(Locale.ROOT, "mean error %.5f is above the bound %.3f%n", meanError, MAX_MEAN_ERROR);
+            System.exit(1);
+        }
+    }
+
+    /**
+     * Learns f, prints what was learnt and the error on the held-out points.
+     *
+     * @return the mean absolute error on the held-out points
+     */
+    static double learnAndMeasure() {
         ContextLearner learner = new ContextLearner(LearnerConfig.builder()
                 .perceptions(2)
                 .errorMargin(ERROR_MARGIN)
@@ -61,9 +74,6 @@ public final class LearnAFunction {
                 s.learningCycles(), s.contextsAlive());
         System.out.printf(Locale.ROOT, "mean absolute error on %d held-out points: %.5f (bound %.3f)%n",
                 HELD_OUT, meanError, MAX_MEAN_ERROR);
-        if (!(meanError <= MAX_MEAN_ERROR)) {
-            System.err.printf(Locale.ROOT, "mean error %.5f is above the bound %.3f%n", meanError, MAX_MEAN_ERROR);
-            System.exit(1);
-        }
+        return meanError;
     }
 }

@@ -1,18 +1,18 @@
-package io.github.cnl;
+package io.github.cnl.example;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 
-/** The usage example of the README, verbatim between the markers; {@code ReadmeExampleTest} runs it. */
-final class ReadmeExample {
+/** Learns f(x, y) = x + 2y from 3000 random situations, then predicts it and completes a partial input. */
+public final class QuickStart {
 
-    private ReadmeExample() {
+    private QuickStart() {
     }
 
-    static double[] run() {
-        // example:start
+    /** @param args none */
+    public static void main(String[] args) {
         LearnerConfig config = LearnerConfig.builder()
                 .perceptions(2)               // n: the learner sees (x, y)
                 .errorMargin(0.05)            // ε: a prediction within 0.05 is good
@@ -34,7 +34,5 @@ final class ReadmeExample {
         double yGuess = e.perception(1);                                  // y from the answering context
         System.out.printf("f(0.3, 0.6) = %.3f; with x = 0.3 alone: y = %.3f, f = %.3f; %d contexts%n",
                 z, yGuess, e.prediction(), learner.statistics().contextsAlive());
-        // example:end
-        return new double[] {z, yGuess, e.prediction()};
     }
 }
