@@ -70,7 +70,7 @@ public final class PaperFigures {
     /** @return the five figures, in order */
     static List<Spec> specs() {
         return List.of(
-                new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03 for two arm sizes or more",
+                new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03 at two or more arm sizes",
                         SweepFigure.builder("joints", "precision")
                                 .where("neighborhood", 0)
                                 .where("precision", 0.01, 0.03)
