@@ -10,6 +10,7 @@ import io.github.cnl.experiment.Row;
 import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.Sweep;
+import io.github.cnl.experiment.figures.ComparisonFigure;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.io.IOException;
@@ -115,7 +116,7 @@ public final class CompareCommand implements Callable<Integer>, AxisOptions.Comm
             @Override
             public void write(Schema schema, List<Row> rows, Path file) throws IOException {
                 if (!rows.isEmpty()) {
-                    writeChart(rows.stream().map(ComparisonResult::of).toList(), file);
+                    ComparisonFigure.write(file.resolveSibling(schema.rowsFile()), file);
                 }
             }
         };
