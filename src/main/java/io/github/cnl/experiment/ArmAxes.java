@@ -6,10 +6,14 @@ import io.github.cnl.tasks.arm.GoalSampling;
  * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
  * {@link #ARM_LENGTH}) enter the seed: cells that differ in a learner parameter, a protocol count,
  * the goal sampling or the method share their experiences' postures and goals, so that comparing
- * them is a paired comparison.
+ * them is a paired comparison. The {@link #TASK} enters the seed too, but only when it is not its
+ * default (planar), so the planar study keeps its seeds.
  */
 public final class ArmAxes {
 
+    /** The arm learnt: planar (default) or spatial; enters the seed when spatial. */
+    public static final Axis<ArmTaskKind> TASK = Axis.enums("task", ArmTaskKind.class, ArmTaskKind.PLANAR, true)
+            .describedAs("Task: planar (the paper's arm in the plane) or spatial (the 3-D arm, joints >= 3)");
     /** Number of joints of an arm of equal segments, at least 2; enters the seed. */
     public static final Axis<Integer> JOINTS = Axis.ints("joints", 3, true, v -> v >= 2, ">= 2")
             .describedAs("Joint counts");

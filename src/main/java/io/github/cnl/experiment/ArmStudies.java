@@ -1,7 +1,13 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.core.LearnerStatistics;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.ExperienceResult;
+import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.LearningExperience;
 import java.util.Arrays;
 import java.util.List;
@@ -29,12 +35,12 @@ public final class ArmStudies {
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(), SWEEP_METRICS);
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK), SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
             List.of(ArmAxes.METHOD, ArmAxes.JOINTS), List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
                     ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS,
-                    ArmAxes.BEST_NEIGHBORHOOD),
+                    ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
                     Metric.wallTime(ComparisonExperience.QUERY_MS)));
@@ -56,10 +62,14 @@ public final class ArmStudies {
     }
 
     /**
-     * The sweep study: each experience is {@code runner} on the cell's {@link #parameters}; its
-     * output beside {@code episodes.csv} is {@code summary.csv}.
+     * The sweep study: each experience is the task-generic {@link Experience} of its cell
+     * ({@link #experience}); a planar cell runs through {@code runner} on the cell's
+     * {@link #parameters} ({@link ExperienceRunner#learning()} runs that same {@link Experience}),
+     * a spatial cell runs its {@link Experience} directly. Its output beside {@code episodes.csv} is
+     * {@code summary.csv}.
      *
-     * @param runner runs one learning experience, {@link ExperienceRunner#learning()} but in tests
+     * @param runner runs one learning experience of the planar arm, {@link ExperienceRunner#learning()}
+     *     but in tests
      * @return the study
      */
     public static Study sweep(ExperienceRunner runner) {
@@ -67,12 +77,12 @@ public final class ArmStudies {
         ExperienceFunction function = new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
-                return measures(runner.run(parameters(cell, seed)));
+                return planar(cell) ? measures(runner.run(parameters(cell, seed))) : measures(experience(cell, seed).run());
             }
 
             @Override
             public void check(Cell cell) {
-                LearningExperience.learnerConfig(parameters(cell, 0));
+                experience(cell, 0);
             }
         };
         return new Study(SWEEP_SCHEMA, function, List.of(new SummaryCsv()));
@@ -86,11 +96,66 @@ public final class ArmStudies {
      * @return the study
      */
     public static Study comparison(ResultWriter chart) {
-        ExperienceFunction function = (cell, seed) -> {
-            ComparisonExperience data = ComparisonExperience.of(cell, seed);
-            return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+        ExperienceFunction function = new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                return planar(cell) ? planarComparison(cell, seed) : SpatialComparison.evaluate(cell, seed);
+            }
+
+            @Override
+            public void check(Cell cell) {
+                if (!planar(cell)) {
+                    spatialTask(cell);
+                }
+            }
         };
         return new Study(COMPARE_SCHEMA, function, chart == null ? List.of() : List.of(chart));
+    }
+
+    private static Measures planarComparison(Cell cell, long seed) {
+        ComparisonExperience data = ComparisonExperience.of(cell, seed);
+        return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+    }
+
+    private static boolean planar(Cell cell) {
+        return cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR;
+    }
+
+    /**
+     * The task-generic experience of a sweep cell: for a planar cell
+     * {@link LearningExperience#experience} of its {@link #parameters}; for a spatial cell the
+     * {@link #spatialTask} with the same learner's values, protocol and seed.
+     *
+     * @param cell a cell of the sweep
+     * @param seed the experience's seed
+     * @return the experience
+     * @throws IllegalArgumentException if the cell's values do not make a valid experience (a
+     *     spatial arm of fewer than 3 joints, say)
+     */
+    public static Experience experience(Cell cell, long seed) {
+        ExperienceParameters p = parameters(cell, seed);
+        if (planar(cell)) {
+            return LearningExperience.experience(p);
+        }
+        ArmTask task = spatialTask(cell);
+        return new Experience(LearningExperience.learnerConfig(p).toBuilder().perceptions(task.perceptions()).build(),
+                task, p.protocol(), seed);
+    }
+
+    /**
+     * The spatial arm task of a cell: its joints and arm length, angles in centiradians, goals
+     * uniform in the reachable volume.
+     *
+     * @param cell a cell whose {@link ArmAxes#GOALS} is {@code area}
+     * @return the task
+     * @throws IllegalArgumentException if the joints are out of [3, 30] or the goals are not {@code area}
+     */
+    public static ArmTask spatialTask(Cell cell) {
+        if (cell.get(ArmAxes.GOALS) != GoalSampling.AREA) {
+            throw new IllegalArgumentException("--goals radius is for the planar arm only; the spatial arm's goals"
+                    + " are uniform in its reachable volume (--goals area)");
+        }
+        return ArmTask.spatial(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH), AngleUnit.CENTIRADIAN);
     }
 
     /**
@@ -130,6 +195,23 @@ public final class ArmStudies {
             r.endogenousProposed(), r.meanNeighborhoodSize(), r.contextsCreated(), r.contextsDestroyed(),
             r.extensions(), r.goodPredictions(), r.badPredictions(), r.failedFits(), r.learningSeconds(),
             r.exploitationSeconds()};
+        Measures.Builder b = Measures.builder();
+        for (int i = 0; i < v.length; i++) {
+            b.put(SWEEP_METRICS.get(i).name(), v[i]);
+        }
+        return b.build();
+    }
+
+    /**
+     * @param o an experience's outcome
+     * @return its values under the sweep's metric names, as {@link #measures(ExperienceResult)}
+     */
+    public static Measures measures(ExperienceOutcome o) {
+        LearnerStatistics s = o.learner();
+        double[] v = {o.meanError(), o.medianError(), o.stdError(), s.contextsAlive(), s.endogenousKept(),
+            s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(), s.contextsDestroyed(),
+            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), o.learningSeconds(),
+            o.exploitationSeconds()};
         Measures.Builder b = Measures.builder();
         for (int i = 0; i < v.length; i++) {
             b.put(SWEEP_METRICS.get(i).name(), v[i]);

@@ -2,11 +2,18 @@ package io.github.cnl.experiment.cli;
 
 import io.github.cnl.experiment.ArmAxes;
 import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.ArmTaskKind;
+import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.figures.SpatialArmFigure;
+import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.ExperienceParameters;
+import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -33,6 +40,10 @@ public final class DemoCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: cnl-demo in the working directory).")
     Path out;
 
+    @Option(names = "--task", paramLabel = "TASK",
+            description = "planar (the paper's arm, 3 joints) or spatial (the 3-D arm, 4 joints) (default: planar).")
+    String task = "planar";
+
     @Mixin
     ExecutionOptions execution;
 
@@ -50,19 +61,56 @@ public final class DemoCommand implements Callable<Integer> {
 
     /** @return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0 */
     public static Plan demoPlan() {
-        return new Plan(ArmStudies.sweepGrid().values(ArmAxes.JOINTS, List.of(3)).values(ArmAxes.PRECISION, List.of(0.03))
-                .values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(), new SeedPlan(0, 3), ShardSpec.WHOLE);
+        return demoPlan(ArmTaskKind.PLANAR);
+    }
+
+    /**
+     * @param kind the arm of the demo
+     * @return the demo's plan: 3 joints for the planar arm, 4 for the spatial one, k_N 0 and 8, ρ 0.03,
+     *     3 experiences per cell, seed 0
+     */
+    public static Plan demoPlan(ArmTaskKind kind) {
+        int joints = kind == ArmTaskKind.PLANAR ? 3 : 4;
+        return new Plan(ArmStudies.sweepGrid().value(ArmAxes.TASK, kind).values(ArmAxes.JOINTS, List.of(joints))
+                .values(ArmAxes.PRECISION, List.of(0.03)).values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(),
+                new SeedPlan(0, 3), ShardSpec.WHOLE);
     }
 
     /** Runs the demo; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
+        ArmTaskKind kind;
+        try {
+            kind = ArmAxes.TASK.parse(task);
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
         Path out = Cli.out(spec, this.out);
         try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
-            SweepExecution.run(spec, ArmStudies.sweep(runner), demoPlan(), out, true, execution);
-            draw(out);
+            Plan plan = demoPlan(kind);
+            SweepExecution.run(spec, ArmStudies.sweep(runner), plan, out, true, execution);
+            if (kind == ArmTaskKind.PLANAR) {
+                draw(out);
+            } else if (figures.isPresent()) {
+                Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
+                drawSpatial(plan, out.resolve("figures"));
+            }
         }
         return 0;
+    }
+
+    private void drawSpatial(Plan plan, Path dir) throws Exception {
+        Cell cell = plan.experiences().stream().map(e -> e.cell())
+                .filter(c -> c.get(ArmAxes.NEIGHBORHOOD) > 0).findFirst().orElseThrow();
+        long seed = plan.seeds().seed(cell, 0);
+        io.github.cnl.tasks.Experience experience = ArmStudies.experience(cell, seed);
+        ExperienceTrace trace = experience.trace();
+        Files.createDirectories(dir);
+        Path png = dir.resolve("arm-" + cell.get(ArmAxes.JOINTS) + "-joints-spatial-kN8.png");
+        SpatialArmFigure.of((ArmTask) experience.task(), trace, 6, "k_N = 8").build().write(png);
+        PrintWriter w = spec.commandLine().getOut();
+        w.println("arm:      " + png);
+        w.flush();
     }
 
     private void draw(Path out) throws Exception {

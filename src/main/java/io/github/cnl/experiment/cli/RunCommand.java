@@ -1,6 +1,8 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.experiment.ArmAxes;
 import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.ArmTaskKind;
 import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.OutputDirectory;
@@ -85,7 +87,10 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
         try {
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
                     ShardSpec.WHOLE).experiences();
-            ArmStudies.parameters(planned.get(0).cell(), 0);
+            ArmStudies.experience(planned.get(0).cell(), 0);
+            if (saveModel != null && planned.get(0).cell().get(ArmAxes.TASK) != ArmTaskKind.PLANAR) {
+                throw new IllegalArgumentException("--save-model saves planar arm models only, not --task spatial");
+            }
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
