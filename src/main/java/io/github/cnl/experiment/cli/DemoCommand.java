@@ -8,12 +8,7 @@ import io.github.cnl.experiment.ExperienceRunner;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
-import io.github.cnl.experiment.figures.SpatialArmFigure;
-import io.github.cnl.tasks.ExperienceTrace;
-import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.ExperienceParameters;
-import java.io.PrintWriter;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -102,15 +97,8 @@ public final class DemoCommand implements Callable<Integer> {
     private void drawSpatial(Plan plan, Path dir) throws Exception {
         Cell cell = plan.experiences().stream().map(e -> e.cell())
                 .filter(c -> c.get(ArmAxes.NEIGHBORHOOD) > 0).findFirst().orElseThrow();
-        long seed = plan.seeds().seed(cell, 0);
-        io.github.cnl.tasks.Experience experience = ArmStudies.experience(cell, seed);
-        ExperienceTrace trace = experience.trace();
-        Files.createDirectories(dir);
-        Path png = dir.resolve("arm-" + cell.get(ArmAxes.JOINTS) + "-joints-spatial-kN8.png");
-        SpatialArmFigure.of((ArmTask) experience.task(), trace, 6, "k_N = 8").build().write(png);
-        PrintWriter w = spec.commandLine().getOut();
-        w.println("arm:      " + png);
-        w.flush();
+        Cli.drawSpatialArm(spec, cell, plan.seeds().seed(cell, 0), dir,
+                "arm-" + cell.get(ArmAxes.JOINTS) + "-joints-spatial-kN8.png");
     }
 
     private void draw(Path out) throws Exception {
