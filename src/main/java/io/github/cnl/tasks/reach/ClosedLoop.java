@@ -19,6 +19,13 @@ import java.util.Objects;
  *       corrected Jacobian is fixed by the observations;</li>
  *   <li>the loop stops after A executions, or once a landing is within the tolerance.</li>
  * </ol>
+ * An exact Jacobian (support 0, such as {@link ExactJacobian}'s) needs no correction: the loop then
+ * asks the provider again at the posture each attempt starts from, and a step from a posture whose
+ * previous step landed no nearer to the goal is at most a quarter as long as that one (without a
+ * correction, the same step would come again). A learnt provider is asked only
+ * at the start: asking it again at the best posture, and correcting that, measured worse than
+ * correcting the start's Jacobian on the planar arms of 6 to 30 joints (the new fit mixes this
+ * goal's nearby executions with the far situations around them).
  * A goal outside the reachable zone is replaced by the nearest reachable point, and the result
  * says so. Not thread-safe.
  */
@@ -86,8 +93,10 @@ public final class ClosedLoop {
         Plan plan = exploitation.plan(goal);
         List<double[]> postures = new ArrayList<>();
         List<double[]> positions = new ArrayList<>();
+        List<Double> caps = new ArrayList<>();
         postures.add(plan.anchorPosture());
         positions.add(plan.anchorPosition());
+        caps.add(Double.POSITIVE_INFINITY);
         double startError = Vectors.distance(goal, plan.anchorPosition()) / diameter;
         int attempts = settings.attempts();
         double[] errors = new double[attempts];
@@ -95,16 +104,22 @@ public final class ClosedLoop {
         double best = Double.POSITIVE_INFINITY;
         int bestIndex = -1;
         int executions = 0;
-        double[] posture = plan.posture();
+        boolean exact = plan.jacobian().support() == 0;
         for (int k = 0; k < attempts; k++) {
-            if (k > 0) {
-                posture = nextPosture(plan, goal, postures, positions);
-            }
+            int base = k == 0 ? 0 : nearest(goal, positions);
+            double[] posture = k == 0 ? plan.posture() : nextPosture(plan, goal, postures, positions, base, caps.get(base));
             double[] landed = observe(posture);
             executions++;
             postures.add(posture);
             positions.add(landed);
-            double e = Vectors.distance(goal, landed) / diameter;
+            caps.add(Double.POSITIVE_INFINITY);
+            double distance = Vectors.distance(goal, landed);
+            if (exact && distance >= Vectors.distance(goal, positions.get(base))) {
+                double[] step = new double[n];
+                JointSpace.difference(posture, postures.get(base), step);
+                caps.set(base, Vectors.norm(step) / 4);
+            }
+            double e = distance / diameter;
             landings[k] = e;
             if (e < best) {
                 best = e;
@@ -123,6 +138,19 @@ public final class ClosedLoop {
                 positions.get(bestIndex));
     }
 
+    private static int nearest(double[] goal, List<double[]> positions) {
+        int base = 0;
+        double nearest = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < positions.size(); i++) {
+            double e = Vectors.distance(goal, positions.get(i));
+            if (e < nearest) {
+                nearest = e;
+                base = i;
+            }
+        }
+        return base;
+    }
+
     private double[] observe(double[] posture) {
         double[] landed = world.execute(posture.clone());
         Vectors.check(landed, d, "the world's observed position");
@@ -133,18 +161,11 @@ public final class ClosedLoop {
         return landed.clone();
     }
 
-    private double[] nextPosture(Plan plan, double[] goal, List<double[]> postures, List<double[]> positions) {
-        int base = 0;
-        double nearest = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < positions.size(); i++) {
-            double e = Vectors.distance(goal, positions.get(i));
-            if (e < nearest) {
-                nearest = e;
-                base = i;
-            }
-        }
-        LocalJacobian prior = plan.jacobian();
-        double[][] jacobian = SecantCorrection.corrected(prior.view(), postures, positions, base);
+    private double[] nextPosture(Plan plan, double[] goal, List<double[]> postures, List<double[]> positions, int base,
+            double cap) {
+        boolean exact = plan.jacobian().support() == 0;
+        LocalJacobian prior = exact ? exploitation.jacobians().at(postures.get(base)) : plan.jacobian();
+        double[][] jacobian = exact ? prior.view() : SecantCorrection.corrected(prior.view(), postures, positions, base);
         double[] basePosition = positions.get(base);
         double[] error = new double[d];
         for (int c = 0; c < d; c++) {
@@ -154,6 +175,12 @@ public final class ClosedLoop {
         damped.step(jacobian, error, settings.damping(), step);
         double[] uncertain = SecantCorrection.unobserved(step, postures, base);
         DampedStep.shrink(jacobian, error, prior.support() / settings.errorScale(), step, uncertain);
+        double length = Vectors.norm(step);
+        if (length > cap) {
+            for (int j = 0; j < n; j++) {
+                step[j] *= cap / length;
+            }
+        }
         double[] next = postures.get(base).clone();
         for (int j = 0; j < n; j++) {
             next[j] += step[j];

@@ -1,8 +1,11 @@
 package io.github.cnl.tasks.reach;
 
 /**
- * The damped least-squares step of a linear model "x + J Δθ": Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e, the
- * minimiser of |e − J Δθ|² + λ² |Δθ|², and its shortening to a step limit. Scratch arrays are
+ * The damped least-squares step of a linear model "x + J Δθ": Δθ = Jᵀ (J Jᵀ + μ² I)⁻¹ e, the
+ * minimiser of |e − J Δθ|² + μ² |Δθ|², with μ² = min(λ², λ |e|) (Levenberg-Marquardt damping that
+ * fades as the error does, so that the last steps to a goal near a singular posture, such as the
+ * rim of the reachable zone, are not slowed down by the damping), and its shortening under the
+ * Jacobian's uncertainty. Scratch arrays are
  * reused: one instance per thread.
  */
 final class DampedStep {
@@ -24,13 +27,16 @@ final class DampedStep {
     }
 
     /**
+     * Computes the damped step.
+     *
      * @param jacobian the d × n matrix (not modified)
      * @param error e, the d coordinates of goal − x (not modified)
-     * @param damping λ &ge; 0
+     * @param damping λ &ge; 0, length units
      * @param out receives Δθ (modified); all 0 if J Jᵀ + λ² I is singular to working precision
      */
     void step(double[][] jacobian, double[] error, double damping, double[] out) {
         double lambda2 = damping * damping;
+        lambda2 = Math.min(lambda2, damping * Vectors.norm(error));
         for (int a = 0; a < d; a++) {
             double[] ja = jacobian[a];
             for (int b = 0; b <= a; b++) {
