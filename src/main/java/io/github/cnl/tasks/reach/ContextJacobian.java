@@ -9,7 +9,9 @@ import java.util.Objects;
  * Where every context holds one situation and a constant model (the learner's state from about 6
  * joints on without cooperation), only their centres and values carry information: the fit is then
  * a secant fit through the neighbourhood. Where contexts have learnt slopes, {@link Pooling} says
- * how those enter. Its support is the distance to the farthest context used. Not thread-safe.
+ * how those enter. Its support is the distance to the farthest context used. When every
+ * coordinate's learner holds contexts with the same centres, one neighbour search and one fit serve
+ * all coordinates (the same result as one fit per coordinate). Not thread-safe.
  */
 public final class ContextJacobian implements JacobianProvider {
 
@@ -34,6 +36,7 @@ public final class ContextJacobian implements JacobianProvider {
     private final Pooling pooling;
     private final NearestSelection selection;
     private final WeightedAffineFit fit;
+    private final WeightedAffineFit sharedFit;
     private final double[][] row;
     private final double[][][] slopeRows;
 
@@ -48,6 +51,7 @@ public final class ContextJacobian implements JacobianProvider {
         this.pooling = Objects.requireNonNull(pooling, "pooling");
         this.selection = new NearestSelection(settings.neighbours());
         this.fit = new WeightedAffineFit(model.joints(), 1, settings.neighbours());
+        this.sharedFit = new WeightedAffineFit(model.joints(), model.taskDimension(), settings.neighbours());
         this.row = new double[1][model.joints()];
         this.slopeRows = new double[settings.neighbours()][1][];
     }
@@ -81,10 +85,13 @@ public final class ContextJacobian implements JacobianProvider {
         int d = model.taskDimension();
         Vectors.check(posture, n, "posture");
         double[] query = JointSpace.wrapped(posture);
+        if (pooling == Pooling.CENTRES && d > 1 && model.sharedCentres()) {
+            return sharedFit(query);
+        }
         double[][] matrix = new double[d][];
         double support = 0;
         for (int i = 0; i < d; i++) {
-            ContextCloud cloud = model.contexts(i);
+            ContextMirror cloud = model.mirror(i);
             if (cloud.size() < 2) {
                 throw new IllegalStateException("a pooled fit needs >= 2 contexts, output " + i + " has " + cloud.size());
             }
@@ -100,7 +107,37 @@ public final class ContextJacobian implements JacobianProvider {
         return new LocalJacobian(matrix, support);
     }
 
-    private double[] fitRow(ContextCloud cloud, double[] posture, double farthest) {
+    /** One neighbour search and one fit for every coordinate, when their contexts have the same centres. */
+    private LocalJacobian sharedFit(double[] posture) {
+        int n = model.joints();
+        int d = model.taskDimension();
+        ContextMirror first = model.mirror(0);
+        if (first.size() < 2) {
+            throw new IllegalStateException("a pooled fit needs >= 2 contexts, output 0 has " + first.size());
+        }
+        selection.reset(Math.min(settings.neighbours(), first.size()));
+        first.nearest(posture, selection);
+        double farthest = selection.distance(selection.size() - 1);
+        double[] centres = first.centresView();
+        sharedFit.clear();
+        for (int r = 0; r < selection.size(); r++) {
+            int k = selection.index(r);
+            double[] offset = sharedFit.nextOffset();
+            for (int j = 0; j < n; j++) {
+                offset[j] = JointSpace.wrappedDifference(centres[k * n + j], posture[j]);
+            }
+            double[] values = sharedFit.nextValues();
+            for (int i = 0; i < d; i++) {
+                values[i] = model.mirror(i).value(k);
+            }
+            sharedFit.add(settings.weight(selection.distance(r), farthest), null);
+        }
+        double[][] matrix = new double[d][n];
+        sharedFit.solve(settings.ridge(), 0, matrix);
+        return new LocalJacobian(matrix, SampleJacobian.support(farthest));
+    }
+
+    private double[] fitRow(ContextMirror cloud, double[] posture, double farthest) {
         int n = model.joints();
         double[] centres = cloud.centresView();
         boolean withSlopes = pooling == Pooling.CENTRES_AND_SLOPES;
@@ -124,7 +161,7 @@ public final class ContextJacobian implements JacobianProvider {
         return row[0].clone();
     }
 
-    private double[] meanSlopes(ContextCloud cloud, double farthest) {
+    private double[] meanSlopes(ContextMirror cloud, double farthest) {
         int n = model.joints();
         double[] mean = new double[n];
         double total = 0;

@@ -81,8 +81,9 @@ public final class ForwardModel implements ObservationLearner {
     private final int joints;
     private final Settings settings;
     private final List<ContextLearner> learners = new ArrayList<>();
-    private final ContextCloud[] clouds;
-    private final long[] cloudCycles;
+    private final List<ContextMirror> mirrors = new ArrayList<>();
+    private final long[] comparedVersions;
+    private boolean shared;
     private final double[] perceptions;
 
     /**
@@ -103,11 +104,13 @@ public final class ForwardModel implements ObservationLearner {
         this.settings = Objects.requireNonNull(settings, "settings");
         this.joints = joints;
         for (int i = 0; i < taskDimension; i++) {
-            learners.add(new ContextLearner(settings.config(joints, i)));
+            ContextLearner learner = new ContextLearner(settings.config(joints, i));
+            learners.add(learner);
+            mirrors.add(new ContextMirror(learner, settings.unit()));
         }
-        this.clouds = new ContextCloud[taskDimension];
-        this.cloudCycles = new long[taskDimension];
         this.perceptions = new double[joints];
+        this.comparedVersions = new long[taskDimension];
+        java.util.Arrays.fill(comparedVersions, -1);
     }
 
     /** @return the number of joints n */
@@ -169,21 +172,47 @@ public final class ForwardModel implements ObservationLearner {
     }
 
     /**
-     * What the contexts of one coordinate's learner hold now; computed again only after the
-     * learner has learnt since the last call.
+     * What the contexts of one coordinate's learner hold now.
      *
      * @param output a coordinate in [0, d)
-     * @return the view of its contexts
+     * @return an immutable view of its contexts
      * @throws IndexOutOfBoundsException if {@code output} is out of range
      */
     public ContextCloud contexts(int output) {
-        ContextLearner learner = learners.get(output);
-        long cycles = learner.statistics().learningCycles();
-        if (clouds[output] == null || cloudCycles[output] != cycles) {
-            clouds[output] = ContextCloud.of(learner.snapshot(), joints, settings.unit());
-            cloudCycles[output] = cycles;
+        return mirror(output).copy();
+    }
+
+    /**
+     * @param output a coordinate in [0, d)
+     * @return the up-to-date live view of its contexts, which later learning changes
+     */
+    ContextMirror mirror(int output) {
+        ContextMirror m = mirrors.get(output);
+        m.refresh();
+        return m;
+    }
+
+    /**
+     * Brings every coordinate's view up to date and says whether they all hold the same contexts'
+     * centres (their learners, fed the same situations, made the same contexts: the rule from about
+     * 6 joints on without cooperation), so that one neighbour search serves every coordinate.
+     *
+     * @return whether every view has the centres of the first one
+     */
+    boolean sharedCentres() {
+        boolean changed = false;
+        for (int i = 0; i < mirrors.size(); i++) {
+            ContextMirror m = mirror(i);
+            changed |= m.version() != comparedVersions[i];
+            comparedVersions[i] = m.version();
         }
-        return clouds[output];
+        if (changed) {
+            shared = true;
+            for (int i = 1; i < mirrors.size() && shared; i++) {
+                shared = mirrors.get(i).sameCentres(mirrors.get(0));
+            }
+        }
+        return shared;
     }
 
     private double[] perceive(double[] posture) {

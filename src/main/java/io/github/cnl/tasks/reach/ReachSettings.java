@@ -22,7 +22,7 @@ public record ReachSettings(double damping, int candidates, double errorScale, i
     /** The default damping λ, length units. */
     public static final double DEFAULT_DAMPING = 3;
     /** The default number of starts tried. */
-    public static final int DEFAULT_CANDIDATES = 5;
+    public static final int DEFAULT_CANDIDATES = 3;
     /** The default error scale r<sub>0</sub>, radians. */
     public static final double DEFAULT_ERROR_SCALE = 2.5;
     /** The default number of attempts: the open loop. */
