@@ -119,6 +119,10 @@ public final class ContextJacobian implements JacobianProvider {
         first.nearest(posture, selection);
         double farthest = selection.distance(selection.size() - 1);
         double[] centres = first.centresView();
+        ContextMirror[] mirrors = new ContextMirror[d];
+        for (int i = 0; i < d; i++) {
+            mirrors[i] = model.mirror(i);
+        }
         sharedFit.clear();
         for (int r = 0; r < selection.size(); r++) {
             int k = selection.index(r);
@@ -128,7 +132,7 @@ public final class ContextJacobian implements JacobianProvider {
             }
             double[] values = sharedFit.nextValues();
             for (int i = 0; i < d; i++) {
-                values[i] = model.mirror(i).value(k);
+                values[i] = mirrors[i].value(k);
             }
             sharedFit.add(settings.weight(selection.distance(r), farthest), null);
         }
