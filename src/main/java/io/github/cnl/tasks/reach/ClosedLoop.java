@@ -22,10 +22,10 @@ import java.util.Objects;
  * An exact Jacobian (support 0, such as {@link ExactJacobian}'s) needs no correction: the loop then
  * asks the provider again at the posture each attempt starts from, and a step from a posture whose
  * previous step landed no nearer to the goal is at most a quarter as long as that one (without a
- * correction, the same step would come again). A learnt provider is asked only
- * at the start: asking it again at the best posture, and correcting that, measured worse than
- * correcting the start's Jacobian on the planar arms of 6 to 30 joints (the new fit mixes this
- * goal's nearby executions with the far situations around them).
+ * correction, the same step would come again). A learnt provider is asked only at the start:
+ * asking it again at the best posture, and correcting that, measured worse than correcting the
+ * start's Jacobian on the planar arms of 6 to 30 joints (after 3 attempts, 0.6 % against 0.33 % of
+ * the diameter at 6 joints, 1.25 % against 0.77 % at 30, on the tuning seeds).
  * A goal outside the reachable zone is replaced by the nearest reachable point, and the result
  * says so. Not thread-safe.
  */
@@ -82,7 +82,8 @@ public final class ClosedLoop {
      *
      * @param requested d finite coordinates (not modified)
      * @return the errors after each attempt, the executions and the best posture
-     * @throws IllegalArgumentException if the goal is malformed
+     * @throws IllegalArgumentException if the goal is malformed (then nothing is executed), or the
+     *     world's observation is (the executions before it stay stored and learnt)
      * @throws IllegalStateException if the store is empty or the provider has no data
      */
     public ReachResult reach(double[] requested) {

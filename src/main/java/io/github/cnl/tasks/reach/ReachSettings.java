@@ -6,7 +6,7 @@ package io.github.cnl.tasks.reach;
  * constructor alike.
  *
  * @param damping λ &ge; 0, length units: the damped least-squares step is
- *     Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e
+ *     Δθ = Jᵀ (J Jᵀ + μ² I)⁻¹ e with μ² = min(λ², λ |e|), e the error to correct
  * @param candidates K &ge; 1: how many stored situations nearest to the goal are tried as starts
  * @param errorScale r<sub>0</sub> &gt; 0, radians (+∞: the Jacobian is trusted fully): a
  *     Jacobian of support r (the joint-space radius of the data it was made of) is expected to miss
