@@ -84,20 +84,27 @@ public final class ContextJacobian implements JacobianProvider {
         int n = model.joints();
         int d = model.taskDimension();
         Vectors.check(posture, n, "posture");
+        for (int i = 0; i < d; i++) {
+            if (model.mirror(i).size() < 2) {
+                throw new IllegalStateException("a pooled fit needs >= 2 contexts, output " + i + " has "
+                        + model.mirror(i).size());
+            }
+        }
         double[] query = JointSpace.wrapped(posture);
         if (pooling == Pooling.CENTRES && d > 1 && model.sharedCentres()) {
-            return sharedFit(query);
+            LocalJacobian shared = sharedFit(query);
+            if (shared != null) {
+                return shared;
+            }
+            if (model.sharedCentres()) {
+                return sharedFit(query);
+            }
         }
         double[][] matrix = new double[d][];
         double support = 0;
         for (int i = 0; i < d; i++) {
             ContextMirror cloud = model.mirror(i);
-            if (cloud.size() < 2) {
-                throw new IllegalStateException("a pooled fit needs >= 2 contexts, output " + i + " has " + cloud.size());
-            }
-            selection.reset(Math.min(settings.neighbours(), cloud.size()));
-            cloud.nearest(query, selection);
-            double farthest = selection.distance(selection.size() - 1);
+            double farthest = select(cloud, query);
             support = Math.max(support, SampleJacobian.support(farthest));
             matrix[i] = pooling == Pooling.SLOPES ? meanSlopes(cloud, farthest) : null;
             if (matrix[i] == null) {
@@ -107,22 +114,51 @@ public final class ContextJacobian implements JacobianProvider {
         return new LocalJacobian(matrix, support);
     }
 
-    /** One neighbour search and one fit for every coordinate, when their contexts have the same centres. */
+    /**
+     * Selects the contexts of a view nearest to a posture, taking a snapshot first if a context
+     * changed since the view's last snapshot might be among them.
+     *
+     * @return the squared distance of the farthest selected
+     */
+    private double select(ContextMirror cloud, double[] query) {
+        selection.reset(Math.min(settings.neighbours(), cloud.size()));
+        cloud.nearest(query, selection);
+        double farthest = selection.distance(selection.size() - 1);
+        if (cloud.changedWithin(query, farthest)) {
+            cloud.rebuild();
+            selection.reset(Math.min(settings.neighbours(), cloud.size()));
+            cloud.nearest(query, selection);
+            farthest = selection.distance(selection.size() - 1);
+        }
+        return farthest;
+    }
+
+    /**
+     * One neighbour search and one fit for every coordinate, when their contexts have the same
+     * centres.
+     *
+     * @return the Jacobian, or null if a view had to take a snapshot (the centres may then differ)
+     */
     private LocalJacobian sharedFit(double[] posture) {
         int n = model.joints();
         int d = model.taskDimension();
         ContextMirror first = model.mirror(0);
-        if (first.size() < 2) {
-            throw new IllegalStateException("a pooled fit needs >= 2 contexts, output 0 has " + first.size());
-        }
         selection.reset(Math.min(settings.neighbours(), first.size()));
         first.nearest(posture, selection);
         double farthest = selection.distance(selection.size() - 1);
-        double[] centres = first.centresView();
+        boolean rebuilt = false;
         ContextMirror[] mirrors = new ContextMirror[d];
         for (int i = 0; i < d; i++) {
             mirrors[i] = model.mirror(i);
+            if (mirrors[i].changedWithin(posture, farthest)) {
+                mirrors[i].rebuild();
+                rebuilt = true;
+            }
         }
+        if (rebuilt) {
+            return null;
+        }
+        double[] centres = first.centresView();
         sharedFit.clear();
         for (int r = 0; r < selection.size(); r++) {
             int k = selection.index(r);

@@ -12,11 +12,18 @@ import java.util.List;
 /**
  * What the contexts of one learner hold, in joint space, kept up to date as the learner learns:
  * each context's centre (radians, wrapped), its model's value there and its slopes per radian
- * (null for a constant model), in creation order. It listens to the learner: a cycle that only
- * creates and destroys contexts (every cycle from about 6 joints on without cooperation) is applied
- * in place from the creation snapshots; a cycle that judges, shrinks, extends or cooperates (the
- * models of existing contexts then change) marks the view stale, and the next {@link #refresh}
- * rebuilds it from a snapshot of the whole learner. Not thread-safe.
+ * (null for a constant model), in creation order.
+ *
+ * <p>It listens to the learner. Creations (with their snapshots) and destructions are applied as
+ * they come. A context whose state changes otherwise (judged, shrunk, extended, or the best of a
+ * cooperation that kept endogenous situations) is only marked: its last known entry stays, with a
+ * region, the bounding box of its last known box and of every situation that changed it since,
+ * which holds its true box (a judgement and a cooperation keep the box or shrink it, an extension
+ * grows it to the situation). A query that needs the contexts within some distance of a posture
+ * asks {@link #changedWithin} first: when no marked region comes that near, the entries it reads are
+ * exact and so is its answer; otherwise {@link #rebuild} takes a snapshot of the whole learner. In the
+ * closed loop the marked contexts lie around the last goal, so most queries elsewhere need no
+ * snapshot. Not thread-safe.
  */
 final class ContextMirror implements LearnerListener {
 
@@ -26,17 +33,24 @@ final class ContextMirror implements LearnerListener {
     private final int n;
     private final double perRadian;
     private final List<Object> pending = new ArrayList<>();
+    private final List<Long> changed = new ArrayList<>();
+    private final double[] situation;
     private double[] centres;
+    private double[] starts;
+    private double[] ends;
+    private double[] regionLo;
+    private double[] regionHi;
+    private boolean[] marked;
     private double[] values;
     private double[][] slopes;
     private long[] ids;
     private int size;
     private int sloped;
-    private boolean stale;
+    private int markedCount;
     private long version;
 
     /**
-     * A view of a learner with no context yet, listening to it from now on.
+     * A view of a learner, listening to it from now on; built from a snapshot if it has contexts.
      *
      * @param learner the learner, whose perceptions are the n joint angles in {@code unit}
      * @param unit the unit of its angle perceptions
@@ -45,40 +59,80 @@ final class ContextMirror implements LearnerListener {
         this.learner = learner;
         this.n = learner.perceptions();
         this.perRadian = unit.perRadian();
-        this.centres = new double[INITIAL_CAPACITY * n];
-        this.values = new double[INITIAL_CAPACITY];
-        this.slopes = new double[INITIAL_CAPACITY][];
-        this.ids = new long[INITIAL_CAPACITY];
-        this.stale = learner.statistics().contextsAlive() > 0;
+        this.situation = new double[n];
+        allocate(INITIAL_CAPACITY);
         learner.addListener(this);
+        if (learner.statistics().contextsAlive() > 0) {
+            rebuild();
+        }
     }
 
-    /** Brings the view up to date with the learner. */
-    void refresh() {
-        if (stale) {
-            size = 0;
-            sloped = 0;
-            for (ContextSnapshot c : learner.snapshot().contexts()) {
+    /**
+     * Applies what the learner's last cycle did; to be called after each of its learning cycles.
+     *
+     * @param perceptions the cycle's perceptions, in the learner's unit (not modified)
+     */
+    void cycleEnded(double[] perceptions) {
+        for (int j = 0; j < n; j++) {
+            situation[j] = perceptions[j] / perRadian;
+        }
+        for (Object op : pending) {
+            if (op instanceof ContextSnapshot c) {
                 append(c);
-            }
-            stale = false;
-            version++;
-        } else {
-            if (!pending.isEmpty()) {
-                version++;
-            }
-            for (Object op : pending) {
-                if (op instanceof ContextSnapshot c) {
-                    append(c);
-                } else {
-                    remove((Long) op);
-                }
+            } else {
+                remove((Long) op);
             }
         }
+        if (!pending.isEmpty()) {
+            version++;
+        }
         pending.clear();
+        for (Long id : changed) {
+            int k = rank(id);
+            if (k >= 0) {
+                mark(k);
+            }
+        }
+        changed.clear();
     }
 
-    /** @return a number that changes whenever a {@link #refresh} changes the view */
+    /** Replaces every entry by the learner's current contexts and clears every mark. */
+    void rebuild() {
+        size = 0;
+        sloped = 0;
+        markedCount = 0;
+        for (ContextSnapshot c : learner.snapshot().contexts()) {
+            append(c);
+        }
+        pending.clear();
+        changed.clear();
+        version++;
+    }
+
+    /**
+     * @param posture n angles in radians, each wrapped into [−π, π)
+     * @param squaredRadius a squared joint-space distance
+     * @return whether a marked context's region comes within that distance of the posture (wrapped
+     *     differences), so that its true centre might
+     */
+    boolean changedWithin(double[] posture, double squaredRadius) {
+        if (markedCount == 0) {
+            return false;
+        }
+        for (int k = 0; k < size; k++) {
+            if (marked[k] && regionDistanceSquared(k, posture, squaredRadius) <= squaredRadius) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** @return whether some entry is not known exactly */
+    boolean hasChanged() {
+        return markedCount > 0;
+    }
+
+    /** @return a number that changes whenever entries are added, removed or rebuilt */
     long version() {
         return version;
     }
@@ -92,14 +146,9 @@ final class ContextMirror implements LearnerListener {
                 && Arrays.equals(centres, 0, size * n, other.centres, 0, size * n);
     }
 
-    /** @return the number of contexts, as of the last {@link #refresh} */
+    /** @return the number of contexts */
     int size() {
         return size;
-    }
-
-    /** @return how many have a model that is not constant */
-    int slopedCount() {
-        return sloped;
     }
 
     /** @return the centres, flat, n per context (not to be modified) */
@@ -123,15 +172,18 @@ final class ContextMirror implements LearnerListener {
         return slopes[k];
     }
 
-    /** @return an immutable copy of the view */
+    /** @return an immutable copy of the view, every entry exact (a snapshot is taken if needed) */
     ContextCloud copy() {
+        if (markedCount > 0) {
+            rebuild();
+        }
         return new ContextCloud(n, Arrays.copyOf(centres, size * n), Arrays.copyOf(values, size),
                 Arrays.copyOf(slopes, size), sloped);
     }
 
     /**
      * Fills a selection with the contexts whose centre is nearest to a posture (wrapped joint
-     * differences).
+     * differences), as the entries stand.
      *
      * @param posture n angles in radians, each wrapped into [−π, π)
      * @param selection reset by the caller (modified)
@@ -148,52 +200,94 @@ final class ContextMirror implements LearnerListener {
 
     @Override
     public void onContextCreated(ContextSnapshot context) {
-        if (!stale) {
-            pending.add(context);
-        }
+        pending.add(context);
     }
 
     @Override
     public void onContextDestroyed(long contextId) {
-        if (!stale) {
-            pending.add(contextId);
-        }
+        pending.add(contextId);
     }
 
     @Override
     public void onJudged(long contextId, boolean good, double error) {
-        markStale();
+        changed.add(contextId);
     }
 
     @Override
     public void onContextShrunk(long contextId, int perception) {
-        markStale();
+        changed.add(contextId);
     }
 
     @Override
     public void onContextExtended(long contextId) {
-        markStale();
+        changed.add(contextId);
     }
 
     @Override
     public void onEndogenousSituations(long bestId, int proposed, int kept) {
         if (kept > 0) {
-            markStale();
+            changed.add(bestId);
         }
     }
 
-    private void markStale() {
-        stale = true;
-        pending.clear();
+    private void mark(int k) {
+        int base = k * n;
+        if (!marked[k]) {
+            marked[k] = true;
+            markedCount++;
+            System.arraycopy(starts, base, regionLo, base, n);
+            System.arraycopy(ends, base, regionHi, base, n);
+        }
+        for (int j = 0; j < n; j++) {
+            regionLo[base + j] = Math.min(regionLo[base + j], situation[j]);
+            regionHi[base + j] = Math.max(regionHi[base + j], situation[j]);
+        }
+    }
+
+    private double regionDistanceSquared(int k, double[] posture, double limit) {
+        int base = k * n;
+        double s = 0;
+        for (int j = 0; j < n; j++) {
+            double lo = regionLo[base + j];
+            double hi = regionHi[base + j];
+            double t = posture[j];
+            double g = Math.min(gap(t, lo, hi), Math.min(gap(t + Angles.TWO_PI, lo, hi), gap(t - Angles.TWO_PI, lo, hi)));
+            s += g * g;
+            if (s > limit) {
+                return s;
+            }
+        }
+        return s;
+    }
+
+    private static double gap(double t, double lo, double hi) {
+        return Math.max(0, Math.max(lo - t, t - hi));
+    }
+
+    private int rank(long id) {
+        for (int k = size - 1; k >= 0; k--) {
+            if (ids[k] == id) {
+                return k;
+            }
+        }
+        return -1;
+    }
+
+    private void allocate(int capacity) {
+        centres = centres == null ? new double[capacity * n] : Arrays.copyOf(centres, capacity * n);
+        starts = starts == null ? new double[capacity * n] : Arrays.copyOf(starts, capacity * n);
+        ends = ends == null ? new double[capacity * n] : Arrays.copyOf(ends, capacity * n);
+        regionLo = regionLo == null ? new double[capacity * n] : Arrays.copyOf(regionLo, capacity * n);
+        regionHi = regionHi == null ? new double[capacity * n] : Arrays.copyOf(regionHi, capacity * n);
+        marked = marked == null ? new boolean[capacity] : Arrays.copyOf(marked, capacity);
+        values = values == null ? new double[capacity] : Arrays.copyOf(values, capacity);
+        slopes = slopes == null ? new double[capacity][] : Arrays.copyOf(slopes, capacity);
+        ids = ids == null ? new long[capacity] : Arrays.copyOf(ids, capacity);
     }
 
     private void append(ContextSnapshot c) {
         if (size == values.length) {
-            int capacity = 2 * values.length;
-            centres = Arrays.copyOf(centres, capacity * n);
-            values = Arrays.copyOf(values, capacity);
-            slopes = Arrays.copyOf(slopes, capacity);
-            ids = Arrays.copyOf(ids, capacity);
+            allocate(2 * values.length);
         }
         double[] a = c.coefficients();
         double value = a[0];
@@ -203,11 +297,14 @@ final class ContextMirror implements LearnerListener {
             double centre = c.center(j);
             value += a[j + 1] * centre;
             centres[base + j] = Angles.wrap(centre / perRadian);
+            starts[base + j] = c.start(j) / perRadian;
+            ends[base + j] = c.end(j) / perRadian;
             double s = a[j + 1] * perRadian;
             norm += s * s;
         }
         values[size] = value;
         ids[size] = c.id();
+        marked[size] = false;
         slopes[size] = null;
         if (Math.sqrt(norm) > ContextCloud.SLOPE_THRESHOLD) {
             double[] s = new double[n];
@@ -221,22 +318,28 @@ final class ContextMirror implements LearnerListener {
     }
 
     private void remove(long id) {
-        int k = 0;
-        while (k < size && ids[k] != id) {
-            k++;
-        }
-        if (k == size) {
+        int k = rank(id);
+        if (k < 0) {
             return;
         }
         if (slopes[k] != null) {
             sloped--;
         }
+        if (marked[k]) {
+            markedCount--;
+        }
         int tail = size - k - 1;
         System.arraycopy(centres, (k + 1) * n, centres, k * n, tail * n);
+        System.arraycopy(starts, (k + 1) * n, starts, k * n, tail * n);
+        System.arraycopy(ends, (k + 1) * n, ends, k * n, tail * n);
+        System.arraycopy(regionLo, (k + 1) * n, regionLo, k * n, tail * n);
+        System.arraycopy(regionHi, (k + 1) * n, regionHi, k * n, tail * n);
+        System.arraycopy(marked, k + 1, marked, k, tail);
         System.arraycopy(values, k + 1, values, k, tail);
         System.arraycopy(slopes, k + 1, slopes, k, tail);
         System.arraycopy(ids, k + 1, ids, k, tail);
         size--;
         slopes[size] = null;
+        marked[size] = false;
     }
 }

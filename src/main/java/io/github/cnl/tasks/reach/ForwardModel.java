@@ -136,6 +136,7 @@ public final class ForwardModel implements ObservationLearner {
         double[] p = perceive(posture);
         for (int i = 0; i < learners.size(); i++) {
             learners.get(i).learn(p, position[i]);
+            mirrors.get(i).cycleEnded(p);
         }
     }
 
@@ -184,20 +185,18 @@ public final class ForwardModel implements ObservationLearner {
 
     /**
      * @param output a coordinate in [0, d)
-     * @return the up-to-date live view of its contexts, which later learning changes
+     * @return the live view of its contexts, which later learning changes
      */
     ContextMirror mirror(int output) {
-        ContextMirror m = mirrors.get(output);
-        m.refresh();
-        return m;
+        return mirrors.get(output);
     }
 
     /**
-     * Brings every coordinate's view up to date and says whether they all hold the same contexts'
-     * centres (their learners, fed the same situations, made the same contexts: the rule from about
-     * 6 joints on without cooperation), so that one neighbour search serves every coordinate.
+     * Whether every coordinate's view holds the same contexts' centres (their learners, fed the
+     * same situations, made the same contexts: the rule from about 6 joints on without
+     * cooperation), so that one neighbour search serves every coordinate.
      *
-     * @return whether every view has the centres of the first one
+     * @return whether every view has the centres of the first one, entries as they stand
      */
     boolean sharedCentres() {
         boolean changed = false;

@@ -1,16 +1,15 @@
 package io.github.cnl.tasks.reach;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.core.ContextLearner;
-import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.tasks.arm.AngleUnit;
-import io.github.cnl.tasks.arm.Angles;
 import io.github.cnl.tasks.arm.PlanarArm;
 import org.junit.jupiter.api.Test;
 
-/** The view kept up to date from the learner's events is the view a fresh snapshot gives, cycle after cycle. */
+/**
+ * The view of the contexts kept up to date from the learner's events gives exactly the Jacobians a
+ * fresh snapshot gives, cycle after cycle, near the contexts that just changed and far from them.
+ */
 class ContextMirrorTest {
 
     @Test
@@ -18,34 +17,33 @@ class ContextMirrorTest {
         for (int n : new int[] {2, 6}) {
             for (double kN : new double[] {0, 8}) {
                 PlanarArm arm = PlanarArm.equalSegments(n);
-                ContextLearner learner = new ContextLearner(LearnerConfig.builder().perceptions(n)
-                        .neighborhoodMultiplier(kN).seed(81).build());
-                ContextMirror live = new ContextMirror(learner, AngleUnit.CENTIRADIAN);
-                double[][] postures = Arms.postures(n, 240, 82 + n);
+                ForwardModel.Settings settings = ForwardModel.Settings.defaults(81).withNeighborhoodMultiplier(kN);
+                ForwardModel followed = new ForwardModel(n, 2, settings);
+                ForwardModel fresh = new ForwardModel(n, 2, settings);
+                ContextJacobian incremental = new ContextJacobian(followed, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES);
+                ContextJacobian reference = new ContextJacobian(fresh, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES);
+                double[][] postures = Arms.postures(n, 300, 82 + n);
+                double[][] probes = Arms.postures(n, 300, 90 + n);
+                int compared = 0;
                 for (int i = 0; i < postures.length; i++) {
-                    double[] p = new double[n];
-                    for (int j = 0; j < n; j++) {
-                        p[j] = AngleUnit.CENTIRADIAN.toUnit(Angles.wrap(postures[i][j]));
-                    }
-                    learner.learn(p, arm.position(postures[i])[0]);
-                    if (i % 7 == 3 || i == postures.length - 1) {
-                        live.refresh();
-                        ContextMirror fresh = new ContextMirror(learner, AngleUnit.CENTIRADIAN);
-                        fresh.refresh();
-                        assertSame(fresh.copy(), live.copy(), n + " joints, k_N " + kN + ", cycle " + i);
+                    double[] x = arm.position(postures[i]);
+                    followed.learn(postures[i], x);
+                    fresh.learn(postures[i], x);
+                    if (i >= 20 && i % 3 == 0) {
+                        for (double[] q : new double[][] {postures[i], postures[i - 1], probes[i]}) {
+                            fresh.contexts(0);
+                            fresh.contexts(1);
+                            LocalJacobian expected = reference.at(q);
+                            LocalJacobian actual = incremental.at(q);
+                            assertEquals(expected, actual, n + " joints, k_N " + kN + ", cycle " + i);
+                            compared++;
+                        }
                     }
                 }
+                assertTrue(compared > 200);
+                assertEquals(fresh.contexts(0).size(), followed.contexts(0).size());
+                assertEquals(fresh.contexts(1).slopedCount(), followed.contexts(1).slopedCount());
             }
-        }
-    }
-
-    private static void assertSame(ContextCloud expected, ContextCloud actual, String where) {
-        assertEquals(expected.size(), actual.size(), where);
-        assertEquals(expected.slopedCount(), actual.slopedCount(), where);
-        for (int k = 0; k < expected.size(); k++) {
-            assertArrayEquals(expected.centre(k), actual.centre(k), 0, where);
-            assertEquals(expected.value(k), actual.value(k), 0, where);
-            assertArrayEquals(expected.slopes(k), actual.slopes(k), 0, where);
         }
     }
 }
