@@ -4,83 +4,91 @@ import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
-import io.github.cnl.core.SeededRandom;
-import java.util.List;
 import java.util.Objects;
 
 /**
  * The learner of a task: n perceptions to m &ge; 1 outputs, fed and asked with the task's vectors.
- * It is the one place where a task's outputs meet the context learner, which today learns one
- * output: this class holds one {@link ContextLearner} per output, all given the same perceptions
- * in the same order. Output 0's learner has the configuration's seed, output k &gt; 0's the seed
- * {@code SeededRandom.derive(seed, k)}; with one output it is exactly the configured learner.
- *
- * <p>An answer to a {@link Query} is output 0's exploitation (its completed perceptions and
- * prediction); every further output is predicted by its own learner at those completed
- * perceptions. Not thread-safe, like the learners it holds.
+ * It wraps ONE {@link ContextLearner} of m outputs (one validity box, one confidence and one affine
+ * model per output in each context; docs/SPECIFICATION.md), so that its statistics are that
+ * learner's and an answer's outputs all come from the same answering context. With one output it
+ * is exactly the configured learner. Not thread-safe, like the learner it holds.
  */
 public final class TaskLearner {
 
-    private final ContextLearner[] learners;
+    private final ContextLearner learner;
 
     /**
-     * @param config the configuration of the learners (of output 0; the others differ by their seed)
+     * A new learner of m outputs.
+     *
+     * @param config the configuration of the learner; if it has one output and {@code outputs} is
+     *     larger, its error margin is taken for every output
      * @param outputs the number m of outputs, at least 1
-     * @throws IllegalArgumentException if {@code outputs < 1}
+     * @throws IllegalArgumentException if {@code outputs < 1}, or the configuration has several
+     *     outputs but not {@code outputs}
      */
     public TaskLearner(LearnerConfig config, int outputs) {
         Objects.requireNonNull(config, "config");
         if (outputs < 1) {
             throw new IllegalArgumentException("outputs must be >= 1, got " + outputs);
         }
-        learners = new ContextLearner[outputs];
-        for (int k = 0; k < outputs; k++) {
-            LearnerConfig c = k == 0 ? config : config.toBuilder().seed(SeededRandom.derive(config.seed(), k)).build();
-            learners[k] = new ContextLearner(c);
+        LearnerConfig c = config;
+        if (config.outputs() != outputs) {
+            if (config.outputs() != 1) {
+                throw new IllegalArgumentException("config has " + config.outputs() + " outputs, but the task has "
+                        + outputs);
+            }
+            c = config.toBuilder().outputs(outputs).errorMargin(config.errorMargin(0)).build();
         }
+        this.learner = new ContextLearner(c);
+    }
+
+    private TaskLearner(ContextLearner learner) {
+        this.learner = learner;
+    }
+
+    /**
+     * Wraps a learner that already exists, such as one loaded from a model file.
+     *
+     * @param learner the learner (held, not copied)
+     * @return a task learner answering with it
+     */
+    public static TaskLearner of(ContextLearner learner) {
+        return new TaskLearner(Objects.requireNonNull(learner, "learner"));
     }
 
     /** @return the number n of perceptions */
     public int perceptions() {
-        return learners[0].perceptions();
+        return learner.perceptions();
     }
 
     /** @return the number m of outputs */
     public int outputs() {
-        return learners.length;
+        return learner.outputs();
     }
 
     /**
-     * Learns one exogenous learning situation: one learning cycle of every output's learner.
+     * Learns one exogenous learning situation: one learning cycle of the learner.
      *
      * @param perceptions n finite values (not modified)
      * @param outputs the m finite values of the outputs (not modified)
-     * @throws IllegalArgumentException if a vector is malformed; no learner has learnt anything then
+     * @throws IllegalArgumentException if a vector is malformed; nothing is learnt then
      */
     public void learn(double[] perceptions, double[] outputs) {
         checkOutputs(outputs);
         checkPerceptions(perceptions);
-        for (int k = 0; k < learners.length; k++) {
-            learners[k].learn(perceptions, outputs[k]);
-        }
+        learner.learn(perceptions, outputs);
     }
 
     /**
      * @param query the perceptions given
-     * @return the completed perceptions and the m predicted outputs
+     * @return the completed perceptions and the m predicted outputs of the answering context
      * @throws IllegalArgumentException if an index of the query is not a perception
      * @throws IllegalStateException if nothing was learnt yet
      */
     public Answer answer(Query query) {
         Objects.requireNonNull(query, "query");
-        Exploitation first = learners[0].exploit(query.givenIndices(), query.givenValues());
-        double[] completed = first.perceptions();
-        double[] outputs = new double[learners.length];
-        outputs[0] = first.prediction();
-        for (int k = 1; k < learners.length; k++) {
-            outputs[k] = learners[k].predict(completed);
-        }
-        return new Answer(completed, outputs);
+        Exploitation e = learner.exploit(query.givenIndices(), query.givenValues());
+        return new Answer(e.perceptions(), e.predictions());
     }
 
     /**
@@ -91,64 +99,26 @@ public final class TaskLearner {
      */
     public double[] predict(double[] perceptions) {
         checkPerceptions(perceptions);
-        double[] outputs = new double[learners.length];
-        for (int k = 0; k < learners.length; k++) {
-            outputs[k] = learners[k].predict(perceptions);
-        }
-        return outputs;
+        return learner.predictAll(perceptions);
     }
 
-    /**
-     * The counters of the learning: with one output, the learner's; with several, every counter
-     * added over the outputs' learners (as if one learner had run all their cycles, so that the
-     * mean neighbourhood size stays a mean per cycle).
-     *
-     * @return the counters
-     */
+    /** @return the learner's counters */
     public LearnerStatistics statistics() {
-        if (learners.length == 1) {
-            return learners[0].statistics();
-        }
-        long cycles = 0;
-        int alive = 0;
-        long created = 0;
-        long destroyed = 0;
-        long extensions = 0;
-        long good = 0;
-        long bad = 0;
-        long proposed = 0;
-        long kept = 0;
-        long neighbours = 0;
-        long failed = 0;
-        for (ContextLearner l : learners) {
-            LearnerStatistics s = l.statistics();
-            cycles += s.learningCycles();
-            alive += s.contextsAlive();
-            created += s.contextsCreated();
-            destroyed += s.contextsDestroyed();
-            extensions += s.extensions();
-            good += s.goodPredictions();
-            bad += s.badPredictions();
-            proposed += s.endogenousProposed();
-            kept += s.endogenousKept();
-            neighbours += s.neighborhoodSizeSum();
-            failed += s.failedFits();
-        }
-        return new LearnerStatistics(cycles, alive, created, destroyed, extensions, good, bad, proposed, kept,
-                neighbours, failed);
+        return learner.statistics();
     }
 
-    /** @return the context learners, output 0's first (the live objects) */
-    public List<ContextLearner> learners() {
-        return List.of(learners);
+    /** @return the context learner (the live object) */
+    public ContextLearner learner() {
+        return learner;
     }
 
     private void checkOutputs(double[] outputs) {
         Objects.requireNonNull(outputs, "outputs");
-        if (outputs.length != learners.length) {
-            throw new IllegalArgumentException("expected " + learners.length + " outputs, got " + outputs.length);
+        int m = outputs();
+        if (outputs.length != m) {
+            throw new IllegalArgumentException("expected " + m + " outputs, got " + outputs.length);
         }
-        for (int k = 0; k < outputs.length; k++) {
+        for (int k = 0; k < m; k++) {
             if (!Double.isFinite(outputs[k])) {
                 throw new IllegalArgumentException("output " + k + " must be finite, got " + outputs[k]);
             }

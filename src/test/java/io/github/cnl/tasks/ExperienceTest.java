@@ -70,8 +70,8 @@ class ExperienceTest {
             double baseline = constantBaseline(TWO_OUTPUTS, k);
             assertTrue(sums[k][0] < baseline / 5, "output " + k + ": " + sums[k][0] + " vs constant " + baseline);
         }
-        assertEquals(2 * 2000, t.outcome().learner().learningCycles(), "one cycle per output's learner");
-        assertEquals(2, t.learner().learners().size());
+        assertEquals(2000, t.outcome().learner().learningCycles(), "one learner of both outputs");
+        assertEquals(2, t.learner().learner().outputs());
     }
 
     @Test
@@ -119,7 +119,7 @@ class ExperienceTest {
         assertEquals(SeededRandom.derive(77, Experience.LEARNER_STREAM), e.learner().seed());
         assertEquals(SeededRandom.derive(78, Experience.LEARNER_STREAM), e.withSeed(78).learner().seed());
         assertEquals(SeededRandom.derive(77, Experience.LEARNER_STREAM),
-                e.trace().learner().learners().get(0).config().seed());
+                e.trace().learner().learner().config().seed());
     }
 
     @Test

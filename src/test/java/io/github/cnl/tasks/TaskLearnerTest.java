@@ -2,7 +2,7 @@ package io.github.cnl.tasks;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import io.github.cnl.core.ContextLearner;
@@ -36,24 +36,38 @@ class TaskLearnerTest {
     }
 
     @Test
-    void severalOutputs_answerAtOutputZerosCompletedPerceptions() {
+    void severalOutputs_oneLearnerOfMOutputs_answersFromOneContext() {
         TaskLearner t = new TaskLearner(CONFIG, 3);
         assertEquals(3, t.outputs());
         assertEquals(2, t.perceptions());
-        assertEquals(CONFIG.seed(), t.learners().get(0).config().seed());
-        assertEquals(SeededRandom.derive(CONFIG.seed(), 2), t.learners().get(2).config().seed());
+        assertEquals(3, t.learner().outputs());
+        assertEquals(CONFIG.seed(), t.learner().config().seed());
+        assertArrayEquals(new double[] {1, 1, 1}, t.learner().config().errorMargins(), "the one margin for all");
+        ContextLearner plain = new ContextLearner(CONFIG.toBuilder().outputs(3).build());
         SeededRandom rng = new SeededRandom(4);
         for (int i = 0; i < 200; i++) {
             double[] p = {rng.nextDouble(), rng.nextDouble()};
-            t.learn(p, new double[] {p[0], p[1], p[0] + p[1]});
+            double[] o = {p[0], p[1], p[0] + p[1]};
+            t.learn(p, o);
+            plain.learn(p, o);
         }
+        assertEquals(plain.statistics(), t.statistics());
+        assertEquals(200, t.statistics().learningCycles());
         Answer a = t.answer(new Query(new int[] {0}, new double[] {0.3}));
-        Exploitation first = t.learners().get(0).exploit(new int[] {0}, new double[] {0.3});
-        assertArrayEquals(first.perceptions(), a.perceptions());
-        assertEquals(first.prediction(), a.output(0));
-        assertEquals(t.learners().get(2).predict(first.perceptions()), a.output(2));
-        assertEquals(600, t.statistics().learningCycles());
-        assertNotEquals(t.learners().get(0).statistics(), t.learners().get(1).statistics());
+        Exploitation e = plain.exploit(new int[] {0}, new double[] {0.3});
+        assertArrayEquals(e.perceptions(), a.perceptions());
+        assertArrayEquals(e.predictions(), a.outputs());
+        assertArrayEquals(plain.predictAll(new double[] {0.2, 0.7}), t.predict(new double[] {0.2, 0.7}));
+    }
+
+    @Test
+    void wrapsAnExistingLearner_andRefusesAConfigOfOtherOutputs() {
+        ContextLearner two = new ContextLearner(CONFIG.toBuilder().outputs(2).errorMargins(0.5, 2).build());
+        assertSame(two, TaskLearner.of(two).learner());
+        assertEquals(2, new TaskLearner(two.config(), 2).outputs());
+        assertArrayEquals(new double[] {0.5, 2}, new TaskLearner(two.config(), 2).learner().config().errorMargins());
+        assertEquals("config has 2 outputs, but the task has 3",
+                assertThrows(IllegalArgumentException.class, () -> new TaskLearner(two.config(), 3)).getMessage());
     }
 
     @Test

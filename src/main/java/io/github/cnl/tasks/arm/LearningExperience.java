@@ -68,7 +68,7 @@ public final class LearningExperience {
         for (Answer answer : trace.answers()) {
             postures.add(task.posture(answer));
         }
-        return new ExperienceRun(result(parameters, trace.outcome()), trace.learner().learners().get(0), arm,
+        return new ExperienceRun(result(parameters, trace.outcome()), trace.learner().learner(), arm,
                 endPoints, goals, postures);
     }
 

@@ -75,7 +75,7 @@ class TableTaskTest {
         TableScore score = task.evaluate(e.learn()::predict);
         double[] mae = score.meanAbsoluteError();
         assertEquals((mae[0] + mae[1]) / 2, o.meanError(), 1e-12, "each query row once, shuffled");
-        assertEquals(2 * 500, o.learner().learningCycles());
+        assertEquals(500, o.learner().learningCycles(), "one learner of both outputs");
     }
 
     @Test
