@@ -1,37 +1,45 @@
 package io.github.cnl.persist;
 
-import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
+import io.github.cnl.tasks.TaskDescription;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.Map;
 import java.util.Objects;
 
 /**
- * Saves and loads an {@link ArmModel}: the learner as a {@link LearnerFile} at the given path, and
- * the arm in a small sidecar next to it, {@code <model>.arm.json}:
+ * Saves and loads an {@link ArmModel} as ONE learner file (version 2): the learner, and in the
+ * file's {@code task} entries the arm task's description ({@link ArmTask#description()}: planar or
+ * spatial, joints, arm length, angle unit, and for the planar arm the goal sampling).
  *
- * <pre>{@code
- * {"format": "cnl-arm", "version": 1, "joints": 3, "armLength": 50.0, "angleUnit": "CENTIRADIAN"}
- * }</pre>
- *
- * <p>Both files are written atomically, the learner first. Needs jackson-core like
- * {@link LearnerFile}.
+ * <p>Models of an older cnl were two files, the learner file alone and a sidecar
+ * {@code <model>.arm.json} ({@code {"format": "cnl-arm", "version": 1, "joints": 3,
+ * "armLength": 50.0, "angleUnit": "CENTIRADIAN"}}, a planar arm). Such a pair still loads, with a
+ * warning through {@link System.Logger}; saving the loaded model again writes one file. Needs
+ * jackson-core like {@link LearnerFile}.
  */
 public final class ArmModelFile {
 
-    /** The value of the {@code "format"} field of an arm sidecar. */
-    public static final String FORMAT = "cnl-arm";
-    /** The sidecar version this cnl writes and reads. */
-    public static final int VERSION = 1;
+    /** The value of the {@code "format"} field of an older arm sidecar. */
+    public static final String SIDECAR_FORMAT = "cnl-arm";
+    /** The version of the older arm sidecar this cnl still reads. */
+    public static final int SIDECAR_VERSION = 1;
+
+    private static final System.Logger LOG = System.getLogger(ArmModelFile.class.getName());
 
     private ArmModelFile() {
     }
 
     /**
-     * @param model the path of a model's learner file
-     * @return the path of its sidecar, {@code <model>.arm.json} in the same directory
+     * @param model the path of a model file
+     * @return where an older cnl put its arm, {@code <model>.arm.json} in the same directory
+     * @throws IllegalArgumentException if the path names no file
      */
     public static Path sidecar(Path model) {
         Objects.requireNonNull(model, "model");
@@ -43,57 +51,91 @@ public final class ArmModelFile {
     }
 
     /**
-     * Saves a learner of an arm of equal segments with angles in {@link AngleUnit#CENTIRADIAN}, the
-     * unit of the paper's study and of {@link io.github.cnl.tasks.arm.InverseKinematicsTask}'s default.
+     * Saves a learner with the arm task it was trained on, atomically, as one file.
      *
-     * @param model the learner file to write; the sidecar goes next to it
-     * @param learner the learner, with {@code joints + 1} perceptions
-     * @param joints the number of joints, at least 2
-     * @param armLength the stretched length of the arm, finite and &gt; 0
-     * @throws IOException if a file cannot be written
-     * @throws IllegalArgumentException if the arm is invalid or does not fit the learner
-     * @throws IllegalStateException if jackson-core is not on the class path
-     */
-    public static void write(Path model, ContextLearner learner, int joints, double armLength) throws IOException {
-        write(model, new ArmModel(learner, joints, armLength, AngleUnit.CENTIRADIAN));
-    }
-
-    /**
-     * Saves a learner with the arm it was trained on.
-     *
-     * @param model the learner file to write; the sidecar goes next to it
-     * @param armModel the learner and its arm
-     * @throws IOException if a file cannot be written
+     * @param model the file to write; its directory must exist
+     * @param armModel the learner and its task
+     * @throws IOException if the file cannot be written; a previous file is then unchanged
      * @throws IllegalStateException if jackson-core is not on the class path
      */
     public static void write(Path model, ArmModel armModel) throws IOException {
+        Objects.requireNonNull(model, "model");
         Objects.requireNonNull(armModel, "armModel");
-        Path sidecar = sidecar(model);
-        JacksonCheck.require();
-        LearnerFile.write(armModel.learner().exportState(), model);
-        try {
-            AtomicFile.write(sidecar, out -> ArmSidecarWriter.write(armModel, out));
-        } catch (NoClassDefFoundError e) {
-            throw JacksonCheck.missing(e);
-        }
+        LearnerFile.write(new LearnerFile.Contents(armModel.learner().exportState(),
+                armModel.task().description().entries(), Map.of(), Map.of()), model);
     }
 
     /**
-     * Loads a model saved by {@link #write}: reads the sidecar, then the learner file, which must
-     * hold a learner of {@code joints + 1} perceptions.
+     * Loads a model saved by {@link #write}, or an older pair of a learner file and its sidecar.
      *
-     * @param model the learner file; its sidecar must be next to it
-     * @return the restored learner, which continues exactly as the saved one would have, and its arm
-     * @throws InvalidLearnerFileException if either file is refused; the message names the file and why
+     * @param model the model file
+     * @return the restored learner, which continues exactly as the saved one would have, and its task
+     * @throws InvalidLearnerFileException if the file is refused; with
+     *     {@link InvalidLearnerFileException.Reason#WRONG_TASK} if it describes no arm task (a
+     *     learner alone, or a model of another task); the message names the file and what it lacks
+     * @throws java.nio.file.NoSuchFileException if the model file does not exist
      * @throws IOException if a file cannot be read
      * @throws IllegalStateException if jackson-core is not on the class path
      */
     public static ArmModel read(Path model) throws IOException {
+        Objects.requireNonNull(model, "model");
+        LearnerFile.Contents contents = LearnerFile.readContents(model);
+        if (contents.task().isEmpty() && Files.isRegularFile(sidecar(model))) {
+            return readOlderPair(model, contents);
+        }
+        return of(model, contents);
+    }
+
+    /**
+     * The arm model a learner file's contents hold.
+     *
+     * @param model the file the contents were read from, for messages
+     * @param contents what it holds
+     * @return the learner and its arm task
+     * @throws InvalidLearnerFileException with {@link InvalidLearnerFileException.Reason#WRONG_TASK}
+     *     if the contents describe no arm task, or {@code CORRUPTED} if the description or the
+     *     learner is malformed or they do not fit
+     */
+    public static ArmModel of(Path model, LearnerFile.Contents contents) throws InvalidLearnerFileException {
+        Objects.requireNonNull(model, "model");
+        Objects.requireNonNull(contents, "contents");
+        if (contents.task().isEmpty()) {
+            throw new InvalidLearnerFileException(Reason.WRONG_TASK, model + " holds a learner but no task"
+                    + " description, so not the arm it learnt; save the model with 'cnl run --save-model'"
+                    + " or ArmModelFile.write", null);
+        }
+        ArmTask task;
+        try {
+            TaskDescription description = new TaskDescription(contents.task());
+            String kind = description.task();
+            if (!ArmTask.PLANAR.equals(kind) && !ArmTask.SPATIAL.equals(kind)) {
+                throw new InvalidLearnerFileException(Reason.WRONG_TASK, model + " is a model of task \"" + kind
+                        + "\", not of an arm (" + ArmTask.PLANAR + " or " + ArmTask.SPATIAL + ")", null);
+            }
+            task = ArmTask.fromDescription(description);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidLearnerFileException(Reason.CORRUPTED, model + " has a malformed task description: "
+                    + e.getMessage(), e);
+        }
+        return model(model, contents, task);
+    }
+
+    private static ArmModel model(Path model, LearnerFile.Contents contents, ArmTask task)
+            throws InvalidLearnerFileException {
+        try {
+            return new ArmModel(ContextLearner.fromState(contents.learner()), task);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidLearnerFileException(Reason.CORRUPTED, model + " is corrupted: " + e.getMessage(), e);
+        }
+    }
+
+    private static ArmModel readOlderPair(Path model, LearnerFile.Contents contents) throws IOException {
         Path sidecar = sidecar(model);
         JacksonCheck.require();
+        ArmTask task;
         try {
             JsonObject root = LearnerFile.readRoot(sidecar, "a cnl arm sidecar");
-            LearnerJsonDecoder.checkFormat(root, FORMAT, VERSION);
+            LearnerJsonDecoder.checkFormat(root, SIDECAR_FORMAT, SIDECAR_VERSION, SIDECAR_VERSION);
             int joints = root.intValue("joints");
             double armLength = root.doubleValue("armLength");
             String unitName = root.string("angleUnit");
@@ -111,16 +153,13 @@ public final class ArmModelFile {
             if (!(armLength > 0) || !Double.isFinite(armLength)) {
                 throw root.corrupted("armLength must be finite and > 0, got " + armLength, null);
             }
-            ContextLearner learner;
-            try {
-                learner = ContextLearner.fromState(LearnerFile.read(model, joints + 1));
-            } catch (IllegalArgumentException e) {
-                throw new InvalidLearnerFileException(Reason.CORRUPTED,
-                        model + " is corrupted: " + e.getMessage(), e);
-            }
-            return new ArmModel(learner, joints, armLength, unit);
+            task = ArmTask.planar(joints, armLength, unit, GoalSampling.AREA);
         } catch (NoClassDefFoundError e) {
             throw JacksonCheck.missing(e);
         }
+        ArmModel loaded = model(model, contents, task);
+        LOG.log(System.Logger.Level.WARNING, "{0} and its sidecar {1} are a model of an older cnl (two files);"
+                + " saving it again with ArmModelFile.write writes one file", model, sidecar);
+        return loaded;
     }
 }

@@ -24,7 +24,12 @@ public final class InvalidLearnerFileException extends IOException {
         /** The content does not match the checksum the file carries: it was changed after the save. */
         CHECKSUM_MISMATCH,
         /** The learner has another number of perceptions than the caller expects. */
-        WRONG_PERCEPTIONS
+        WRONG_PERCEPTIONS,
+        /**
+         * The file describes no task (a learner alone) or another kind of task than the caller
+         * expects, such as a model of a table given where an arm model is needed.
+         */
+        WRONG_TASK
     }
 
     /** Why the file is refused. */

@@ -2,7 +2,7 @@
  * Saving and loading learners: {@link io.github.cnl.persist.LearnerFile} writes and reads the complete
  * state of a {@link io.github.cnl.core.ContextLearner} ({@link io.github.cnl.core.LearnerState}), so
  * that a loaded learner continues exactly as the saved one would have; {@link
- * io.github.cnl.persist.ArmModelFile} adds the arm a learner of inverse kinematics was trained on.
+ * io.github.cnl.persist.ArmModelFile} saves a learner of inverse kinematics with the arm task it was trained on.
  * A learner file may also carry what a task needs to answer from it
  * ({@link io.github.cnl.persist.LearnerFile.Contents}): the task's description, other learners and
  * numeric tables.
@@ -85,10 +85,15 @@
  * one; the temporaries an interrupted save leaves are removed by the next save to the same target
  * ({@link io.github.cnl.persist.AtomicFile}).
  *
- * <h2>The arm sidecar, format {@code cnl-arm}, version 1</h2>
+ * <h2>Models: one file</h2>
  *
- * <p>Next to a model {@code M}, the file {@code M.arm.json} describes the arm of equal segments the
- * learner was trained on: {@code {"format": "cnl-arm", "version": 1, "joints": 3, "armLength": 50.0,
- * "angleUnit": "CENTIRADIAN"}}.
+ * <p>A saved model is one learner file whose {@code task} entries describe its task, as
+ * {@code io.github.cnl.tasks.TaskDescription} writes it: for an arm model
+ * ({@link io.github.cnl.persist.ArmModelFile}) {@code "task" : { "angleUnit" : "centiradian",
+ * "armLength" : "50", "goals" : "area", "joints" : "6", "task" : "planar" }}; for a user's table
+ * ({@code cnl learn}) {@code "task" : { "inputs" : "a,b", "order" : "shuffled", "outputs" : "c,d",
+ * "task" : "table" }}. Older arm models were a learner file and a sidecar {@code M.arm.json}
+ * ({@code {"format": "cnl-arm", "version": 1, "joints": 3, "armLength": 50.0, "angleUnit":
+ * "CENTIRADIAN"}}); such pairs still load, with a warning.
  */
 package io.github.cnl.persist;

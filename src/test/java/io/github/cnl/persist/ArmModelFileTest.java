@@ -5,19 +5,22 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.AngleUnit;
-import io.github.cnl.tasks.arm.Exploration;
-import io.github.cnl.tasks.arm.InverseKinematicsTask;
-import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.core.SeededRandom;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Protocol;
+import io.github.cnl.tasks.TaskDescription;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -26,111 +29,115 @@ class ArmModelFileTest {
     @TempDir
     Path dir;
 
-    /** A learner of a 2-joint arm of length 10 trained on 200 postures. */
-    static ContextLearner trained(AngleUnit unit) {
-        InverseKinematicsTask task = new InverseKinematicsTask(PlanarArm.equalSegments(2, 10), unit);
-        ContextLearner learner = new ContextLearner(
-                LearnerConfig.builder().perceptions(task.perceptions()).seed(21).build());
-        Exploration exploration = new Exploration(2, new SeededRandom(22));
-        for (int k = 0; k < 200; k++) {
-            double[] posture = exploration.nextPosture();
-            learner.learn(task.perceptions(posture), task.oracle(posture));
+    /** A learner of the task trained on 200 postures. */
+    static ContextLearner trained(ArmTask task) {
+        LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
+        return new Experience(config, task, Protocol.builder().learningCycles(200).build(), 21).learn().learner();
+    }
+
+    private static final ArmTask PLANAR = ArmTask.planar(2, 10, AngleUnit.RADIAN, GoalSampling.RADIUS);
+
+    @Test
+    void writeThenRead_oneFile_givesTheSameLearnerAndTask() throws IOException {
+        Path model = dir.resolve("m.json");
+        ContextLearner learner = trained(PLANAR);
+        ArmModelFile.write(model, new ArmModel(learner, PLANAR));
+        try (Stream<Path> files = Files.list(dir)) {
+            assertEquals(List.of(model), files.toList(), "one file, no sidecar");
         }
-        return learner;
-    }
-
-    @Test
-    void sidecar_isTheModelNamePlusArmJson() {
-        assertEquals(Path.of("out", "m.json.arm.json"), ArmModelFile.sidecar(Path.of("out", "m.json")));
-    }
-
-    @Test
-    void writeThenRead_givesTheSameLearnerAndArm() throws IOException {
-        ContextLearner learner = trained(AngleUnit.CENTIRADIAN);
-        Path model = dir.resolve("arm.json");
-        ArmModelFile.write(model, learner, 2, 10);
-        String sidecar = Files.readString(ArmModelFile.sidecar(model));
-        assertTrue(sidecar.contains("\"format\" : \"cnl-arm\"") && sidecar.contains("\"joints\" : 2")
-                && sidecar.contains("\"armLength\" : 10.0") && sidecar.contains("\"angleUnit\" : \"CENTIRADIAN\""),
-                sidecar);
+        assertEquals(PLANAR.description().entries(), LearnerFile.readContents(model).task());
         ArmModel back = ArmModelFile.read(model);
+        assertEquals(PLANAR, back.task());
+        assertEquals(AngleUnit.RADIAN, back.task().unit());
         assertEquals(2, back.joints());
-        assertEquals(10.0, back.armLength());
-        assertEquals(AngleUnit.CENTIRADIAN, back.angleUnit());
         assertEquals(learner.snapshot(), back.learner().snapshot());
-        assertEquals(10.0, back.arm().totalLength());
-        assertEquals(3, back.task().perceptions());
-        try (var files = Files.list(dir)) {
-            assertEquals(List.of(model, ArmModelFile.sidecar(model)), files.sorted().toList());
-        }
     }
 
     @Test
-    void writeThenRead_radianModel_keepsTheUnit() throws IOException {
-        Path model = dir.resolve("rad.json");
-        ArmModelFile.write(model, new ArmModel(trained(AngleUnit.RADIAN), 2, 10, AngleUnit.RADIAN));
-        assertEquals(AngleUnit.RADIAN, ArmModelFile.read(model).angleUnit());
+    void spatialModel_keepsItsTask() throws IOException {
+        ArmTask spatial = ArmTask.spatial(4);
+        Path model = dir.resolve("s.json");
+        ArmModelFile.write(model, new ArmModel(trained(spatial), spatial));
+        ArmModel back = ArmModelFile.read(model);
+        assertEquals(spatial, back.task());
+        assertEquals(3, back.task().goalLength());
     }
 
     @Test
-    void write_learnerOfAnotherArm_isRejectedAndWritesNothing() throws IOException {
+    void learnerOfAnotherArm_isRejected() {
+        ContextLearner learner = trained(PLANAR);
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> ArmModelFile.write(dir.resolve("m.json"), trained(AngleUnit.CENTIRADIAN), 3, 10));
-        assertEquals("learner must have joints + 1 = 4 perceptions for an arm of 3 joints, got 3", e.getMessage());
-        try (var files = Files.list(dir)) {
-            assertEquals(0, files.count());
-        }
+                () -> new ArmModel(learner, ArmTask.planar(3)));
+        assertTrue(e.getMessage().startsWith("learner must have 4 perceptions and 1 output"), e.getMessage());
     }
 
     @Test
-    void write_badArm_isRejected() {
-        ContextLearner learner = trained(AngleUnit.CENTIRADIAN);
-        assertThrows(IllegalArgumentException.class, () -> ArmModelFile.write(dir.resolve("m.json"), learner, 2, 0));
-        assertThrows(IllegalArgumentException.class, () -> ArmModelFile.write(dir.resolve("m.json"), learner, 1, 10));
-    }
-
-    @Test
-    void read_withoutSidecar_throwsNoSuchFileNamingTheSidecar() throws IOException {
-        Path model = dir.resolve("m.json");
-        LearnerFile.write(trained(AngleUnit.CENTIRADIAN).exportState(), model);
+    void read_missingFile_namesTheModel() {
+        Path model = dir.resolve("missing.json");
         NoSuchFileException e = assertThrows(NoSuchFileException.class, () -> ArmModelFile.read(model));
-        assertEquals(ArmModelFile.sidecar(model).toString(), e.getFile());
+        assertEquals(model.toString(), e.getFile());
     }
 
     @Test
-    void read_sidecarOfAnotherArm_refusesTheLearnerNamingBothCounts() throws IOException {
+    void read_learnerAlone_orAModelOfATable_saysWhatItLacks() throws IOException {
+        Path alone = dir.resolve("alone.json");
+        LearnerFile.write(trained(PLANAR).exportState(), alone);
+        InvalidLearnerFileException e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(alone));
+        assertEquals(Reason.WRONG_TASK, e.reason());
+        assertTrue(e.getMessage().startsWith(alone + " holds a learner but no task description"), e.getMessage());
+
+        Path table = dir.resolve("table.json");
+        LearnerFile.write(new LearnerFile.Contents(trained(PLANAR).exportState(),
+                TaskDescription.of("task", "table", "inputs", "a,b,c", "outputs", "d").entries(), Map.of(), Map.of()),
+                table);
+        e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(table));
+        assertEquals(Reason.WRONG_TASK, e.reason());
+        assertEquals(table + " is a model of task \"table\", not of an arm (planar or spatial)", e.getMessage());
+    }
+
+    @Test
+    void read_malformedDescription_isCorrupted() throws IOException {
         Path model = dir.resolve("m.json");
-        ArmModelFile.write(model, trained(AngleUnit.CENTIRADIAN), 2, 10);
-        Path sidecar = ArmModelFile.sidecar(model);
-        Files.writeString(sidecar, Files.readString(sidecar).replace("\"joints\" : 2", "\"joints\" : 5"));
+        LearnerFile.write(new LearnerFile.Contents(trained(PLANAR).exportState(),
+                Map.of("task", "planar", "joints", "two"), Map.of(), Map.of()), model);
         InvalidLearnerFileException e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(model));
-        assertEquals(Reason.WRONG_PERCEPTIONS, e.reason());
-        assertEquals(model + " holds a learner of 3 perceptions; expected 6", e.getMessage());
+        assertEquals(Reason.CORRUPTED, e.reason());
+        assertTrue(e.getMessage().startsWith(model + " has a malformed task description: "), e.getMessage());
+    }
+
+    /** A model of an older cnl: the learner file alone and its sidecar. */
+    private Path olderPair(ContextLearner learner, String sidecar) throws IOException {
+        Path model = dir.resolve("old.json");
+        LearnerFile.write(learner.exportState(), model);
+        Files.writeString(ArmModelFile.sidecar(model), sidecar);
+        return model;
+    }
+
+    private static final String SIDECAR = "{\"format\": \"cnl-arm\", \"version\": 1, \"joints\": 2, \"armLength\": 10.0,"
+            + " \"angleUnit\": \"RADIAN\"}\n";
+
+    @Test
+    void olderPair_stillLoads_asAPlanarArm() throws IOException {
+        ContextLearner learner = trained(PLANAR);
+        ArmModel back = ArmModelFile.read(olderPair(learner, SIDECAR));
+        assertEquals(ArmTask.planar(2, 10, AngleUnit.RADIAN, GoalSampling.AREA), back.task());
+        assertEquals(learner.snapshot(), back.learner().snapshot());
     }
 
     @Test
-    void read_badSidecar_isRefusedNamingTheSidecar() throws IOException {
-        Path model = dir.resolve("m.json");
-        ArmModelFile.write(model, trained(AngleUnit.CENTIRADIAN), 2, 10);
+    void olderPair_badSidecar_isRefusedNamingTheSidecar() throws IOException {
+        ContextLearner learner = trained(PLANAR);
+        Path model = olderPair(learner, SIDECAR.replace("RADIAN", "DEGREE"));
         Path sidecar = ArmModelFile.sidecar(model);
-        String good = Files.readString(sidecar);
-
-        Files.writeString(sidecar, good.replace("CENTIRADIAN", "DEGREE"));
         InvalidLearnerFileException e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(model));
         assertEquals(sidecar + " is corrupted: angleUnit must be one of [RADIAN, CENTIRADIAN], got \"DEGREE\"",
                 e.getMessage());
-
-        Files.writeString(sidecar, good.replace("\"armLength\" : 10.0", "\"armLength\" : -1"));
-        e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(model));
-        assertEquals(sidecar + " is corrupted: armLength must be finite and > 0, got -1.0", e.getMessage());
-
-        Files.writeString(sidecar, good.replace("\"version\" : 1", "\"version\" : 7"));
+        olderPair(learner, SIDECAR.replace("\"version\": 1", "\"version\": 7"));
         e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(model));
         assertEquals(Reason.UNSUPPORTED_VERSION, e.reason());
-
-        Files.writeString(sidecar, good.replace("cnl-arm", "cnl-learner"));
+        olderPair(learner, SIDECAR.replace("\"joints\": 2", "\"joints\": 5"));
         e = assertThrows(InvalidLearnerFileException.class, () -> ArmModelFile.read(model));
-        assertEquals(Reason.NOT_A_CNL_FILE, e.reason());
+        assertEquals(Reason.CORRUPTED, e.reason());
         assertFalse(e.getMessage().contains("\n"));
     }
 }

@@ -25,7 +25,8 @@ public final class NoJacksonProbe implements Function<Path, List<String>> {
         outcomes.add(outcome(() -> LearnerFile.write(learner.exportState(), dir.resolve("a.json"))));
         outcomes.add(outcome(() -> LearnerFile.read(dir.resolve("a.json"))));
         outcomes.add(outcome(() -> LearnerFile.read(dir.resolve("a.json"), 3)));
-        outcomes.add(outcome(() -> ArmModelFile.write(dir.resolve("b.json"), learner, 2, 50)));
+        outcomes.add(outcome(() -> ArmModelFile.write(dir.resolve("b.json"),
+                new ArmModel(learner, io.github.cnl.tasks.arm.ArmTask.planar(2)))));
         outcomes.add(outcome(() -> ArmModelFile.read(dir.resolve("b.json"))));
         return outcomes;
     }

@@ -75,6 +75,7 @@ public final class CnlCommand implements Callable<Integer> {
         figures.ifPresent(f -> commands.add(new FiguresCommand(f)));
         commands.add(new ReproduceCommand(runner, figures));
         commands.add(new CompareCommand());
+        commands.add(new LearnCommand());
         commands.add(new PredictCommand());
         commands.add(new DemoCommand(runner, figures));
         return commands;

@@ -11,6 +11,7 @@ import io.github.cnl.experiment.Row;
 import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.SweepRunner;
+import io.github.cnl.persist.ArmModel;
 import io.github.cnl.persist.ArmModelFile;
 import io.github.cnl.tasks.arm.ExperienceRun;
 import io.github.cnl.tasks.arm.LearningExperience;
@@ -50,7 +51,7 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
 
     @Option(names = "--save-model", paramLabel = "DIR",
             description = "Save each experience's learnt arm model into DIR as model-<joints>j-e<episode>.json "
-                    + "(with its .arm.json sidecar), for 'cnl predict --model'.")
+                    + "(one file: the learner and its arm), for 'cnl predict --model'.")
     Path saveModel;
 
     @Mixin
@@ -123,7 +124,7 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
             ExperienceRun run = LearningExperience.runDetailed(p);
             Path file = saveModel.resolve("model-" + p.joints() + "j-e" + episodeOfSeed.get(p.seed()) + ".json");
             try {
-                ArmModelFile.write(file, run.learner(), p.joints(), p.armLength());
+                ArmModelFile.write(file, new ArmModel(run.learner(), p.task()));
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
             }

@@ -94,6 +94,31 @@ public final class CsvTables {
         return DataTable.trusted(source, header, rows);
     }
 
+    /**
+     * Writes a table as comma-separated text that {@link #read(Reader, String)} reads back to the
+     * same numbers: the header, then one line per row, each number as {@link Double#toString(double)}
+     * gives it (which parses back to the same bits); lines end with {@code \n}.
+     *
+     * @param table the table
+     * @return its text
+     */
+    public static String format(DataTable table) {
+        Objects.requireNonNull(table, "table");
+        StringBuilder b = new StringBuilder();
+        b.append(String.join(",", table.columns())).append('\n');
+        int columns = table.columns().size();
+        for (int i = 0; i < table.rowCount(); i++) {
+            for (int j = 0; j < columns; j++) {
+                if (j > 0) {
+                    b.append(',');
+                }
+                b.append(table.value(i, j));
+            }
+            b.append('\n');
+        }
+        return b.toString();
+    }
+
     private static void checkHeader(String source, int lineNumber, List<String> header) {
         for (int j = 0; j < header.size(); j++) {
             if (header.get(j).isEmpty()) {

@@ -7,6 +7,7 @@ import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.VectorSource;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
@@ -285,6 +286,65 @@ public final class TableTask implements LearningTask {
             p[i] = table.pick(i, idx);
         }
         return p;
+    }
+
+    /**
+     * A model's predictions for every row of a table, as a table: the input columns (in the order
+     * of {@link TableColumns#inputs()}), then one column per output, named as the outputs.
+     *
+     * @param table a table holding every input column (others are ignored)
+     * @param model the predicted outputs (m values) for a perception vector (n values)
+     * @return one row per row of {@code table}, in order, whose source is the table's
+     * @throws InvalidTableException if the table lacks an input column
+     * @throws IllegalArgumentException if the model returns other than m finite values
+     */
+    public DataTable predictions(DataTable table, Function<double[], double[]> model) {
+        Objects.requireNonNull(model, "model");
+        double[][] perceptions = perceptionsOf(table);
+        int n = perceptions();
+        int m = outputs();
+        List<double[]> rows = new ArrayList<>(perceptions.length);
+        for (double[] p : perceptions) {
+            double[] o = model.apply(p.clone());
+            if (o == null || o.length != m) {
+                throw new IllegalArgumentException("model must return " + m + " outputs, got "
+                        + (o == null ? "null" : o.length + " values"));
+            }
+            double[] row = new double[n + m];
+            System.arraycopy(p, 0, row, 0, n);
+            System.arraycopy(o, 0, row, n, m);
+            rows.add(row);
+        }
+        List<String> names = new ArrayList<>(columns.inputs());
+        names.addAll(columns.outputs());
+        return DataTable.of(table.source(), names, rows);
+    }
+
+    /**
+     * @return the span (largest minus smallest value) of each output over the training table
+     * @throws IllegalStateException if the task holds no training table
+     */
+    public double[] trainingSpans() {
+        if (training == null) {
+            throw new IllegalStateException("this table task holds no training table: give it one with withTraining");
+        }
+        int m = outputs();
+        double[] min = new double[m];
+        double[] max = new double[m];
+        Arrays.fill(min, Double.POSITIVE_INFINITY);
+        Arrays.fill(max, Double.NEGATIVE_INFINITY);
+        for (int i = 0; i < training.rowCount(); i++) {
+            double[] o = training.pick(i, trainingOutputs);
+            for (int k = 0; k < m; k++) {
+                min[k] = Math.min(min[k], o[k]);
+                max[k] = Math.max(max[k], o[k]);
+            }
+        }
+        double[] span = new double[m];
+        for (int k = 0; k < m; k++) {
+            span[k] = max[k] - min[k];
+        }
+        return span;
     }
 
     /**

@@ -3,19 +3,22 @@ package io.github.cnl.experiment.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.Exploration;
-import io.github.cnl.tasks.arm.InverseKinematicsTask;
-import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.core.SeededRandom;
+import io.github.cnl.persist.ArmModel;
 import io.github.cnl.persist.ArmModelFile;
 import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.tasks.Answer;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Protocol;
+import io.github.cnl.tasks.TaskLearner;
+import io.github.cnl.tasks.arm.ArmTask;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.junit.jupiter.api.BeforeAll;
@@ -23,6 +26,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine;
 
+/** {@code cnl predict} from arm models; the table models are in {@link LearnCommandTest}. */
 class PredictCommandTest {
 
     private static final double LENGTH = 50;
@@ -33,20 +37,22 @@ class PredictCommandTest {
     static Path dir;
 
     private static Path model;
+    private static Path spatialModel;
 
-    /** A 2-joint arm of length 50 learnt from 300 postures, saved with its sidecar. */
+    private static ContextLearner trained(ArmTask task, int cycles) {
+        LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
+        return new Experience(config, task, Protocol.builder().learningCycles(cycles).build(), 9).learn().learner();
+    }
+
+    /** A 2-joint planar arm of length 50 and a 4-joint spatial arm, each saved as one file. */
     @BeforeAll
     static void learnAndSave() throws IOException {
-        InverseKinematicsTask task = new InverseKinematicsTask(PlanarArm.equalSegments(2, LENGTH));
-        ContextLearner learner = new ContextLearner(LearnerConfig.builder().perceptions(task.perceptions()).seed(8)
-                .build());
-        Exploration exploration = new Exploration(2, new SeededRandom(9));
-        for (int k = 0; k < 300; k++) {
-            double[] posture = exploration.nextPosture();
-            learner.learn(task.perceptions(posture), task.oracle(posture));
-        }
+        ArmTask planar = ArmTask.planar(2);
         model = dir.resolve("arm2.json");
-        ArmModelFile.write(model, learner, 2, LENGTH);
+        ArmModelFile.write(model, new ArmModel(trained(planar, 300), planar));
+        ArmTask spatial = ArmTask.spatial(4);
+        spatialModel = dir.resolve("spatial4.json");
+        ArmModelFile.write(spatialModel, new ArmModel(trained(spatial, 300), spatial));
     }
 
     private record Run(int code, String out, String err) {
@@ -70,7 +76,7 @@ class PredictCommandTest {
         String[] lines = r.out().split("\n");
         assertEquals(2, lines.length, r.out());
         double[][] goals = {{20, 10}, {-30.5, -12}};
-        var loaded = ArmModelFile.read(model);
+        ArmModel loaded = ArmModelFile.read(model);
         for (int g = 0; g < 2; g++) {
             Matcher m = LINE.matcher(lines[g]);
             assertTrue(m.matches(), lines[g]);
@@ -78,7 +84,8 @@ class PredictCommandTest {
             assertEquals(goals[g][1], Double.parseDouble(m.group(2)));
             double t1 = Double.parseDouble(m.group(3));
             double t2 = Double.parseDouble(m.group(4));
-            double[] expected = loaded.task().posture(loaded.learner().exploit(new int[] {0, 1}, goals[g]));
+            Answer a = TaskLearner.of(loaded.learner()).answer(loaded.task().query(goals[g]));
+            double[] expected = loaded.task().posture(a);
             assertEquals(expected[0], t1, 1e-6);
             assertEquals(expected[1], t2, 1e-6);
             double x = LENGTH / 2 * (Math.cos(t1) + Math.cos(t1 + t2));
@@ -92,6 +99,18 @@ class PredictCommandTest {
             assertEquals(100 * error / (2 * LENGTH), Double.parseDouble(m.group(8)), 1e-4);
             assertEquals("", m.group(9));
         }
+    }
+
+    @Test
+    void predict_spatialModel_takesThreeCoordinates() {
+        Run r = run("--model", spatialModel.toString(), "--goal", "10,5,-3");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().startsWith("goal (10.0, 5.0, -3.0): angles ["), r.out());
+        assertTrue(r.out().contains("] rad, reached ("), r.out());
+        Run two = run("--model", spatialModel.toString(), "--goal", "10,5");
+        assertEquals(2, two.code());
+        assertEquals("--goal must be three finite numbers x,y,z (e.g. --goal 20,-5.5,10), got '10,5'",
+                two.err().lines().findFirst().orElse(""));
     }
 
     @Test
@@ -117,36 +136,72 @@ class PredictCommandTest {
         assertEquals(2, run("--model", model.toString()).code());
         assertEquals(2, run("--goal", "1,2").code());
         assertEquals(2, run("--model", model.toString(), "--goal", "1,2", "--frobnicate").code());
+        Run r = run("--model", model.toString(), "--goal", "1,2", "--data", "q.csv");
+        assertEquals(2, r.code());
+        assertEquals("predict: " + model + " is a model of a planar arm of 2 joints: give --goal, not --data or --out\n",
+                r.err());
     }
 
     @Test
-    void predict_missingModel_failsWithOneLine() {
-        Path none = dir.resolve("none.json");
+    void predict_missingModel_namesTheModelFile() {
+        Path none = dir.resolve("missing.json");
         Run r = run("--model", none.toString(), "--goal", "1,2");
-        assertEquals(1, r.code());
-        assertEquals("predict: " + ArmModelFile.sidecar(none) + " does not exist\n", r.err());
+        assertEquals(2, r.code());
+        assertEquals("predict: model file " + none + " does not exist\n", r.err());
     }
 
     @Test
-    void predict_corruptModel_failsWithTheLearnerFileMessage() throws IOException {
+    void predict_olderSidecarAsModel_saysWhichFileToGive() throws IOException {
+        Path sidecar = dir.resolve("old.json.arm.json");
+        Files.writeString(sidecar, "{\"format\": \"cnl-arm\", \"version\": 1, \"joints\": 2, \"armLength\": 50.0,"
+                + " \"angleUnit\": \"CENTIRADIAN\"}\n");
+        Run r = run("--model", sidecar.toString(), "--goal", "1,2");
+        assertEquals(2, r.code());
+        assertTrue(r.err().endsWith("give the model file " + dir.resolve("old.json") + "\n"), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
+    }
+
+    @Test
+    void predict_olderPair_stillAnswers() throws IOException {
+        Path old = dir.resolve("pair.json");
+        LearnerFile.write(ArmModelFile.read(model).learner().exportState(), old);
+        Files.writeString(ArmModelFile.sidecar(old), "{\"format\": \"cnl-arm\", \"version\": 1, \"joints\": 2,"
+                + " \"armLength\": 50.0, \"angleUnit\": \"CENTIRADIAN\"}\n");
+        Run r = run("--model", old.toString(), "--goal", "20,10");
+        assertEquals(0, r.code(), r.err());
+        assertEquals(run("--model", model.toString(), "--goal", "20,10").out(), r.out());
+    }
+
+    @Test
+    void predict_learnerAlone_saysWhatItLacks() throws IOException {
+        Path alone = dir.resolve("alone.json");
+        LearnerFile.write(ArmModelFile.read(model).learner().exportState(), alone);
+        Run r = run("--model", alone.toString(), "--goal", "1,2");
+        assertEquals(2, r.code());
+        assertTrue(r.err().startsWith("predict: " + alone + " holds a learner alone, without the description of its"
+                + " task"), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
+    }
+
+    @Test
+    void predict_corruptModel_isRefusedWithTheLearnerFileMessage() throws IOException {
         Path bad = dir.resolve("bad.json");
-        Files.copy(ArmModelFile.sidecar(model), ArmModelFile.sidecar(bad));
         String text = Files.readString(model);
         Files.writeString(bad, text.substring(0, text.length() / 3));
         Run r = run("--model", bad.toString(), "--goal", "1,2");
-        assertEquals(1, r.code());
+        assertEquals(2, r.code());
         assertTrue(r.err().startsWith("predict: " + bad + " is truncated or not valid JSON at line "), r.err());
         assertEquals(1, r.err().lines().count(), r.err());
         assertEquals("", r.out());
     }
 
     @Test
-    void predict_modelThatLearntNothing_failsWithOneLine() throws IOException {
+    void predict_modelThatLearntNothing_isRefusedWithOneLine() throws IOException {
         Path empty = dir.resolve("empty.json");
-        LearnerFile.write(new ContextLearner(LearnerConfig.builder().perceptions(3).build()).exportState(), empty);
-        Files.copy(ArmModelFile.sidecar(model), ArmModelFile.sidecar(empty));
+        LearnerFile.write(new LearnerFile.Contents(new ContextLearner(LearnerConfig.builder().perceptions(3).build())
+                .exportState(), ArmTask.planar(2).description().entries(), Map.of(), Map.of()), empty);
         Run r = run("--model", empty.toString(), "--goal", "1,2");
-        assertEquals(1, r.code());
+        assertEquals(2, r.code());
         assertEquals("predict: " + empty + " holds a learner that has learnt nothing yet\n", r.err());
     }
 }

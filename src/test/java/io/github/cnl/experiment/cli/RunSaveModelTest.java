@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
@@ -10,6 +11,7 @@ import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmTask;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
@@ -40,10 +42,10 @@ class RunSaveModelTest {
         for (int e = 0; e < 2; e++) {
             Path model = models.resolve("model-2j-e" + e + ".json");
             assertTrue(Files.isRegularFile(model), model + " written");
-            assertTrue(Files.isRegularFile(ArmModelFile.sidecar(model)), "with its sidecar");
+            assertFalse(Files.exists(ArmModelFile.sidecar(model)), "one file, no sidecar");
         }
         var saved = ArmModelFile.read(models.resolve("model-2j-e0.json"));
-        assertEquals(2, saved.joints());
+        assertEquals(ArmTask.planar(2), saved.task());
         assertEquals(3, saved.learner().perceptions());
 
         StringWriter predicted = new StringWriter();
