@@ -95,4 +95,36 @@ class CsvTablesTest {
         t.row(0)[1] = 9;
         assertArrayEquals(new double[] {1, 2}, t.row(0));
     }
+
+    @Test
+    void format_readsBackToTheSameBits() throws IOException {
+        DataTable t = DataTable.of("t", List.of("a", "b"), List.of(new double[] {0.1, -1e-300},
+                new double[] {Math.PI, 12345678901234567.0}, new double[] {-0.0, Double.MIN_VALUE}));
+        String text = CsvTables.format(t);
+        assertEquals("a,b\n", text.substring(0, 4));
+        DataTable back = CsvTables.read(new StringReader(text), "back");
+        assertEquals(t.columns(), back.columns());
+        for (int i = 0; i < t.rowCount(); i++) {
+            assertArrayEquals(t.row(i), back.row(i));
+        }
+    }
+
+    @Test
+    void predictions_repeatTheInputsByName_thenOneColumnPerOutput() {
+        DataTable query = DataTable.of("q", List.of("extra", "y", "x"), List.of(new double[] {7, 2, 1},
+                new double[] {8, 4, 3}));
+        TableTask task = TableTask.schema(TableColumns.parse("x,y", "sum,diff"), RowOrder.SHUFFLED);
+        DataTable p = task.predictions(query, in -> new double[] {in[0] + in[1], in[0] - in[1]});
+        assertEquals(List.of("x", "y", "sum", "diff"), p.columns());
+        assertArrayEquals(new double[] {1, 2, 3, -1}, p.row(0));
+        assertArrayEquals(new double[] {3, 4, 7, -1}, p.row(1));
+        assertEquals("q has no column \"y\" (an input); its columns are x", assertThrows(InvalidTableException.class,
+                () -> task.predictions(DataTable.of("q", List.of("x"), List.of(new double[] {1})), in -> in))
+                .getMessage());
+        assertEquals("model must return 2 outputs, got 1 values", assertThrows(IllegalArgumentException.class,
+                () -> task.predictions(query, in -> new double[] {1})).getMessage());
+        assertArrayEquals(new double[] {4, 2}, TableTask.of(TableColumns.parse("x", "sum,diff"),
+                DataTable.of("t", List.of("x", "sum", "diff"), List.of(new double[] {0, 1, 5}, new double[] {0, 5, 3})))
+                .trainingSpans());
+    }
 }

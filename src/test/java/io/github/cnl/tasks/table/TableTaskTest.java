@@ -6,11 +6,14 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.ContextLearner;
+import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.ExperienceTrace;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
@@ -18,6 +21,8 @@ import io.github.cnl.tasks.TaskLearner;
 import io.github.cnl.tasks.VectorSource;
 import java.io.IOException;
 import java.io.StringReader;
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
@@ -63,6 +68,46 @@ class TableTaskTest {
             assertTrue(score.rootMeanSquareError()[k] < score.baselineRootMeanSquareError()[k] / 2, score.toString());
             assertTrue(score.rootMeanSquareError()[k] >= mae);
         }
+    }
+
+    @Test
+    void oneLearnerOfTwoOutputs_exploitsAHeldOutSubset_farBelowTheTrainingMean() throws IOException {
+        DataTable all = table(1500, 8);
+        List<double[]> trainRows = new ArrayList<>();
+        List<double[]> heldRows = new ArrayList<>();
+        for (int i = 0; i < all.rowCount(); i++) {
+            (i % 5 == 0 ? heldRows : trainRows).add(all.row(i));
+        }
+        DataTable train = DataTable.of("train", all.columns(), trainRows);
+        DataTable held = DataTable.of("held", all.columns(), heldRows);
+        TableTask task = TableTask.of(COLUMNS, train).withQueries(held);
+        LearnerConfig config = LearnerConfig.builder().perceptions(4).outputs(2).errorMargins(0.05, 0.03).build();
+        Protocol protocol = Protocol.builder().learningCycles(train.rowCount()).exploitationCycles(held.rowCount())
+                .build();
+        ExperienceTrace t = new Experience(config, task, protocol, 9).trace();
+        ContextLearner learner = t.learner().learner();
+        assertEquals(2, learner.outputs(), "one learner of both outputs");
+        assertEquals(train.rowCount(), t.outcome().learner().learningCycles());
+        double[] means = task.trainingMeans();
+        double[] error = new double[2];
+        double[] baseline = new double[2];
+        for (int g = 0; g < t.goals().size(); g++) {
+            double[] goal = t.goals().get(g);
+            double[] inputs = Arrays.copyOf(goal, 4);
+            Exploitation e = learner.exploit(new int[] {0, 1, 2, 3}, inputs);
+            assertArrayEquals(e.predictions(), t.answers().get(g).outputs(), "both outputs from one context");
+            for (int k = 0; k < 2; k++) {
+                error[k] += Math.abs(e.prediction(k) - goal[4 + k]) / t.goals().size();
+                baseline[k] += Math.abs(means[k] - goal[4 + k]) / t.goals().size();
+            }
+        }
+        for (int k = 0; k < 2; k++) {
+            assertTrue(error[k] < baseline[k] / 2, "output " + k + ": MAE " + error[k] + " vs the mean's " + baseline[k]);
+        }
+        Exploitation partial = learner.exploit(new int[] {0, 2}, new double[] {0.4, 0.6});
+        assertEquals(2, partial.outputs());
+        assertEquals(0.4, partial.perception(0));
+        assertEquals(0.6, partial.perception(2));
     }
 
     @Test
