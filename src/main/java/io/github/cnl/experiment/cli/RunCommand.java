@@ -3,7 +3,10 @@ package io.github.cnl.experiment.cli;
 import io.github.cnl.experiment.ArmAxes;
 import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ArmTaskKind;
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.ExperienceFunction;
 import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Plan;
@@ -15,6 +18,9 @@ import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.SweepRunner;
 import io.github.cnl.persist.ArmModel;
 import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.ExperienceRun;
 import io.github.cnl.tasks.arm.LearningExperience;
 import java.io.IOException;
@@ -89,24 +95,21 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
                     ShardSpec.WHOLE).experiences();
             ArmStudies.experience(planned.get(0).cell(), 0);
-            if (saveModel != null && planned.get(0).cell().get(ArmAxes.TASK) != ArmTaskKind.PLANAR) {
-                throw new IllegalArgumentException("--save-model saves planar arm models only, not --task spatial");
-            }
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
         Cli.checkThreads(spec, execution.threads);
-        ExperienceRunner effective = runner;
+        ExperienceFunction function = ArmStudies.sweep(runner).function();
         if (saveModel != null) {
             try {
                 OutputDirectory.prepare(saveModel);
             } catch (IllegalArgumentException e) {
                 throw Cli.usage(spec, "--save-model: " + e.getMessage());
             }
-            effective = savingModels(planned);
+            function = savingModels(planned);
         }
         List<Row> rows = new ArrayList<>();
-        new SweepRunner(ArmStudies.sweep(effective).function(), execution.threads).run(planned, rows::add,
+        new SweepRunner(function, execution.threads).run(planned, rows::add,
                 Cli.progress(spec, execution.quiet));
         rows.sort(Comparator.comparing(Row::key));
         PrintWriter out = spec.commandLine().getOut();
@@ -119,21 +122,46 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
         return 0;
     }
 
-    /** A runner that also saves each experience's learner, named by its episode. */
-    private ExperienceRunner savingModels(List<PlannedExperience> planned) {
+    /**
+     * The sweep's experiences that also save each learner with its arm task, named by its episode: a
+     * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
+     * on the trace of its experience (the same outcome as its run, wall times aside).
+     */
+    private ExperienceFunction savingModels(List<PlannedExperience> planned) {
         Map<Long, Integer> episodeOfSeed = new HashMap<>();
         for (PlannedExperience e : planned) {
             episodeOfSeed.put(e.seed(), e.episode());
         }
-        return p -> {
+        ExperienceFunction planar = ArmStudies.sweep(p -> {
             ExperienceRun run = LearningExperience.runDetailed(p);
-            Path file = saveModel.resolve("model-" + p.joints() + "j-e" + episodeOfSeed.get(p.seed()) + ".json");
-            try {
-                ArmModelFile.write(file, new ArmModel(run.learner(), p.task()));
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
-            }
+            save(new ArmModel(run.learner(), p.task()), episodeOfSeed.get(p.seed()));
             return run.result();
+        }).function();
+        return new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR) {
+                    return planar.run(cell, seed);
+                }
+                Experience experience = ArmStudies.experience(cell, seed);
+                ExperienceTrace trace = experience.trace();
+                save(new ArmModel(trace.learner().learner(), (ArmTask) experience.task()), episodeOfSeed.get(seed));
+                return ArmStudies.measures(trace.outcome());
+            }
+
+            @Override
+            public void check(Cell cell) {
+                planar.check(cell);
+            }
         };
+    }
+
+    private void save(ArmModel model, int episode) {
+        Path file = saveModel.resolve("model-" + model.joints() + "j-e" + episode + ".json");
+        try {
+            ArmModelFile.write(file, model);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
+        }
     }
 }
