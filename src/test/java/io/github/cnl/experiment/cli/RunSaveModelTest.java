@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
@@ -10,6 +11,7 @@ import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmTask;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
@@ -40,10 +42,10 @@ class RunSaveModelTest {
         for (int e = 0; e < 2; e++) {
             Path model = models.resolve("model-2j-e" + e + ".json");
             assertTrue(Files.isRegularFile(model), model + " written");
-            assertTrue(Files.isRegularFile(ArmModelFile.sidecar(model)), "with its sidecar");
+            assertFalse(Files.exists(ArmModelFile.sidecar(model)), "one file, no sidecar");
         }
         var saved = ArmModelFile.read(models.resolve("model-2j-e0.json"));
-        assertEquals(2, saved.joints());
+        assertEquals(ArmTask.planar(2), saved.task());
         assertEquals(3, saved.learner().perceptions());
 
         StringWriter predicted = new StringWriter();
@@ -63,6 +65,22 @@ class RunSaveModelTest {
         ExperienceParameters p = ArmStudies.parameters(cell, new SeedPlan(0, 1).seed(cell, 0));
         var saved = ArmModelFile.read(models.resolve("model-3j-e0.json"));
         assertEquals(LearningExperience.runDetailed(p).learner().snapshot(), saved.learner().snapshot());
+    }
+
+    @Test
+    void run_saveModel_spatial_savesTheSpatialTask_andPredictTakesThreeCoordinates(@TempDir Path dir) throws Exception {
+        Path models = dir.resolve("s");
+        StringWriter err = new StringWriter();
+        int code = execute(new StringWriter(), err, "run", "--task", "spatial", "--joints", "4", "--train", "150",
+                "--exploit", "5", "--episodes", "1", "-q", "--save-model", models.toString());
+        assertEquals(0, code, err.toString());
+        var saved = ArmModelFile.read(models.resolve("model-4j-e0.json"));
+        assertEquals(ArmTask.spatial(4), saved.task());
+        StringWriter predicted = new StringWriter();
+        code = execute(predicted, err, "predict", "--model", models.resolve("model-4j-e0.json").toString(),
+                "--goal", "10,20,5");
+        assertEquals(0, code, err.toString());
+        assertTrue(predicted.toString().startsWith("goal (10.0, 20.0, 5.0): angles ["), predicted.toString());
     }
 
     @Test
