@@ -114,26 +114,32 @@ public record ContextSnapshot(long id, double[] start, double[] end, int confide
     }
 
     /**
-     * @param i a perception index
+     * @param i a perception index in [0, n)
      * @return the start of range {@code i}
+     * @throws IllegalArgumentException if the index is out of range
      */
     public double start(int i) {
+        checkPerception(i);
         return start[i];
     }
 
     /**
-     * @param i a perception index
+     * @param i a perception index in [0, n)
      * @return the end of range {@code i}
+     * @throws IllegalArgumentException if the index is out of range
      */
     public double end(int i) {
+        checkPerception(i);
         return end[i];
     }
 
     /**
-     * @param i a perception index
+     * @param i a perception index in [0, n)
      * @return the centre of range {@code i}
+     * @throws IllegalArgumentException if the index is out of range
      */
     public double center(int i) {
+        checkPerception(i);
         return (start[i] + end[i]) / 2;
     }
 
@@ -182,6 +188,12 @@ public record ContextSnapshot(long id, double[] start, double[] end, int confide
         if (perceptions == null || perceptions.length != start.length) {
             throw new IllegalArgumentException("expected " + start.length + " perceptions, got "
                     + (perceptions == null ? "null" : String.valueOf(perceptions.length)));
+        }
+    }
+
+    private void checkPerception(int i) {
+        if (i < 0 || i >= start.length) {
+            throw new IllegalArgumentException("perception index must be in [0, " + start.length + "), got " + i);
         }
     }
 
