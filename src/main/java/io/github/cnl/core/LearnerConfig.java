@@ -18,8 +18,8 @@ import java.util.Objects;
  * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
  * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
  *     cooperation off
- * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
- * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+ * @param endogenousWeight w_endo in [{@value #MIN_WEIGHT}, 1): weight of the endogenous situations in a model update
+ * @param learningWeight w_exo in [{@value #MIN_WEIGHT}, 1]: weight of one exogenous situation in a model update
  * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
  *     and updates its model whatever its judgement; 0 or 1 turns that off
  * @param predictionError how the error of a prediction is measured
@@ -45,6 +45,12 @@ public record LearnerConfig(
     public static final double DEFAULT_ENDOGENOUS_WEIGHT = 0.1;
     /** The original implementation's weight of an exogenous situation. */
     public static final double DEFAULT_LEARNING_WEIGHT = 0.1;
+    /**
+     * The smallest weight accepted: an update of m situations at weight w fits about
+     * {@code m (1 - w) / w} artificial rows (docs/SPECIFICATION.md §7), so smaller weights would cost
+     * seconds and then all the memory per cycle for a change of the model below 0.1 %.
+     */
+    public static final double MIN_WEIGHT = 1e-3;
 
     /**
      * Validates every parameter; the messages name the parameter and the accepted range.
@@ -55,8 +61,8 @@ public record LearnerConfig(
      * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
      * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
      *     cooperation off
-     * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
-     * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+     * @param endogenousWeight w_endo in [{@value #MIN_WEIGHT}, 1): weight of the endogenous situations in a model update
+     * @param learningWeight w_exo in [{@value #MIN_WEIGHT}, 1]: weight of one exogenous situation in a model update
      * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
      *     and updates its model whatever its judgement; 0 or 1 turns that off
      * @param predictionError how the error of a prediction is measured
@@ -86,12 +92,8 @@ public record LearnerConfig(
             throw new IllegalArgumentException(
                     "neighborhoodMultiplier must be finite and >= 0, got " + neighborhoodMultiplier);
         }
-        if (!(endogenousWeight > 0 && endogenousWeight < 1)) {
-            throw new IllegalArgumentException("endogenousWeight must be in (0, 1), got " + endogenousWeight);
-        }
-        if (!(learningWeight > 0 && learningWeight <= 1)) {
-            throw new IllegalArgumentException("learningWeight must be in (0, 1], got " + learningWeight);
-        }
+        checkEndogenousWeight(endogenousWeight);
+        checkLearningWeight(learningWeight);
         if (youngSituations < 0) {
             throw new IllegalArgumentException("youngSituations must be >= 0, got " + youngSituations);
         }
@@ -106,8 +108,8 @@ public record LearnerConfig(
      * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
      * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
      *     cooperation off
-     * @param endogenousWeight w_endo in (0, 1): weight of the endogenous situations in a model update
-     * @param learningWeight w_exo in (0, 1]: weight of one exogenous situation in a model update
+     * @param endogenousWeight w_endo in [{@value #MIN_WEIGHT}, 1): weight of the endogenous situations in a model update
+     * @param learningWeight w_exo in [{@value #MIN_WEIGHT}, 1]: weight of one exogenous situation in a model update
      * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
      *     and updates its model whatever its judgement; 0 or 1 turns that off
      * @param predictionError how the error of a prediction is measured
@@ -119,6 +121,20 @@ public record LearnerConfig(
             long seed) {
         this(perceptions, 1, new double[] {errorMargin}, precisionRange, neighborhoodMultiplier, endogenousWeight,
                 learningWeight, youngSituations, predictionError, seed);
+    }
+
+    private static void checkEndogenousWeight(double w) {
+        if (!(w >= MIN_WEIGHT && w < 1)) {
+            throw new IllegalArgumentException("endogenousWeight must be in [" + MIN_WEIGHT + ", 1), got " + w
+                    + " (a weight w costs about m (1 - w) / w rows per update of m situations)");
+        }
+    }
+
+    private static void checkLearningWeight(double w) {
+        if (!(w >= MIN_WEIGHT && w <= 1)) {
+            throw new IllegalArgumentException("learningWeight must be in [" + MIN_WEIGHT + ", 1], got " + w
+                    + " (a weight w costs about (1 - w) / w rows per update)");
+        }
     }
 
     private static void checkMargin(double margin, String name) {
@@ -322,25 +338,21 @@ public record LearnerConfig(
         }
 
         /**
-         * @param w w_endo in (0, 1)
+         * @param w w_endo in [{@value #MIN_WEIGHT}, 1)
          * @return this builder
          */
         public Builder endogenousWeight(double w) {
-            if (!(w > 0 && w < 1)) {
-                throw new IllegalArgumentException("endogenousWeight must be in (0, 1), got " + w);
-            }
+            checkEndogenousWeight(w);
             this.endogenousWeight = w;
             return this;
         }
 
         /**
-         * @param w w_exo in (0, 1]
+         * @param w w_exo in [{@value #MIN_WEIGHT}, 1]
          * @return this builder
          */
         public Builder learningWeight(double w) {
-            if (!(w > 0 && w <= 1)) {
-                throw new IllegalArgumentException("learningWeight must be in (0, 1], got " + w);
-            }
+            checkLearningWeight(w);
             this.learningWeight = w;
             return this;
         }

@@ -36,9 +36,24 @@ class LearnerConfigTest {
         assertRefused("precisionRange", b -> b.precisionRange(0));
         assertRefused("neighborhoodMultiplier must be finite and >= 0, got -1.0", b -> b.neighborhoodMultiplier(-1));
         assertRefused("neighborhoodMultiplier", b -> b.neighborhoodMultiplier(Double.POSITIVE_INFINITY));
-        assertRefused("endogenousWeight must be in (0, 1), got 1.0", b -> b.endogenousWeight(1));
-        assertRefused("learningWeight must be in (0, 1], got 0.0", b -> b.learningWeight(0));
+        assertRefused("endogenousWeight must be in [0.001, 1), got 1.0", b -> b.endogenousWeight(1));
+        assertRefused("learningWeight must be in [0.001, 1], got 0.0", b -> b.learningWeight(0));
         assertRefused("youngSituations must be >= 0, got -2", b -> b.youngSituations(-2));
+    }
+
+    @Test
+    void weights_belowWhatTheUpdateCanAfford_areRefusedByBuilderAndConstructor() {
+        for (double w : new double[] {1e-7, 1e-8, Math.nextDown(LearnerConfig.MIN_WEIGHT)}) {
+            assertRefused("endogenousWeight must be in [0.001, 1), got " + w, b -> b.endogenousWeight(w));
+            assertRefused("learningWeight must be in [0.001, 1], got " + w, b -> b.learningWeight(w));
+            LearnerConfig ok = LearnerConfig.builder().perceptions(1).seed(3).build();
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> new LearnerConfig(1, 1, new double[] {1}, 0.03, 4, w, 0.1, 0, ok.predictionError(), 3));
+            assertTrue(e.getMessage().startsWith("endogenousWeight must be in [0.001, 1)"), e.getMessage());
+        }
+        LearnerConfig smallest = LearnerConfig.builder().perceptions(1).endogenousWeight(LearnerConfig.MIN_WEIGHT)
+                .learningWeight(LearnerConfig.MIN_WEIGHT).build();
+        assertEquals(LearnerConfig.MIN_WEIGHT, smallest.learningWeight());
     }
 
     @Test
