@@ -10,6 +10,8 @@ import java.util.Collection;
 import java.util.Collections;
 import java.util.List;
 import java.util.Objects;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.function.Consumer;
 
 /**
  * A context learner with cooperative neighbourhood learning: an AMAS of {@link ContextAgent}s that
@@ -51,7 +53,13 @@ import java.util.Objects;
  *
  * <p>Every public method validates its arguments before touching anything: a rejected call leaves
  * the learner exactly as it was. The same configuration (seed included) and the same calls give
- * bit-identical results. Not thread-safe; exploitation reads but never changes what was learnt.
+ * bit-identical results. Exploitation reads but never changes what was learnt.
+ *
+ * <p>Not thread-safe, and it says so: a {@link #learn} or an exploitation called while another
+ * thread is inside one of them throws an {@link IllegalStateException} before touching anything
+ * (one atomic flag set at entry and cleared at exit; the calls must be confined to one thread at a
+ * time, or synchronised by the caller). Listeners are notified after the cycle has committed
+ * (see {@link LearnerListener}); a {@link #learn} from a listener is refused.
  */
 public final class ContextLearner extends Amas<ContextLearner, LearningEnvironment> {
 
@@ -63,6 +71,10 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final Counters counters = new Counters();
     private final Judge judge;
     private final List<LearnerListener> listeners = new ArrayList<>();
+    /** The events of the current cycle, delivered to the listeners once it has committed. */
+    private final List<Consumer<LearnerListener>> events = new ArrayList<>();
+    /** The thread inside {@link #learn} or an exploitation, null when none is. */
+    private final AtomicReference<Thread> user = new AtomicReference<>();
     private final UnproductiveSituation unproductive;
     private final CooperativeNeighborhood cooperation;
     private final Exploiter exploiter;
@@ -124,12 +136,20 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      * @param oracle the oracle values O, m finite values (not modified)
      * @throws IllegalArgumentException if P or O has the wrong length or a value that is not finite;
      *     the learner is then unchanged
+     * @throws IllegalStateException if called from a listener of this learner, or while another
+     *     thread uses it; the learner is then unchanged
+     * @throws RuntimeException what a listener threw, once the cycle is complete
      */
     public void learn(double[] perceptions, double[] oracle) {
         Inputs.perceptions(perceptions, n, "perceptions");
         Inputs.oracle(oracle, m);
-        System.arraycopy(oracle, 0, this.oracle, 0, m);
-        run(perceptions);
+        enter("learn");
+        try {
+            System.arraycopy(oracle, 0, this.oracle, 0, m);
+            run(perceptions);
+        } finally {
+            user.set(null);
+        }
     }
 
     /**
@@ -140,26 +160,84 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      * @param oracle the oracle value O, finite
      * @throws IllegalArgumentException if P has the wrong length or a value that is not finite, or O
      *     is not finite; the learner is then unchanged
-     * @throws IllegalStateException if the learner has several outputs: use
-     *     {@link #learn(double[], double[])}
+     * @throws IllegalStateException if the learner has several outputs (use
+     *     {@link #learn(double[], double[])}), or if called from a listener of this learner or while
+     *     another thread uses it; the learner is then unchanged
+     * @throws RuntimeException what a listener threw, once the cycle is complete
      */
     public void learn(double[] perceptions, double oracle) {
         requireOneOutput("learn(double[] perceptions, double oracle)", "learn(double[] perceptions, double[] oracle)");
         Inputs.perceptions(perceptions, n, "perceptions");
         Inputs.finite(oracle, "oracle");
-        this.oracle[0] = oracle;
-        run(perceptions);
+        enter("learn");
+        try {
+            this.oracle[0] = oracle;
+            run(perceptions);
+        } finally {
+            user.set(null);
+        }
+    }
+
+    /**
+     * Marks the calling thread as the one using the learner.
+     *
+     * @throws IllegalStateException if a thread already is: the same one (a listener calling back),
+     *     or another one
+     */
+    private void enter(String call) {
+        Thread me = Thread.currentThread();
+        if (!user.compareAndSet(null, me)) {
+            throw busy(call, me);
+        }
+    }
+
+    private IllegalStateException busy(String call, Thread me) {
+        if (user.get() == me) {
+            return new IllegalStateException(call + " was called during a learning cycle of the same learner (from"
+                    + " one of its listeners): a listener may read the learner (snapshot, statistics, predict)"
+                    + " but not make it learn");
+        }
+        return new IllegalStateException(call + " was called while another thread is inside this learner: a"
+                + " ContextLearner is not thread-safe; use one learner per thread or synchronise the calls");
     }
 
     private void run(double[] perceptions) {
+        events.clear();
         environment().present(perceptions.clone(), oracle);
         cycle();
         if (!listeners.isEmpty()) {
-            for (LearnerListener l : listeners) {
-                l.onCycleEnd(cycles());
-            }
+            notifyListeners();
         }
     }
+
+    /**
+     * Delivers the events of the cycle, which has committed, then its end: every listener hears every
+     * event even if one throws; the first exception is rethrown at the end, the others suppressed in it.
+     */
+    private void notifyListeners() {
+        RuntimeException failure = null;
+        long cycle = cycles();
+        events.add(l -> l.onCycleEnd(cycle));
+        List<LearnerListener> audience = List.copyOf(listeners);
+        for (Consumer<LearnerListener> event : events) {
+            for (LearnerListener l : audience) {
+                try {
+                    event.accept(l);
+                } catch (RuntimeException e) {
+                    if (failure == null) {
+                        failure = e;
+                    } else if (failure != e) {
+                        failure.addSuppressed(e);
+                    }
+                }
+            }
+        }
+        events.clear();
+        if (failure != null) {
+            throw failure;
+        }
+    }
+
 
     private void requireOneOutput(String call, String instead) {
         if (m != 1) {
@@ -210,7 +288,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         for (int i = 0; i < n; i++) {
             all[i] = i;
         }
-        return exploiter.exploit(all, perceptions.clone());
+        return exploitGuarded(all, perceptions.clone());
     }
 
     /**
@@ -227,7 +305,26 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     public Exploitation exploit(int[] givenIndices, double[] givenValues) {
         Inputs.subPerceptions(givenIndices, givenValues, n);
         requireContexts("exploit");
-        return exploiter.exploit(givenIndices.clone(), givenValues.clone());
+        return exploitGuarded(givenIndices.clone(), givenValues.clone());
+    }
+
+    /**
+     * Runs an exploitation as the learner's user; from a listener (the thread already inside
+     * {@link #learn}, whose cycle has committed) it runs as part of that call.
+     */
+    private Exploitation exploitGuarded(int[] indices, double[] values) {
+        Thread me = Thread.currentThread();
+        if (user.compareAndSet(null, me)) {
+            try {
+                return exploiter.exploit(indices, values);
+            } finally {
+                user.set(null);
+            }
+        }
+        if (user.get() != me) {
+            throw busy("an exploitation", me);
+        }
+        return exploiter.exploit(indices, values);
     }
 
     private void requireContexts(String what) {
@@ -251,7 +348,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     /**
-     * Adds a listener; it is called synchronously from the learning cycles.
+     * Adds a listener; it is called synchronously at the end of each learning cycle, once the
+     * cycle has committed ({@link LearnerListener}).
      *
      * @param listener the listener
      */
@@ -444,15 +542,17 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         } else {
             counters.bad++;
         }
-        for (LearnerListener l : listeners) {
-            l.onJudged(c.id(), good, error);
+        if (!listeners.isEmpty()) {
+            long id = c.id();
+            events.add(l -> l.onJudged(id, good, error));
         }
     }
 
     void shrunk(ContextAgent c, int perception) {
         index.moved(c);
-        for (LearnerListener l : listeners) {
-            l.onContextShrunk(c.id(), perception);
+        if (!listeners.isEmpty()) {
+            long id = c.id();
+            events.add(l -> l.onContextShrunk(id, perception));
         }
     }
 
@@ -460,16 +560,18 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         if (!c.isDestroyed()) {
             c.markDestroyed();
             counters.destroyed++;
-            for (LearnerListener l : listeners) {
-                l.onContextDestroyed(c.id());
+            if (!listeners.isEmpty()) {
+                long id = c.id();
+                events.add(l -> l.onContextDestroyed(id));
             }
         }
     }
 
     void extended(ContextAgent c) {
         counters.extensions++;
-        for (LearnerListener l : listeners) {
-            l.onContextExtended(c.id());
+        if (!listeners.isEmpty()) {
+            long id = c.id();
+            events.add(l -> l.onContextExtended(id));
         }
     }
 
@@ -477,17 +579,16 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         counters.created++;
         if (!listeners.isEmpty()) {
             ContextSnapshot s = c.snapshot();
-            for (LearnerListener l : listeners) {
-                l.onContextCreated(s);
-            }
+            events.add(l -> l.onContextCreated(s));
         }
     }
 
     void cooperated(ContextAgent best, int proposed, int kept) {
         counters.endogenousProposed += proposed;
         counters.endogenousKept += kept;
-        for (LearnerListener l : listeners) {
-            l.onEndogenousSituations(best.id(), proposed, kept);
+        if (!listeners.isEmpty()) {
+            long id = best.id();
+            events.add(l -> l.onEndogenousSituations(id, proposed, kept));
         }
     }
 }

@@ -3,8 +3,17 @@ package io.github.cnl.core;
 /**
  * Observes what happens in a learner's cycles, for users who visualise or log the system (AMAK
  * style). Every method has an empty default; a learner with no listener does no work for them.
- * Listeners are called synchronously, inside the cycle: they must not call the learner's mutating
- * methods. Calling {@link ContextLearner#snapshot()} from {@link #onCycleEnd} is safe.
+ *
+ * <p>The learner collects the events of a cycle and delivers them, in the order they happened, once
+ * the cycle has committed (every rule applied, creations and destructions in effect, counters up to
+ * date), then {@link #onCycleEnd}; all of it synchronously, in the thread that called
+ * {@link ContextLearner#learn}, before that call returns. So the learner a listener sees is the one
+ * after the whole cycle, whichever event it hears (a created context's snapshot is as it was
+ * created). A listener that throws cannot leave a half-done cycle: the other listeners and events
+ * are still delivered, and the first exception then propagates out of {@code learn} (later ones
+ * suppressed in it), the learner complete and consistent. A listener may read the learner
+ * ({@link ContextLearner#snapshot()}, {@link ContextLearner#statistics()}, predictions and
+ * exploitations); a {@code learn} from a listener is refused with an {@link IllegalStateException}.
  */
 public interface LearnerListener {
 
