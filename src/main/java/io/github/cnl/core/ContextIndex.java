@@ -55,8 +55,9 @@ final class ContextIndex {
      * not destroyed.
      *
      * @param population every context of the learner, destroyed ones pending removal included
+     * @param origin where the cells of each perception are counted from: the minimum seen
      */
-    void rebuild(Collection<ContextAgent> population, double[] maxLength, double[] spans) {
+    void rebuild(Collection<ContextAgent> population, double[] maxLength, double[] spans, double[] origin) {
         List<ContextAgent> contexts = new ArrayList<>(population.size());
         for (ContextAgent c : population) {
             for (int slot = 0; slot < slots(); slot++) {
@@ -67,15 +68,24 @@ final class ContextIndex {
             }
         }
         this.span = spans.clone();
-        double[] crowding = crowding(contexts, maxLength);
+        double[] crowding = crowding(contexts, maxLength, origin);
         int[] wide = wideDimensions(crowding);
         int[] narrow = leastCrowded(crowding, Math.min(Grid.MAX_DIMS, n));
-        grids = Arrays.equals(wide, narrow) ? new Grid[] {new Grid(0, wide, maxLength)}
-                : new Grid[] {new Grid(0, wide, maxLength), new Grid(1, narrow, maxLength)};
+        grids = Arrays.equals(wide, narrow) ? new Grid[] {new Grid(0, wide, maxLength, origin)}
+                : new Grid[] {new Grid(0, wide, maxLength, origin), new Grid(1, narrow, maxLength, origin)};
         for (Grid g : grids) {
             g.addAll(contexts);
         }
         populationAtRebuild = contexts.size();
+    }
+
+    /** @return the most cells holding a context in one grid: how well the contexts are spread */
+    int occupiedCells() {
+        int most = 0;
+        for (Grid g : grids) {
+            most = Math.max(most, g.occupiedCells());
+        }
+        return most;
     }
 
     /** @return whether the population has doubled since the last rebuild */
@@ -83,13 +93,13 @@ final class ContextIndex {
         return population >= 64 && population >= 2 * populationAtRebuild;
     }
 
-    private double[] crowding(Collection<ContextAgent> contexts, double[] maxLength) {
+    private double[] crowding(Collection<ContextAgent> contexts, double[] maxLength, double[] origin) {
         double[] crowding = new double[n];
         Map<Integer, Integer> counts = new HashMap<>();
         for (int i = 0; i < n; i++) {
             counts.clear();
             for (ContextAgent c : contexts) {
-                counts.merge(Grid.cell(c.box().centre(i), maxLength[i]), 1, Integer::sum);
+                counts.merge(Grid.cell(c.box().centre(i), origin[i], maxLength[i]), 1, Integer::sum);
             }
             double sum = 0;
             for (int v : counts.values()) {

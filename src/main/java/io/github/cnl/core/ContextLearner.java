@@ -111,7 +111,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         this.exploiter = new Exploiter(this, n);
         this.lo = new double[n];
         this.hi = new double[n];
-        index.rebuild(List.of(), scales.maxLength(), scales.span());
+        index.rebuild(List.of(), scales.maxLength(), scales.span(), scales.min());
     }
 
     /** @return the configuration */
@@ -388,14 +388,15 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         LearnerStatistics s = state.statistics();
         learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.outputMin(), state.outputMax(),
                 state.referenceSpans(), s.learningCycles() > 0);
-        learner.index.rebuild(List.of(), learner.scales.maxLength(), learner.scales.span());
+        learner.index.rebuild(List.of(), learner.scales.maxLength(), learner.scales.span(), learner.scales.min());
         learner.restoreCounters(state.nextContextId(), s.learningCycles());
         learner.counters.restore(s);
         for (ContextState c : state.contexts()) {
             learner.addAgent(new ContextAgent(learner, c));
         }
         learner.applyPendingChanges();
-        learner.index.rebuild(learner.contexts(), learner.scales.maxLength(), learner.scales.span());
+        learner.index.rebuild(learner.contexts(), learner.scales.maxLength(), learner.scales.span(),
+                learner.scales.min());
         return learner;
     }
 
@@ -432,6 +433,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     @Override
     protected void onSystemCycleBegin() {
         double[] p = environment().perceptions();
+        boolean first = !scales.seen();
         boolean pass = scales.observe(p, environment().oracle());
         if (pass) {
             double[] aed = scales.aed();
@@ -441,8 +443,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
                 }
             }
         }
-        if (pass || index.outgrown(agentCount())) {
-            index.rebuild(contexts(), scales.maxLength(), scales.span());
+        if (first || pass || index.outgrown(agentCount())) {
+            index.rebuild(contexts(), scales.maxLength(), scales.span(), scales.min());
         }
         neighbours.clear();
         valid.clear();

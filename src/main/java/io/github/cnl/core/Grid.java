@@ -9,15 +9,23 @@ import java.util.Map;
 /**
  * One uniform grid of {@link ContextIndex} over at most {@value #MAX_DIMS} perceptions: each context
  * is registered in every cell its box overlaps on those perceptions.
+ *
+ * <p>Cells are counted from an origin taken from the data (the minimum seen of each perception at
+ * the last rebuild), so data far from 0 spread over cells as data near 0 do. Cell indices are
+ * limited to &plusmn;{@value #CELL_LIMIT} only to keep the arithmetic in an {@code int}: that is
+ * 10<sup>9</sup> cells from the origin, which only a precision range below 10<sup>-9</sup> could reach.
+ * Keys mix every bit of every index, so cells never share a key by construction; a rare hash
+ * collision would only make two cells share a list, which queries filter anyway.
  */
 final class Grid {
 
     static final int MAX_DIMS = 4;
-    private static final int CELL_LIMIT = (1 << 15) - 1;
+    private static final int CELL_LIMIT = 1 << 30;
 
     private final int slot;
     private final int[] dims;
     private final double[] cellSize;
+    private final double[] origin;
     private static final int MAX_CELLS_PER_CONTEXT = 256;
 
     private final Map<Long, List<ContextAgent>> cells = new HashMap<>();
@@ -29,14 +37,22 @@ final class Grid {
      * @param slot where the contexts keep their registration in this grid
      * @param dims the perceptions indexed, at most {@value #MAX_DIMS}
      * @param maxLength the current maximum range length of every perception: the cell sizes
+     * @param origin where cell 0 of every perception starts
      */
-    Grid(int slot, int[] dims, double[] maxLength) {
+    Grid(int slot, int[] dims, double[] maxLength, double[] origin) {
         this.slot = slot;
         this.dims = dims.clone();
         this.cellSize = new double[dims.length];
+        this.origin = new double[dims.length];
         for (int k = 0; k < dims.length; k++) {
             cellSize[k] = maxLength[dims[k]];
+            this.origin[k] = origin[dims[k]];
         }
+    }
+
+    /** @return the number of cells holding at least one context */
+    int occupiedCells() {
+        return cells.size();
     }
 
     void addAll(Collection<ContextAgent> contexts) {
@@ -94,14 +110,15 @@ final class Grid {
     private int[] span(ValidityBox box) {
         int[] span = new int[2 * dims.length];
         for (int k = 0; k < dims.length; k++) {
-            span[2 * k] = cell(box.start(dims[k]), cellSize[k]);
-            span[2 * k + 1] = cell(box.end(dims[k]), cellSize[k]);
+            span[2 * k] = cell(box.start(dims[k]), origin[k], cellSize[k]);
+            span[2 * k + 1] = cell(box.end(dims[k]), origin[k], cellSize[k]);
         }
         return span;
     }
 
-    static int cell(double v, double size) {
-        double c = Math.floor(v / size);
+    /** @return the index of the cell of {@code v}, cells of {@code size} counted from {@code origin} */
+    static int cell(double v, double origin, double size) {
+        double c = Math.floor((v - origin) / size);
         return c > CELL_LIMIT ? CELL_LIMIT : c < -CELL_LIMIT ? -CELL_LIMIT : (int) c;
     }
 
@@ -113,8 +130,8 @@ final class Grid {
         int[] range = new int[2 * dims.length];
         for (int k = 0; k < dims.length; k++) {
             int d = dims[k];
-            range[2 * k] = Double.isInfinite(lo[d]) ? -CELL_LIMIT : cell(lo[d], cellSize[k]);
-            range[2 * k + 1] = Double.isInfinite(hi[d]) ? CELL_LIMIT : cell(hi[d], cellSize[k]);
+            range[2 * k] = Double.isInfinite(lo[d]) ? -CELL_LIMIT : cell(lo[d], origin[k], cellSize[k]);
+            range[2 * k + 1] = Double.isInfinite(hi[d]) ? CELL_LIMIT : cell(hi[d], origin[k], cellSize[k]);
         }
         return range;
     }
@@ -201,13 +218,13 @@ final class Grid {
     }
 
     /**
-     * The map key of a cell: its indices packed 16 bits each, through the SplitMix64 finaliser (a
-     * bijection of longs), so keys stay unique and spread well under {@link Long#hashCode()}.
+     * The map key of a cell: its indices, all 32 bits of each, mixed by a multiply-add per index and
+     * the SplitMix64 finaliser (a bijection of longs), so keys spread well under {@link Long#hashCode()}.
      */
     private static long key(int[] at) {
         long z = 0;
         for (int v : at) {
-            z = (z << 16) | (v & 0xFFFFL);
+            z = z * 0x9E3779B97F4A7C15L + (v & 0xFFFFFFFFL);
         }
         z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
         z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
