@@ -63,6 +63,14 @@ import java.util.function.Consumer;
  */
 public final class ContextLearner extends Amas<ContextLearner, LearningEnvironment> {
 
+    /**
+     * The largest magnitude of a perception or an oracle value {@link #learn} accepts, 10<sup>100</sup>:
+     * whatever the learner derives from the values seen (spans, radii, the sum of many half-widths,
+     * the squares of a least-squares fit) then stays far below {@link Double#MAX_VALUE}, so every
+     * range stays finite and a learner can always be saved (docs/SPECIFICATION.md §4).
+     */
+    public static final double MAX_MAGNITUDE = 1e100;
+
     private final LearnerConfig config;
     private final int n;
     private final int m;
@@ -132,10 +140,10 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     /**
      * Learns one exogenous learning situation {@code (P, O)} of m outputs: one learning cycle.
      *
-     * @param perceptions the perception vector P, n finite values (not modified)
-     * @param oracle the oracle values O, m finite values (not modified)
-     * @throws IllegalArgumentException if P or O has the wrong length or a value that is not finite;
-     *     the learner is then unchanged
+     * @param perceptions the perception vector P, n finite values within {@link #MAX_MAGNITUDE} (not modified)
+     * @param oracle the oracle values O, m finite values within {@link #MAX_MAGNITUDE} (not modified)
+     * @throws IllegalArgumentException if P or O has the wrong length or a value that is not finite
+     *     or beyond {@link #MAX_MAGNITUDE}; the learner is then unchanged
      * @throws IllegalStateException if called from a listener of this learner, or while another
      *     thread uses it; the learner is then unchanged
      * @throws RuntimeException what a listener threw, once the cycle is complete
@@ -143,6 +151,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     public void learn(double[] perceptions, double[] oracle) {
         Inputs.perceptions(perceptions, n, "perceptions");
         Inputs.oracle(oracle, m);
+        Inputs.learnable(perceptions, "perception");
+        Inputs.learnable(oracle, "oracle");
         enter("learn");
         try {
             System.arraycopy(oracle, 0, this.oracle, 0, m);
@@ -156,10 +166,10 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      * Learns one exogenous learning situation {@code (P, O)} of a learner of one output: one
      * learning cycle.
      *
-     * @param perceptions the perception vector P, n finite values (not modified)
-     * @param oracle the oracle value O, finite
+     * @param perceptions the perception vector P, n finite values within {@link #MAX_MAGNITUDE} (not modified)
+     * @param oracle the oracle value O, finite, within {@link #MAX_MAGNITUDE}
      * @throws IllegalArgumentException if P has the wrong length or a value that is not finite, or O
-     *     is not finite; the learner is then unchanged
+     *     is not finite, or a value is beyond {@link #MAX_MAGNITUDE}; the learner is then unchanged
      * @throws IllegalStateException if the learner has several outputs (use
      *     {@link #learn(double[], double[])}), or if called from a listener of this learner or while
      *     another thread uses it; the learner is then unchanged
@@ -169,6 +179,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         requireOneOutput("learn(double[] perceptions, double oracle)", "learn(double[] perceptions, double[] oracle)");
         Inputs.perceptions(perceptions, n, "perceptions");
         Inputs.finite(oracle, "oracle");
+        Inputs.learnable(perceptions, "perception");
+        Inputs.learnable(oracle, "oracle");
         enter("learn");
         try {
             this.oracle[0] = oracle;

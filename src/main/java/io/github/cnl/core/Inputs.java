@@ -35,6 +35,26 @@ final class Inputs {
         }
     }
 
+    /**
+     * Checks that every value of {@code v} is within {@link ContextLearner#MAX_MAGNITUDE}; they are
+     * named {@code element + " " + i}.
+     */
+    static void learnable(double[] v, String element) {
+        for (int i = 0; i < v.length; i++) {
+            if (Math.abs(v[i]) > ContextLearner.MAX_MAGNITUDE) {
+                learnable(v[i], element + " " + i);
+            }
+        }
+    }
+
+    /** Checks that {@code v} is within {@link ContextLearner#MAX_MAGNITUDE}. */
+    static void learnable(double v, String name) {
+        if (Math.abs(v) > ContextLearner.MAX_MAGNITUDE) {
+            throw new IllegalArgumentException(name + " is " + v + "; a learnt value must be within [-"
+                    + ContextLearner.MAX_MAGNITUDE + ", " + ContextLearner.MAX_MAGNITUDE + "]");
+        }
+    }
+
     static void finite(double v, String name) {
         if (Double.isNaN(v)) {
             throw new IllegalArgumentException(name + " is NaN; it must be a finite number");

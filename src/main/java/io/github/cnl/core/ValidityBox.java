@@ -15,13 +15,18 @@ final class ValidityBox {
         this.end = end.clone();
     }
 
+    /**
+     * The box {@code [c_i - h_i, c_i + h_i]}; where {@code h_i} is below the resolution of doubles at
+     * {@code c_i} (a value far from 0 in a small span), the range is widened to the neighbouring
+     * doubles {@code [nextDown(c_i), nextUp(c_i)]}, so that start &lt; end always holds.
+     */
     static ValidityBox centred(double[] centre, double[] halfWidths) {
         int n = centre.length;
         double[] s = new double[n];
         double[] e = new double[n];
         for (int i = 0; i < n; i++) {
-            s[i] = centre[i] - halfWidths[i];
-            e[i] = centre[i] + halfWidths[i];
+            s[i] = Math.min(centre[i] - halfWidths[i], Math.nextDown(centre[i]));
+            e[i] = Math.max(centre[i] + halfWidths[i], Math.nextUp(centre[i]));
         }
         return new ValidityBox(s, e);
     }
