@@ -8,7 +8,9 @@ import io.github.cnl.core.model.LocalModel;
  * output and an integer confidence (docs/SPECIFICATION.md §2). In a learning cycle it is activated only if it is valid for the
  * situation or in its neighbourhood; then it is judged if valid ({@link #onDecide()}, which first
  * notes its half-widths for a creation), applies its judgement and destroys itself if it became
- * useless ({@link #onAct()}). The learner's system-level rules (best context, extension, creation,
+ * useless ({@link #onAct()}); judged bad at its own creation point, where no border can separate
+ * the contradictory situations, it learns the situation instead of moving a border
+ * (docs/SPECIFICATION.md §5, step 2). The learner's system-level rules (best context, extension, creation,
  * cooperation) use the package-private methods.
  */
 public final class ContextAgent extends Agent<ContextLearner, LearningEnvironment> {
@@ -20,6 +22,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     private final double[] notedHalfWidths;
     private Judgement judgement = Judgement.NONE;
     private long judgedInCycle = -1;
+    private long absorbedInCycle = -1;
     private double error;
     private final int[][] indexCells = new int[ContextIndex.slots()][];
     private int visitStamp;
@@ -79,17 +82,48 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
             } else {
                 confidence--;
                 learner.judged(this, false, error);
-                int moved = BorderMove.exclude(box, p);
-                if (moved < 0) {
-                    learner.destroyUseless(this);
-                    return;
+                if (isAtCreationPoint(p)) {
+                    if (!updated) {
+                        learner.learnExogenous(this);
+                    }
+                    absorbedInCycle = amas().cycles();
+                } else {
+                    int moved = BorderMove.exclude(box, p);
+                    if (moved < 0) {
+                        learner.destroyUseless(this);
+                        return;
+                    }
+                    learner.shrunk(this, moved);
                 }
-                learner.shrunk(this, moved);
             }
         }
         if (isUseless(amas().scales().aed())) {
             learner.destroyUseless(this);
         }
+    }
+
+    /**
+     * Whether {@code p} is, on every perception, at the centre of this box up to the rounding of
+     * computing it: where a context created at {@code p} and never moved since stands. A context
+     * judged bad there cannot be shrunk away from its own creation point, where it learnt its first
+     * situation: the two contradictory situations share their perceptions, so no border separates
+     * them (docs/SPECIFICATION.md §5, step 2). Data that never repeat a perception vector exactly
+     * never meet a centre after the creation cycle.
+     */
+    private boolean isAtCreationPoint(double[] p) {
+        for (int i = 0; i < p.length; i++) {
+            double s = box.start(i);
+            double e = box.end(i);
+            if (Math.abs(p[i] - box.centre(i)) > 2 * Math.ulp(Math.max(Math.abs(s), Math.abs(e)))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** @return whether this context absorbed the situation of the current cycle at its creation point */
+    boolean absorbedContradiction() {
+        return absorbedInCycle == amas().cycles();
     }
 
     boolean isUseless(double[] aed) {

@@ -491,6 +491,9 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             }
         }
         if (best == null) {
+            best = contradicted();
+        }
+        if (best == null) {
             best = unproductive.extend(p, oracle);
         }
         if (best == null) {
@@ -503,6 +506,23 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             best.model().predictAll(p, lastPrediction);
             cooperation.cooperate(best, neighbours, p, lastPrediction);
         }
+    }
+
+    /**
+     * The context that absorbed a contradictory situation at its creation point this cycle, the most
+     * confident then the least wrong (ties: lowest id), or null: it stands for the situation instead
+     * of a duplicate context created at the same place.
+     */
+    private ContextAgent contradicted() {
+        ContextAgent chosen = null;
+        for (ContextAgent c : valid) {
+            if (c.absorbedContradiction() && !c.isDestroyed() && (chosen == null
+                    || c.confidence() > chosen.confidence()
+                    || (c.confidence() == chosen.confidence() && c.error() < chosen.error()))) {
+                chosen = c;
+            }
+        }
+        return chosen;
     }
 
     @Override
