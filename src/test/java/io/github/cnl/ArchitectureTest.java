@@ -1,6 +1,8 @@
 package io.github.cnl;
 
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static com.tngtech.archunit.library.Architectures.layeredArchitecture;
+import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
 
 import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
@@ -41,6 +43,29 @@ class ArchitectureTest {
     void arm_doesNotDependOnTheExperiments() {
         noClasses().that().resideInAPackage("io.github.cnl.tasks.arm..")
                 .should().dependOnClassesThat().resideInAPackage("io.github.cnl.experiment..")
+                .check(CLASSES);
+    }
+
+    @Test
+    void packages_formNoCycle() {
+        slices().matching("io.github.cnl.(**)").should().beFreeOfCycles().check(CLASSES);
+    }
+
+    @Test
+    void eachLayer_staysBelowTheLayersThatUseIt() {
+        layeredArchitecture().consideringOnlyDependenciesInLayers()
+                .layer("kernel").definedBy("io.github.cnl.amas..")
+                .layer("learner").definedBy("io.github.cnl.core..")
+                .layer("files").definedBy("io.github.cnl.persist..")
+                .layer("tasks").definedBy("io.github.cnl.tasks..")
+                .layer("experiments").definedBy("io.github.cnl.experiment", "io.github.cnl.experiment.figures..")
+                .layer("command line").definedBy("io.github.cnl.experiment.cli..")
+                .whereLayer("command line").mayNotBeAccessedByAnyLayer()
+                .whereLayer("experiments").mayOnlyBeAccessedByLayers("command line")
+                .whereLayer("tasks").mayOnlyBeAccessedByLayers("experiments", "command line")
+                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "experiments", "command line")
+                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "experiments", "command line")
+                .whereLayer("kernel").mayOnlyBeAccessedByLayers("learner")
                 .check(CLASSES);
     }
 }

@@ -412,34 +412,6 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         return learner;
     }
 
-    /**
-     * Saves this learner to a file in the versioned JSON format of
-     * {@link io.github.cnl.persist.LearnerFile}, with a checksum of its content, atomically: a crash
-     * during the save leaves any previous file intact. Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
-     *
-     * @param file the target file
-     * @throws IOException if the file cannot be written
-     * @throws IllegalStateException if jackson-core is not on the class path
-     */
-    public void save(Path file) throws IOException {
-        io.github.cnl.persist.LearnerFile.write(exportState(), file);
-    }
-
-    /**
-     * Loads a learner saved by {@link #save(Path)}; it continues exactly as the saved one would have.
-     * Needs the optional {@code com.fasterxml.jackson.core:jackson-core}.
-     *
-     * @param file the file
-     * @return the learner
-     * @throws IOException if the file cannot be read, or is truncated, corrupted, does not match its
-     *     checksum, is of another version or not a cnl learner
-     *     ({@link io.github.cnl.persist.InvalidLearnerFileException} says which)
-     * @throws IllegalStateException if jackson-core is not on the class path
-     */
-    public static ContextLearner load(Path file) throws IOException {
-        return fromState(io.github.cnl.persist.LearnerFile.read(file));
-    }
-
     // ---- the learning cycle -------------------------------------------------------------------
 
     @Override

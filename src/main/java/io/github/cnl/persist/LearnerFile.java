@@ -1,5 +1,7 @@
 package io.github.cnl.persist;
 
+import io.github.cnl.core.ContextLearner;
+
 import io.github.cnl.core.LearnerState;
 import java.io.BufferedInputStream;
 import java.io.IOException;
@@ -207,6 +209,34 @@ public final class LearnerFile {
             }
             return Collections.unmodifiableSortedMap(copy);
         }
+    }
+
+    /**
+     * Saves a learner, with a checksum of its content, atomically: a crash during the save leaves any
+     * previous file intact. The same as {@code write(learner.exportState(), file)}.
+     *
+     * @param learner the learner
+     * @param file the target file
+     * @throws IOException if the file cannot be written
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public static void save(ContextLearner learner, Path file) throws IOException {
+        write(Objects.requireNonNull(learner, "learner").exportState(), file);
+    }
+
+    /**
+     * Loads a learner saved by {@link #save}; it continues exactly as the saved one would have. The
+     * same as {@code ContextLearner.fromState(read(file))}.
+     *
+     * @param file the file
+     * @return the learner
+     * @throws IOException if the file cannot be read, or is truncated, corrupted, does not match its
+     *     checksum, is of another version or not a cnl learner ({@link InvalidLearnerFileException}
+     *     says which)
+     * @throws IllegalStateException if jackson-core is not on the class path
+     */
+    public static ContextLearner load(Path file) throws IOException {
+        return ContextLearner.fromState(read(file));
     }
 
     /**

@@ -2,7 +2,7 @@
  * Saving and loading learners: {@link io.github.cnl.persist.LearnerFile} writes and reads the complete
  * state of a {@link io.github.cnl.core.ContextLearner} ({@link io.github.cnl.core.LearnerState}), so
  * that a loaded learner continues exactly as the saved one would have; {@link
- * io.github.cnl.persist.ArmModelFile} saves a learner of inverse kinematics with the arm task it was trained on.
+ * io.github.cnl.tasks.arm.ArmModelFile} saves a learner of inverse kinematics with the arm task it was trained on.
  * A learner file may also carry what a task needs to answer from it
  * ({@link io.github.cnl.persist.LearnerFile.Contents}): the task's description, other learners and
  * numeric tables.
@@ -89,7 +89,7 @@
  *
  * <p>A saved model is one learner file whose {@code task} entries describe its task, as
  * {@code io.github.cnl.tasks.TaskDescription} writes it: for an arm model
- * ({@link io.github.cnl.persist.ArmModelFile}) {@code "task" : { "angleUnit" : "centiradian",
+ * ({@link io.github.cnl.tasks.arm.ArmModelFile}) {@code "task" : { "angleUnit" : "centiradian",
  * "armLength" : "50", "goals" : "area", "joints" : "6", "task" : "planar" }}; for a user's table
  * ({@code cnl learn}) {@code "task" : { "inputs" : "a,b", "order" : "shuffled", "outputs" : "c,d",
  * "task" : "table" }}. Older arm models were a learner file and a sidecar {@code M.arm.json}

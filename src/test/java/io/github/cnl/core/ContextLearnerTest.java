@@ -1,5 +1,6 @@
 package io.github.cnl.core;
 
+import io.github.cnl.persist.LearnerFile;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
@@ -68,8 +69,8 @@ class ContextLearnerTest {
             ContextLearner whole = new ContextLearner(config(4, 9));
             learn(whole, 1, 400);
             java.nio.file.Path file = dir.resolve("learner.json");
-            whole.save(file);
-            ContextLearner loaded = ContextLearner.load(file);
+            LearnerFile.save(whole, file);
+            ContextLearner loaded = LearnerFile.load(file);
             learn(whole, 2, 400);
             learn(loaded, 2, 400);
             assertEquals(whole.snapshot(), loaded.snapshot());

@@ -1,5 +1,6 @@
 package io.github.cnl.core;
 
+import io.github.cnl.persist.LearnerFile;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -24,8 +25,8 @@ class ExtremeValuesTest {
         assertEquals(learner.snapshot(), copy.snapshot());
         Path file = Files.createTempFile("cnl-extreme", ".json");
         try {
-            learner.save(file);
-            assertEquals(learner.snapshot(), ContextLearner.load(file).snapshot());
+            LearnerFile.save(learner, file);
+            assertEquals(learner.snapshot(), LearnerFile.load(file).snapshot());
         } finally {
             Files.deleteIfExists(file);
         }

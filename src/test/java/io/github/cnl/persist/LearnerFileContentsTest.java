@@ -54,8 +54,8 @@ class LearnerFileContentsTest {
     void twoOutputs_savedMidway_continueExactlyAsTheOriginal() throws IOException {
         ContextLearner original = twoOutputs(21, 300);
         Path file = dir.resolve("two.json");
-        original.save(file);
-        ContextLearner loaded = ContextLearner.load(file);
+        LearnerFile.save(original, file);
+        ContextLearner loaded = LearnerFile.load(file);
         assertEquals(2, loaded.outputs());
         assertSameLearner(original.exportState(), loaded.exportState());
         teach(original, new SeededRandom(99), 300);

@@ -47,7 +47,7 @@ class LearnerFileVersion1Test {
     @Test
     void committedVersion1File_loadsAsTheLearnerOfOneOutputItHolds() throws Exception {
         assertTrue(Files.readString(committed()).contains("\"version\" : 1,"));
-        ContextLearner loaded = ContextLearner.load(committed());
+        ContextLearner loaded = LearnerFile.load(committed());
         ContextLearner again = recipe();
         assertEquals(1, loaded.outputs());
         assertEquals(again.config(), loaded.config());
@@ -93,11 +93,11 @@ class LearnerFileVersion1Test {
 
     @Test
     void version1File_savedAgain_isVersion2WithTheSameLearner() throws Exception {
-        ContextLearner loaded = ContextLearner.load(committed());
+        ContextLearner loaded = LearnerFile.load(committed());
         Path file = dir.resolve("v2.json");
-        loaded.save(file);
+        LearnerFile.save(loaded, file);
         assertTrue(Files.readString(file).contains("\"version\" : 2,"));
-        assertEquals(loaded.snapshot(), ContextLearner.load(file).snapshot());
+        assertEquals(loaded.snapshot(), LearnerFile.load(file).snapshot());
     }
 
     @Test

@@ -1,5 +1,8 @@
 package io.github.cnl.persist;
 
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
+
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import java.nio.file.Path;

@@ -1,7 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.experiment.ArmPictures;
+import io.github.cnl.experiment.figures.ArmPictures;
 
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Progress;

@@ -1,8 +1,8 @@
 package io.github.cnl.experiment.cli;
 
 import io.github.cnl.core.ContextLearner;
-import io.github.cnl.persist.ArmModel;
-import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.persist.AtomicFile;
 import io.github.cnl.persist.InvalidLearnerFileException;
 import io.github.cnl.persist.LearnerFile;

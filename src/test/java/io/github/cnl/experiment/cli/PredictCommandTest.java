@@ -5,8 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.persist.ArmModel;
-import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.persist.LearnerFile;
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.Experience;

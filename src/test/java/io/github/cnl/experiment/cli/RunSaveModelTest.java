@@ -10,7 +10,7 @@ import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.tasks.arm.LearningExperience;
-import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import java.io.PrintWriter;
 import java.io.StringWriter;

@@ -1,4 +1,4 @@
-package io.github.cnl.experiment;
+package io.github.cnl.experiment.figures;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;

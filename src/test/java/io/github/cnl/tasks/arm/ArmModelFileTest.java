@@ -1,4 +1,7 @@
-package io.github.cnl.persist;
+package io.github.cnl.tasks.arm;
+
+import io.github.cnl.persist.InvalidLearnerFileException;
+import io.github.cnl.persist.LearnerFile;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;

@@ -1,4 +1,4 @@
-package io.github.cnl.persist;
+package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.tasks.arm.ArmTask;

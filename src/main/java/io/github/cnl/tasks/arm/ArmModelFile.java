@@ -1,4 +1,9 @@
-package io.github.cnl.persist;
+package io.github.cnl.tasks.arm;
+
+import io.github.cnl.persist.InvalidLearnerFileException;
+import io.github.cnl.persist.InvalidLearnerFileException.Reason;
+import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.persist.LegacyArmSidecar;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
@@ -27,9 +32,9 @@ import java.util.Objects;
 public final class ArmModelFile {
 
     /** The value of the {@code "format"} field of an older arm sidecar. */
-    public static final String SIDECAR_FORMAT = "cnl-arm";
+    public static final String SIDECAR_FORMAT = LegacyArmSidecar.FORMAT;
     /** The version of the older arm sidecar this cnl still reads. */
-    public static final int SIDECAR_VERSION = 1;
+    public static final int SIDECAR_VERSION = LegacyArmSidecar.VERSION;
 
     private static final System.Logger LOG = System.getLogger(ArmModelFile.class.getName());
 
@@ -131,32 +136,23 @@ public final class ArmModelFile {
 
     private static ArmModel readOlderPair(Path model, LearnerFile.Contents contents) throws IOException {
         Path sidecar = sidecar(model);
-        JacksonCheck.require();
-        ArmTask task;
+        LegacyArmSidecar old = LegacyArmSidecar.read(sidecar);
+        AngleUnit unit;
         try {
-            JsonObject root = LearnerFile.readRoot(sidecar, "a cnl arm sidecar");
-            LearnerJsonDecoder.checkFormat(root, SIDECAR_FORMAT, SIDECAR_VERSION, SIDECAR_VERSION);
-            int joints = root.intValue("joints");
-            double armLength = root.doubleValue("armLength");
-            String unitName = root.string("angleUnit");
-            root.requireNoOtherFields();
-            AngleUnit unit;
-            try {
-                unit = AngleUnit.valueOf(unitName);
-            } catch (IllegalArgumentException e) {
-                throw root.corrupted("angleUnit must be one of " + Arrays.toString(AngleUnit.values()) + ", got \""
-                        + unitName + "\"", e);
-            }
-            if (joints < 2) {
-                throw root.corrupted("joints must be >= 2, got " + joints, null);
-            }
-            if (!(armLength > 0) || !Double.isFinite(armLength)) {
-                throw root.corrupted("armLength must be finite and > 0, got " + armLength, null);
-            }
-            task = ArmTask.planar(joints, armLength, unit, GoalSampling.AREA);
-        } catch (NoClassDefFoundError e) {
-            throw JacksonCheck.missing(e);
+            unit = AngleUnit.valueOf(old.angleUnit());
+        } catch (IllegalArgumentException e) {
+            throw new InvalidLearnerFileException(Reason.CORRUPTED, sidecar + " is corrupted: angleUnit must be one of "
+                    + Arrays.toString(AngleUnit.values()) + ", got \"" + old.angleUnit() + "\"", e);
         }
+        if (old.joints() < 2) {
+            throw new InvalidLearnerFileException(Reason.CORRUPTED, sidecar + " is corrupted: joints must be >= 2, got "
+                    + old.joints(), null);
+        }
+        if (!(old.armLength() > 0) || !Double.isFinite(old.armLength())) {
+            throw new InvalidLearnerFileException(Reason.CORRUPTED, sidecar
+                    + " is corrupted: armLength must be finite and > 0, got " + old.armLength(), null);
+        }
+        ArmTask task = ArmTask.planar(old.joints(), old.armLength(), unit, GoalSampling.AREA);
         ArmModel loaded = model(model, contents, task);
         LOG.log(System.Logger.Level.WARNING, "{0} and its sidecar {1} are a model of an older cnl (two files);"
                 + " saving it again with ArmModelFile.write writes one file", model, sidecar);

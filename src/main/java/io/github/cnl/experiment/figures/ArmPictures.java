@@ -1,4 +1,4 @@
-package io.github.cnl.experiment;
+package io.github.cnl.experiment.figures;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.ExperienceRun;
