@@ -62,6 +62,10 @@ public final class PredictCommand implements Callable<Integer> {
     @Option(names = "--data", paramLabel = "QUERY.csv", description = "table model: the inputs to predict from")
     private Path data;
 
+    @Option(names = "--task", paramLabel = "planar|spatial|table",
+            description = "the kind of model expected (optional): refused if the model file holds another task")
+    private String task;
+
     @Option(names = "--out", paramLabel = "PREDICTIONS.csv",
             description = "table model: where to write the inputs and the predicted outputs")
     private Path out;
@@ -102,6 +106,10 @@ public final class PredictCommand implements Callable<Integer> {
         }
         TaskDescription description = new TaskDescription(contents.task());
         String kind = description.task();
+        if (task != null && !task.equals(kind)) {
+            return UserFiles.refuse(spec, "--task " + task + " was given, but " + model + " is a model of task \""
+                    + kind + "\"");
+        }
         if (ArmTask.PLANAR.equals(kind) || ArmTask.SPATIAL.equals(kind)) {
             try {
                 return arm(ArmModelFile.of(model, contents));

@@ -114,6 +114,17 @@ class PredictCommandTest {
     }
 
     @Test
+    void predict_task_mustMatchTheModelsTask() {
+        Run same = run("--model", spatialModel.toString(), "--task", "spatial", "--goal", "10,5,-3");
+        assertEquals(0, same.code(), same.err());
+        Run other = run("--model", spatialModel.toString(), "--task", "planar", "--goal", "10,5");
+        assertEquals(2, other.code());
+        assertEquals("predict: --task planar was given, but " + spatialModel + " is a model of task \"spatial\"\n",
+                other.err());
+        assertEquals("", other.out());
+    }
+
+    @Test
     void predict_goalOutOfReach_saysSo() {
         Run r = run("--model", model.toString(), "--goal", "80,0");
         assertEquals(0, r.code(), r.err());
