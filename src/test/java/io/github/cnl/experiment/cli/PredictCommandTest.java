@@ -5,8 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.persist.ArmModel;
-import io.github.cnl.persist.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.persist.LearnerFile;
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.Experience;
@@ -111,6 +111,17 @@ class PredictCommandTest {
         assertEquals(2, two.code());
         assertEquals("--goal must be three finite numbers x,y,z (e.g. --goal 20,-5.5,10), got '10,5'",
                 two.err().lines().findFirst().orElse(""));
+    }
+
+    @Test
+    void predict_task_mustMatchTheModelsTask() {
+        Run same = run("--model", spatialModel.toString(), "--task", "spatial", "--goal", "10,5,-3");
+        assertEquals(0, same.code(), same.err());
+        Run other = run("--model", spatialModel.toString(), "--task", "planar", "--goal", "10,5");
+        assertEquals(2, other.code());
+        assertEquals("predict: --task planar was given, but " + spatialModel + " is a model of task \"spatial\"\n",
+                other.err());
+        assertEquals("", other.out());
     }
 
     @Test
