@@ -46,6 +46,15 @@ public final class ArmAxes {
             ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, false, ComparisonMethod::named, ComparisonMethod::csvName,
             (a, b) -> a.csvName().compareTo(b.csvName()))
             .describedAs("Methods compared: " + ComparisonMethod.names());
+    /** How goals are answered: the paper's exploitation (default) or through learnt Jacobians; not in the seed. */
+    public static final Axis<Exploitation> EXPLOITATION = Axis.enums("exploitation", Exploitation.class,
+            Exploitation.PAPER, false)
+            .describedAs("Exploitation: paper (the paper's, from a stored context) or jacobian (damped least squares"
+                    + " on local Jacobians of a forward model learnt by context agents; planar arm)");
+    /** Executions per goal A &ge; 1 (1: open loop); not in the seed. */
+    public static final Axis<Integer> ATTEMPTS = Axis.ints("attempts", 1, false, v -> v >= 1, ">= 1")
+            .describedAs("Executions per goal in the closed loop, >= 1 (1: open loop; more needs --exploitation"
+                    + " jacobian)");
     /** The comparison's best k_N by number of joints. */
     public static final Axis<BestNeighborhoods> BEST_NEIGHBORHOOD = Axis.whole("best_neighborhood",
             BestNeighborhoods.class, BestNeighborhoods.NONE, false, BestNeighborhoods::parse,

@@ -35,12 +35,13 @@ public final class ArmStudies {
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK), SWEEP_METRICS);
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS),
+            SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
             List.of(ArmAxes.METHOD, ArmAxes.JOINTS), List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
                     ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS,
-                    ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK),
+                    ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
                     Metric.wallTime(ComparisonExperience.QUERY_MS)));
@@ -77,11 +78,15 @@ public final class ArmStudies {
         ExperienceFunction function = new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
+                if (jacobian(cell)) {
+                    return JacobianSweepExperience.run(cell, seed);
+                }
                 return planar(cell) ? measures(runner.run(parameters(cell, seed))) : measures(experience(cell, seed).run());
             }
 
             @Override
             public void check(Cell cell) {
+                checkExploitation(cell);
                 experience(cell, 0);
             }
         };
@@ -104,6 +109,10 @@ public final class ArmStudies {
 
             @Override
             public void check(Cell cell) {
+                if (jacobian(cell) || cell.get(ArmAxes.ATTEMPTS) != 1) {
+                    throw new IllegalArgumentException("--exploitation and --attempts are not read by compare;"
+                            + " its methods say how each answers");
+                }
                 if (!planar(cell)) {
                     spatialTask(cell);
                 }
@@ -115,6 +124,20 @@ public final class ArmStudies {
     private static Measures planarComparison(Cell cell, long seed) {
         ComparisonExperience data = ComparisonExperience.of(cell, seed);
         return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+    }
+
+    private static boolean jacobian(Cell cell) {
+        return cell.get(ArmAxes.EXPLOITATION) == Exploitation.JACOBIAN;
+    }
+
+    private static void checkExploitation(Cell cell) {
+        if (jacobian(cell) && !planar(cell)) {
+            throw new IllegalArgumentException("--exploitation jacobian is for the planar arm only (--task planar)");
+        }
+        if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 1) {
+            throw new IllegalArgumentException("--attempts must be 1 with --exploitation paper (the paper's"
+                    + " exploitation does not execute), got " + cell.get(ArmAxes.ATTEMPTS));
+        }
     }
 
     private static boolean planar(Cell cell) {
@@ -207,11 +230,16 @@ public final class ArmStudies {
      * @return its values under the sweep's metric names, as {@link #measures(ExperienceResult)}
      */
     public static Measures measures(ExperienceOutcome o) {
-        LearnerStatistics s = o.learner();
-        double[] v = {o.meanError(), o.medianError(), o.stdError(), s.contextsAlive(), s.endogenousKept(),
+        return measures(o.meanError(), o.medianError(), o.stdError(), o.learner(), o.learningSeconds(),
+                o.exploitationSeconds());
+    }
+
+    static Measures measures(double mean, double median, double std, LearnerStatistics s, double learningSeconds,
+            double exploitationSeconds) {
+        double[] v = {mean, median, std, s.contextsAlive(), s.endogenousKept(),
             s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(), s.contextsDestroyed(),
-            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), o.learningSeconds(),
-            o.exploitationSeconds()};
+            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), learningSeconds,
+            exploitationSeconds};
         Measures.Builder b = Measures.builder();
         for (int i = 0; i < v.length; i++) {
             b.put(SWEEP_METRICS.get(i).name(), v[i]);

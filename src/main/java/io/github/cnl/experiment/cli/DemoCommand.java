@@ -5,6 +5,7 @@ import io.github.cnl.experiment.ArmStudies;
 import io.github.cnl.experiment.ArmTaskKind;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.Exploitation;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
@@ -45,6 +46,15 @@ public final class DemoCommand implements Callable<Integer> {
             description = "planar (the paper's arm, 3 joints) or spatial (the 3-D arm, 4 joints) (default: planar).")
     String task = "planar";
 
+    @Option(names = "--exploitation", paramLabel = "VALUE",
+            description = "paper (the paper's exploitation) or jacobian (through learnt Jacobians, planar arm)"
+                    + " (default: paper).")
+    String exploitation = "paper";
+
+    @Option(names = "--attempts", paramLabel = "VALUE",
+            description = "Executions per goal, >= 1 (1: open loop; more needs --exploitation jacobian) (default: 1).")
+    String attempts = "1";
+
     @Mixin
     ExecutionOptions execution;
 
@@ -71,8 +81,20 @@ public final class DemoCommand implements Callable<Integer> {
      *     3 experiences per cell, seed 0
      */
     public static Plan demoPlan(ArmTaskKind kind) {
+        return demoPlan(kind, Exploitation.PAPER, 1);
+    }
+
+    /**
+     * @param kind the arm of the demo
+     * @param exploitation how goals are answered
+     * @param attempts executions per goal, &ge; 1
+     * @return {@link #demoPlan(ArmTaskKind)} with that exploitation and attempts
+     * @throws IllegalArgumentException if attempts is below 1
+     */
+    public static Plan demoPlan(ArmTaskKind kind, Exploitation exploitation, int attempts) {
         int joints = kind == ArmTaskKind.PLANAR ? 3 : 4;
-        return new Plan(ArmStudies.sweepGrid().value(ArmAxes.TASK, kind).values(ArmAxes.JOINTS, List.of(joints))
+        return new Plan(ArmStudies.sweepGrid().value(ArmAxes.TASK, kind).value(ArmAxes.EXPLOITATION, exploitation)
+                .value(ArmAxes.ATTEMPTS, attempts).values(ArmAxes.JOINTS, List.of(joints))
                 .values(ArmAxes.PRECISION, List.of(0.03)).values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(),
                 new SeedPlan(0, 3), ShardSpec.WHOLE);
     }
@@ -86,14 +108,16 @@ public final class DemoCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         ArmTaskKind kind;
+        Plan plan;
         try {
             kind = ArmAxes.TASK.parse(task);
+            plan = demoPlan(kind, ArmAxes.EXPLOITATION.parse(exploitation.trim().toLowerCase(java.util.Locale.ROOT)),
+                    ArmAxes.ATTEMPTS.parse(attempts.trim()));
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
         Path out = Cli.out(spec, this.out);
         try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
-            Plan plan = demoPlan(kind);
             SweepExecution.run(spec, ArmStudies.sweep(runner), plan, out, true, execution);
             spec.commandLine().getOut().println(ERROR_NOTE);
             spec.commandLine().getOut().flush();

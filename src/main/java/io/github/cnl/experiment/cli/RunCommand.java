@@ -6,6 +6,7 @@ import io.github.cnl.experiment.ArmTaskKind;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.ExperienceFunction;
 import io.github.cnl.experiment.ExperienceRunner;
+import io.github.cnl.experiment.Exploitation;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.OutputDirectory;
@@ -94,7 +95,11 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
         try {
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
                     ShardSpec.WHOLE).experiences();
-            ArmStudies.experience(planned.get(0).cell(), 0);
+            ArmStudies.sweep(runner).function().check(planned.get(0).cell());
+            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) != Exploitation.PAPER) {
+                throw new IllegalArgumentException("--save-model saves the paper's learner: it takes"
+                        + " --exploitation paper only");
+            }
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }

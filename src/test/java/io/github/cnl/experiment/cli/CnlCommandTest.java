@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -79,6 +80,15 @@ class CnlCommandTest {
         "run --joints two",
         "run --episodes 0",
         "run --bogus",
+        "run --attempts 0",
+        "run --exploitation newton",
+        "run --attempts 2",
+        "sweep --out OUT --attempts 0",
+        "sweep --out OUT --exploitation newton",
+        "demo --out OUT --attempts 0",
+        "demo --out OUT --exploitation newton",
+        "compare --out OUT --attempts 0",
+        "compare --out OUT --exploitation newton",
         "merge --out OUT",
         "merge --out OUT nowhere",
         "figures --in OUT",
@@ -179,6 +189,15 @@ class CnlCommandTest {
         assertEquals(2 + 1 + 3 + 2, lines.size(), r.out());
         assertTrue(lines.get(6).strip().startsWith("mean"), lines.get(6));
         assertTrue(lines.get(7).strip().startsWith("std"), lines.get(7));
+    }
+
+    @Test
+    void run_takesTheJacobianExploitationAndTheClosedLoop() {
+        Result paper = cnl("run --joints 2 --episodes 2 " + TINY);
+        Result closed = cnl("run --joints 2 --episodes 2 --exploitation jacobian --attempts 3 " + TINY);
+        assertEquals(0, closed.code(), closed.err());
+        assertEquals(paper.out().split("\\R").length, closed.out().split("\\R").length, closed.out());
+        assertNotEquals(paper.out().split("\\R")[3], closed.out().split("\\R")[3], closed.out());
     }
 
     @Test
