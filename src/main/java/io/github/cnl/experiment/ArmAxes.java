@@ -55,6 +55,13 @@ public final class ArmAxes {
     public static final Axis<Integer> ATTEMPTS = Axis.ints("attempts", 1, false, v -> v >= 1, ">= 1")
             .describedAs("Executions per goal in the closed loop, >= 1 (1: open loop; more needs --exploitation"
                     + " jacobian)");
+    /**
+     * The comparison's attempts column: 0 for the methods that do not execute, the closed loop's
+     * executions per goal k &ge; 1 for the one that does; not in the seed.
+     */
+    public static final Axis<Integer> COMPARE_ATTEMPTS = Axis.ints("attempts", 0, false, v -> v >= 0, ">= 0")
+            .describedAs("Attempt counts k of the closed loop, one row each (0: the rows of the methods that do not"
+                    + " execute)");
     /** The comparison's best k_N by number of joints. */
     public static final Axis<BestNeighborhoods> BEST_NEIGHBORHOOD = Axis.whole("best_neighborhood",
             BestNeighborhoods.class, BestNeighborhoods.NONE, false, BestNeighborhoods::parse,

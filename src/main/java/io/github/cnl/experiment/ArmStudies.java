@@ -39,12 +39,20 @@ public final class ArmStudies {
             SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
-            List.of(ArmAxes.METHOD, ArmAxes.JOINTS), List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
-                    ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS,
-                    ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS),
+            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS), List.of(ArmAxes.ARM_LENGTH,
+                    ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT,
+                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
-                    Metric.wallTime(ComparisonExperience.QUERY_MS)));
+                    Metric.wallTime(ComparisonExperience.QUERY_MS)), ArmStudies::attemptsFit);
+
+    /** The closed loop's attempt counts a comparison writes by default. */
+    public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
+
+    /** The methods a comparison runs by default: those that need no forward model. */
+    public static final List<ComparisonMethod> DEFAULT_METHODS = List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
+            ComparisonMethod.DAMPED_LEAST_SQUARES, ComparisonMethod.LEARNER_WITHOUT_COOPERATION,
+            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD);
 
     /** Experiences per cell in the paper. */
     public static final int PAPER_EPISODES = 15;
@@ -109,9 +117,13 @@ public final class ArmStudies {
 
             @Override
             public void check(Cell cell) {
-                if (jacobian(cell) || cell.get(ArmAxes.ATTEMPTS) != 1) {
-                    throw new IllegalArgumentException("--exploitation and --attempts are not read by compare;"
-                            + " its methods say how each answers");
+                if (jacobian(cell)) {
+                    throw new IllegalArgumentException("--exploitation is not read by compare: --method says how"
+                            + " each method answers (jacobian, closed-loop)");
+                }
+                ComparisonMethod method = cell.get(ArmAxes.METHOD);
+                if (!planar(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
+                    throw new IllegalArgumentException("--method " + method.csvName() + " is for the planar arm only");
                 }
                 if (!planar(cell)) {
                     spatialTask(cell);
@@ -124,6 +136,10 @@ public final class ArmStudies {
     private static Measures planarComparison(Cell cell, long seed) {
         ComparisonExperience data = ComparisonExperience.of(cell, seed);
         return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+    }
+
+    private static boolean attemptsFit(Cell cell) {
+        return cell.get(ArmAxes.METHOD).executes() == (cell.get(ArmAxes.COMPARE_ATTEMPTS) > 0);
     }
 
     private static boolean jacobian(Cell cell) {
@@ -279,6 +295,6 @@ public final class ArmStudies {
      */
     public static Grid.Builder comparisonGrid() {
         return Grid.builder(COMPARE_SCHEMA).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
-                .values(ArmAxes.METHOD, List.of(ComparisonMethod.values()));
+                .values(ArmAxes.METHOD, DEFAULT_METHODS).values(ArmAxes.COMPARE_ATTEMPTS, COMPARE_ATTEMPT_COUNTS);
     }
 }

@@ -43,7 +43,29 @@ public enum ComparisonMethod {
             return learner(csvName(), cell, arm, experienceSeed,
                     cell.get(ArmAxes.BEST_NEIGHBORHOOD).of(arm.joints()));
         }
+    },
+    /** The open-loop Jacobian exploitation of a forward model learnt by context agents; executes nothing. */
+    JACOBIAN("jacobian") {
+        @Override
+        public InverseModel create(Cell cell, PlanarArm arm, long experienceSeed) {
+            return new ReachingInverseModel(csvName(), arm, 0, experienceSeed);
+        }
+    },
+    /** The closed loop on the same forward model, {@link ArmAxes#COMPARE_ATTEMPTS} executions per goal. */
+    CLOSED_LOOP("closed-loop") {
+        @Override
+        public InverseModel create(Cell cell, PlanarArm arm, long experienceSeed) {
+            return new ReachingInverseModel(csvName(), arm, cell.get(ArmAxes.COMPARE_ATTEMPTS), experienceSeed);
+        }
+
+        @Override
+        public boolean executes() {
+            return true;
+        }
     };
+
+    /** The other names a method is read by: {@code learner} is the paper's exploitation with the best k_N. */
+    private static final java.util.Map<String, String> ALIASES = java.util.Map.of("learner", "learner-kN-best");
 
     private final String csvName;
 
@@ -67,6 +89,11 @@ public enum ComparisonMethod {
      */
     public abstract InverseModel create(Cell cell, PlanarArm arm, long experienceSeed);
 
+    /** @return whether the method executes postures on the arm (then it has rows per attempt count) */
+    public boolean executes() {
+        return false;
+    }
+
     private static InverseModel learner(String name, Cell cell, PlanarArm arm, long seed, double kN) {
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION), kN,
                 cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
@@ -74,13 +101,14 @@ public enum ComparisonMethod {
     }
 
     /**
-     * @param name a method's name in {@code compare.csv}
+     * @param name a method's name in {@code compare.csv}, or an alias ({@code learner})
      * @return the method
      * @throws IllegalArgumentException if no method has that name
      */
     public static ComparisonMethod named(String name) {
+        String canonical = ALIASES.getOrDefault(name, name);
         for (ComparisonMethod m : values()) {
-            if (m.csvName.equals(name)) {
+            if (m.csvName.equals(canonical)) {
                 return m;
             }
         }
@@ -93,6 +121,6 @@ public enum ComparisonMethod {
         for (ComparisonMethod m : values()) {
             names.add(m.csvName);
         }
-        return String.join(", ", names);
+        return String.join(", ", names) + " (learner: learner-kN-best)";
     }
 }

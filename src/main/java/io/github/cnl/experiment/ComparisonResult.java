@@ -6,7 +6,8 @@ import java.util.Objects;
  * One row of {@code compare.csv} read by name: how one method did on one experience. Errors are
  * goal errors E_T, fractions of the reachable diameter (not percent).
  *
- * @param method the method's name
+ * @param method the method's name, followed by {@code  k=A} for a row after A attempts of a method
+ *     that executes (e.g. {@code closed-loop k=3})
  * @param joints the arm's number of joints
  * @param episode the experience's index within its cell, from 0
  * @param seed the experience's seed
@@ -50,7 +51,9 @@ public record ComparisonResult(String method, int joints, int episode, long seed
      */
     public static ComparisonResult of(Row row) {
         Cell c = row.cell();
-        return new ComparisonResult(c.get(ArmAxes.METHOD).csvName(), c.get(ArmAxes.JOINTS), row.episode(), row.seed(),
+        int attempts = c.get(ArmAxes.COMPARE_ATTEMPTS);
+        String method = c.get(ArmAxes.METHOD).csvName() + (attempts > 0 ? " k=" + attempts : "");
+        return new ComparisonResult(method, c.get(ArmAxes.JOINTS), row.episode(), row.seed(),
                 row.get(ComparisonExperience.MEAN_ERROR), row.get(ComparisonExperience.MEDIAN_ERROR),
                 row.get(ComparisonExperience.STD_ERROR), row.get(ComparisonExperience.TRAIN_S),
                 row.get(ComparisonExperience.QUERY_MS));

@@ -63,7 +63,7 @@ public final class Grid {
         return String.join(",", parts);
     }
 
-    /** @return every cell, sorted */
+    /** @return every cell of the product of the values that the schema admits, sorted */
     public List<Cell> cells() {
         List<List<Object>> partial = new ArrayList<>();
         partial.add(List.of());
@@ -80,7 +80,10 @@ public final class Grid {
         }
         TreeSet<Cell> cells = new TreeSet<>();
         for (List<Object> v : partial) {
-            cells.add(new Cell(schema, v));
+            Cell cell = new Cell(schema, v);
+            if (schema.admits().test(cell)) {
+                cells.add(cell);
+            }
         }
         return List.copyOf(cells);
     }
@@ -96,7 +99,7 @@ public final class Grid {
                 return false;
             }
         }
-        return cell.schema().equals(schema);
+        return cell.schema().equals(schema) && schema.admits().test(cell);
     }
 
     /** Same schema and the same values on every axis. */

@@ -5,6 +5,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Objects;
 import java.util.Set;
+import java.util.function.Predicate;
 
 /**
  * The shape of a study's results: its name, the file its rows go to, the axes written as columns
@@ -17,9 +18,14 @@ import java.util.Set;
  * @param columns the axes written in each row, at least one
  * @param settings the axes with one value per plan, not written in rows
  * @param metrics the result columns, at least one
+ * @param admits which cells of a grid's product are cells of the study (a method that does not
+ *     execute has no row per attempt, say)
  */
 public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
-        List<Metric> metrics) {
+        List<Metric> metrics, Predicate<Cell> admits) {
+
+    /** Admits every cell of a grid's product. */
+    public static final Predicate<Cell> EVERY_CELL = c -> true;
 
     /** The column after the axes: the experience's number within its cell, from 0. */
     public static final String EPISODE = "episode";
@@ -34,9 +40,11 @@ public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<A
      * @param columns the axes written in each row, at least one
      * @param settings the axes with one value per plan, not written in rows
      * @param metrics the result columns, at least one
+     * @param admits which cells of a grid's product are cells of the study
      * @throws IllegalArgumentException if a list that needs one is empty or two names repeat
      */
     public Schema {
+        Objects.requireNonNull(admits, "admits");
         Objects.requireNonNull(name, "name");
         Objects.requireNonNull(rowsFile, "rowsFile");
         columns = List.copyOf(columns);
@@ -56,6 +64,20 @@ public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<A
                 throw new IllegalArgumentException("name " + m.name() + " used twice in schema " + name);
             }
         }
+    }
+
+    /**
+     * A schema that admits every cell of a grid's product.
+     *
+     * @param name the study's name, as in plan files, e.g. {@code sweep}
+     * @param rowsFile the rows file's name, e.g. {@code episodes.csv}
+     * @param columns the axes written in each row, at least one
+     * @param settings the axes with one value per plan, not written in rows
+     * @param metrics the result columns, at least one
+     * @throws IllegalArgumentException if a list that needs one is empty or two names repeat
+     */
+    public Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings, List<Metric> metrics) {
+        this(name, rowsFile, columns, settings, metrics, EVERY_CELL);
     }
 
     private static List<Axis<?>> axes(List<Axis<?>> columns, List<Axis<?>> settings) {

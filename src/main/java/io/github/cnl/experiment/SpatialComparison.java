@@ -43,6 +43,8 @@ final class SpatialComparison {
                     cell.get(ArmAxes.BEST_NEIGHBORHOOD).of(task.joints()));
             case NEAREST_NEIGHBOUR, DAMPED_LEAST_SQUARES -> baseline(cell, task, seed,
                     method == ComparisonMethod.DAMPED_LEAST_SQUARES);
+            case JACOBIAN, CLOSED_LOOP -> throw new IllegalArgumentException("--method " + method.csvName()
+                    + " is for the planar arm only");
         };
     }
 

@@ -36,10 +36,11 @@ class ComparisonStudyTest {
     @Test
     void rows_oneSortedRowPerMethodArmAndEpisode() throws Exception {
         List<String> lines = Files.readAllLines(shared.resolve("one").resolve("compare.csv"));
-        assertEquals("method,joints,episode,seed,mean_error,median_error,std_error,train_s,query_ms", lines.get(0));
+        assertEquals("method,joints,attempts,episode,seed,mean_error,median_error,std_error,train_s,query_ms",
+                lines.get(0));
         assertEquals(1 + 4 * 2 * 2, lines.size());
-        assertTrue(lines.get(1).startsWith("damped-least-squares,2,0,"), lines.get(1));
-        assertTrue(lines.get(16).startsWith("nearest-neighbour,3,1,"), lines.get(16));
+        assertTrue(lines.get(1).startsWith("damped-least-squares,2,0,0,"), lines.get(1));
+        assertTrue(lines.get(16).startsWith("nearest-neighbour,3,0,1,"), lines.get(16));
     }
 
     @Test
@@ -104,9 +105,10 @@ class ComparisonStudyTest {
     @Test
     void methods_namedAsInTheCsv() {
         assertEquals(ComparisonMethod.LEARNER_WITHOUT_COOPERATION, ComparisonMethod.named("learner-kN0"));
-        assertEquals("nearest-neighbour, damped-least-squares, learner-kN0, learner-kN-best", ComparisonMethod.names());
-        assertEquals("method must be one of nearest-neighbour, damped-least-squares, learner-kN0, learner-kN-best,"
-                + " got 'magic'", assertThrows(IllegalArgumentException.class, () -> ComparisonMethod.named("magic"))
+        String names = "nearest-neighbour, damped-least-squares, learner-kN0, learner-kN-best, jacobian, closed-loop"
+                + " (learner: learner-kN-best)";
+        assertEquals(names, ComparisonMethod.names());
+        assertEquals("method must be one of " + names + ", got 'magic'", assertThrows(IllegalArgumentException.class, () -> ComparisonMethod.named("magic"))
                         .getMessage());
     }
 }

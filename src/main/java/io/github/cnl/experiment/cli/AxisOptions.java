@@ -25,6 +25,14 @@ final class AxisOptions {
         /** @return the values an option not given takes */
         Grid.Builder defaults();
 
+        /**
+         * @param axis an axis of the schema
+         * @return the other names of its option, none by default
+         */
+        default String[] aliases(Axis<?> axis) {
+            return new String[0];
+        }
+
         /** @return whether each option takes one value only (a single configuration) */
         default boolean single() {
             return false;
@@ -43,7 +51,10 @@ final class AxisOptions {
         for (Axis<?> axis : schema.axes()) {
             boolean one = command.single() || schema.settings().contains(axis);
             String text = defaults.text(axis);
-            spec.addOption(OptionSpec.builder(axis.option()).type(String.class).paramLabel(one ? "VALUE" : "LIST")
+            String[] names = new String[1 + command.aliases(axis).length];
+            names[0] = axis.option();
+            System.arraycopy(command.aliases(axis), 0, names, 1, names.length - 1);
+            spec.addOption(OptionSpec.builder(names).type(String.class).paramLabel(one ? "VALUE" : "LIST")
                     .description(axis.description() + " (default: " + (text.isEmpty() ? "none" : text) + ").").build());
         }
     }

@@ -1,6 +1,8 @@
 package io.github.cnl.experiment.cli;
 
+import io.github.cnl.experiment.ArmAxes;
 import io.github.cnl.experiment.ArmStudies;
+import io.github.cnl.experiment.Axis;
 import io.github.cnl.experiment.ComparisonResult;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.MeanStd;
@@ -96,6 +98,12 @@ public final class CompareCommand implements Callable<Integer>, AxisOptions.Comm
     }
 
     @Override
+    public String[] aliases(Axis<?> axis) {
+        return axis == ArmAxes.METHOD ? new String[] {"--methods"} : new String[0];
+    }
+
+    /** {@inheritDoc} */
+    @Override
     public Grid.Builder defaults() {
         return ArmStudies.comparisonGrid();
     }
@@ -134,6 +142,10 @@ public final class CompareCommand implements Callable<Integer>, AxisOptions.Comm
         Plan plan;
         try {
             plan = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed), Cli.shard(shard));
+            if (plan.grid().cells().isEmpty()) {
+                throw new IllegalArgumentException("--attempts gives no row: 0 is the rows of the methods that do"
+                        + " not execute, k >= 1 those of closed-loop; got --attempts " + plan.grid().text(ArmAxes.COMPARE_ATTEMPTS));
+            }
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage(), e);
         }

@@ -1,0 +1,68 @@
+package io.github.cnl.experiment;
+
+import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.arm.InverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.TrainingSet;
+import io.github.cnl.tasks.reach.ClosedLoop;
+import io.github.cnl.tasks.reach.ForwardModel;
+import io.github.cnl.tasks.reach.ReachSettings;
+import io.github.cnl.tasks.reach.ReachableShell;
+import io.github.cnl.tasks.reach.Reacher;
+import java.util.Objects;
+
+/**
+ * A comparison's method that reaches through learnt Jacobians ({@link Reacher}): the forward model's
+ * learners seeded from stream {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed;
+ * with 0 attempts it answers by the open loop and executes nothing, with A &ge; 1 it runs the closed
+ * loop (each execution learnt) and answers the best executed posture. Not thread-safe.
+ */
+final class ReachingInverseModel implements InverseModel {
+
+    private final String name;
+    private final PlanarArm arm;
+    private final int attempts;
+    private final Reacher reacher;
+    private ClosedLoop loop;
+
+    /**
+     * @param name the method's name
+     * @param arm the arm
+     * @param attempts 0 for the open loop, else the closed loop's executions per goal
+     * @param experienceSeed the experience's seed
+     * @throws IllegalArgumentException if attempts is negative
+     */
+    ReachingInverseModel(String name, PlanarArm arm, int attempts, long experienceSeed) {
+        if (attempts < 0) {
+            throw new IllegalArgumentException("attempts must be >= 0, got " + attempts);
+        }
+        this.name = Objects.requireNonNull(name, "name");
+        this.arm = Objects.requireNonNull(arm, "arm");
+        this.attempts = attempts;
+        this.reacher = Reacher.builder(arm.joints(), 2)
+                .forwardModel(ForwardModel.Settings.defaults(
+                        SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)))
+                .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();
+    }
+
+    @Override
+    public String name() {
+        return name;
+    }
+
+    @Override
+    public void train(TrainingSet data) {
+        for (int i = 0; i < data.size(); i++) {
+            double[] p = data.posture(i);
+            reacher.learn(p, arm.position(p));
+        }
+        loop = attempts == 0 ? null : reacher.closedLoop(arm::position, ReachableShell.of(arm));
+    }
+
+    @Override
+    public double[] solve(Point2 goal) {
+        double[] g = {goal.x(), goal.y()};
+        return loop == null ? reacher.openLoop().solve(g) : loop.reach(g).posture();
+    }
+}
