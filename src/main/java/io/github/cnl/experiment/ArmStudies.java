@@ -35,15 +35,24 @@ public final class ArmStudies {
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK), SWEEP_METRICS);
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS),
+            SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
-            List.of(ArmAxes.METHOD, ArmAxes.JOINTS), List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
-                    ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS,
-                    ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK),
+            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS), List.of(ArmAxes.ARM_LENGTH,
+                    ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT,
+                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
-                    Metric.wallTime(ComparisonExperience.QUERY_MS)));
+                    Metric.wallTime(ComparisonExperience.QUERY_MS)), ArmStudies::attemptsFit);
+
+    /** The closed loop's attempt counts a comparison writes by default. */
+    public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
+
+    /** The methods a comparison runs by default: those that need no forward model. */
+    public static final List<ComparisonMethod> DEFAULT_METHODS = List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
+            ComparisonMethod.DAMPED_LEAST_SQUARES, ComparisonMethod.LEARNER_WITHOUT_COOPERATION,
+            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD);
 
     /** Experiences per cell in the paper. */
     public static final int PAPER_EPISODES = 15;
@@ -77,11 +86,15 @@ public final class ArmStudies {
         ExperienceFunction function = new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
+                if (jacobian(cell)) {
+                    return JacobianSweepExperience.run(cell, seed);
+                }
                 return planar(cell) ? measures(runner.run(parameters(cell, seed))) : measures(experience(cell, seed).run());
             }
 
             @Override
             public void check(Cell cell) {
+                checkExploitation(cell);
                 experience(cell, 0);
             }
         };
@@ -104,6 +117,14 @@ public final class ArmStudies {
 
             @Override
             public void check(Cell cell) {
+                if (jacobian(cell)) {
+                    throw new IllegalArgumentException("--exploitation is not read by compare: --method says how"
+                            + " each method answers (jacobian, closed-loop)");
+                }
+                ComparisonMethod method = cell.get(ArmAxes.METHOD);
+                if (!planar(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
+                    throw new IllegalArgumentException("--method " + method.csvName() + " is for the planar arm only");
+                }
                 if (!planar(cell)) {
                     spatialTask(cell);
                 }
@@ -115,6 +136,24 @@ public final class ArmStudies {
     private static Measures planarComparison(Cell cell, long seed) {
         ComparisonExperience data = ComparisonExperience.of(cell, seed);
         return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+    }
+
+    private static boolean attemptsFit(Cell cell) {
+        return cell.get(ArmAxes.METHOD).executes() == (cell.get(ArmAxes.COMPARE_ATTEMPTS) > 0);
+    }
+
+    private static boolean jacobian(Cell cell) {
+        return cell.get(ArmAxes.EXPLOITATION) == Exploitation.JACOBIAN;
+    }
+
+    private static void checkExploitation(Cell cell) {
+        if (jacobian(cell) && !planar(cell)) {
+            throw new IllegalArgumentException("--exploitation jacobian is for the planar arm only (--task planar)");
+        }
+        if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 1) {
+            throw new IllegalArgumentException("--attempts must be 1 with --exploitation paper (the paper's"
+                    + " exploitation does not execute), got " + cell.get(ArmAxes.ATTEMPTS));
+        }
     }
 
     private static boolean planar(Cell cell) {
@@ -207,11 +246,16 @@ public final class ArmStudies {
      * @return its values under the sweep's metric names, as {@link #measures(ExperienceResult)}
      */
     public static Measures measures(ExperienceOutcome o) {
-        LearnerStatistics s = o.learner();
-        double[] v = {o.meanError(), o.medianError(), o.stdError(), s.contextsAlive(), s.endogenousKept(),
+        return measures(o.meanError(), o.medianError(), o.stdError(), o.learner(), o.learningSeconds(),
+                o.exploitationSeconds());
+    }
+
+    static Measures measures(double mean, double median, double std, LearnerStatistics s, double learningSeconds,
+            double exploitationSeconds) {
+        double[] v = {mean, median, std, s.contextsAlive(), s.endogenousKept(),
             s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(), s.contextsDestroyed(),
-            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), o.learningSeconds(),
-            o.exploitationSeconds()};
+            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), learningSeconds,
+            exploitationSeconds};
         Measures.Builder b = Measures.builder();
         for (int i = 0; i < v.length; i++) {
             b.put(SWEEP_METRICS.get(i).name(), v[i]);
@@ -251,6 +295,6 @@ public final class ArmStudies {
      */
     public static Grid.Builder comparisonGrid() {
         return Grid.builder(COMPARE_SCHEMA).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
-                .values(ArmAxes.METHOD, List.of(ComparisonMethod.values()));
+                .values(ArmAxes.METHOD, DEFAULT_METHODS).values(ArmAxes.COMPARE_ATTEMPTS, COMPARE_ATTEMPT_COUNTS);
     }
 }
