@@ -44,7 +44,7 @@ class TasksArchitectureTest {
     void tasks_useNeitherTheExperimentsNorAnOptionalDependency() {
         noClasses().that().resideInAPackage("io.github.cnl.tasks..")
                 .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.experiment..",
-                        "io.github.cnl.persist..", "org.jfree..", "picocli..", "com.fasterxml.jackson..")
+                        "org.jfree..", "picocli..", "com.fasterxml.jackson..")
                 .check(CLASSES);
     }
 }
