@@ -4,7 +4,7 @@ import java.io.IOException;
 import java.util.Objects;
 
 /**
- * A file that {@link LearnerFile} or {@link ArmModelFile} refuses to read. The message names the file
+ * A file that {@link LearnerFile} or {@link io.github.cnl.tasks.arm.ArmModelFile} refuses to read. The message names the file
  * and says what is wrong with it; {@link #reason()} says the same for programs.
  */
 public final class InvalidLearnerFileException extends IOException {
