@@ -44,6 +44,24 @@ public final class DirectoryLock implements Closeable {
     }
 
     /**
+     * Locks a prepared output directory, or removes it again if it was created for this and cannot
+     * be locked.
+     *
+     * @param out the prepared output directory
+     * @return the held lock
+     * @throws IllegalArgumentException if another writer holds the directory or the lock cannot be
+     *     taken (the message says which)
+     */
+    static DirectoryLock claim(OutputDirectory out) {
+        try {
+            return acquire(out.path());
+        } catch (IllegalStateException | IOException e) {
+            out.discardIfCreated();
+            throw new IllegalArgumentException(e.getMessage(), e);
+        }
+    }
+
+    /**
      * Takes the lock of a directory that exists.
      *
      * @param dir the directory

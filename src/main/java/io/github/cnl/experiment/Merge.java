@@ -116,13 +116,7 @@ public final class Merge implements Closeable {
             episodes = Math.max(episodes, input.plan().seeds().episodes());
         }
         OutputDirectory out = OutputDirectory.prepare(outDir, study.fileNames());
-        DirectoryLock lock;
-        try {
-            lock = DirectoryLock.acquire(out.path());
-        } catch (IllegalStateException | IOException e) {
-            out.discardIfCreated();
-            throw new IllegalArgumentException(e.getMessage(), e);
-        }
+        DirectoryLock lock = DirectoryLock.claim(out);
         try {
             List<Input> all = new ArrayList<>();
             Path ownPlan = outDir.resolve(PlanFile.NAME);

@@ -103,13 +103,7 @@ public final class Sweep implements Closeable {
         List<PlannedExperience> requested = plan.experiences();
         requested.stream().map(PlannedExperience::cell).distinct().forEach(study.function()::check);
         OutputDirectory out = OutputDirectory.prepare(dir, study.fileNames());
-        DirectoryLock lock;
-        try {
-            lock = DirectoryLock.acquire(out.path());
-        } catch (IllegalStateException | IOException e) {
-            out.discardIfCreated();
-            throw new IllegalArgumentException(e.getMessage(), e);
-        }
+        DirectoryLock lock = DirectoryLock.claim(out);
         try {
             List<String> notes = new ArrayList<>();
             Plan effective = plan;
