@@ -94,6 +94,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final double[][] oneY = new double[1][];
     private final double[] oracle;
     private final double[] lastPrediction;
+    /** The perceptions of the last exogenous situation learnt, empty before the first. */
+    private double[] lastPerceptions = new double[0];
 
     /**
      * A learner with no context yet.
@@ -215,8 +217,10 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
 
     private void run(double[] perceptions) {
         events.clear();
-        environment().present(perceptions.clone(), oracle);
+        double[] p = perceptions.clone();
+        environment().present(p, oracle);
         cycle();
+        lastPerceptions = p;
         if (!listeners.isEmpty()) {
             notifyListeners();
         }
@@ -321,6 +325,59 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     /**
+     * Exploits the learnt contexts with only some perceptions given, as the authors' original
+     * implementation does (ALGORITHM.md §5, its note on the original): the perceptions not given
+     * keep the stale values of the last exogenous situation learnt ({@link #lastPerceptions()}),
+     * which then count in the choice of the answering context. The valid contexts are those whose
+     * ranges on the given perceptions hold the given values, as in {@link #exploit}; the one whose
+     * centre is nearest to the full vector (given values, stale values elsewhere) over every
+     * perception answers (each coordinate divided by its span, as every distance of the learner;
+     * ties: older). With none valid, it answers as {@link #exploit} does, on the given perceptions
+     * only (the original measures its nearest context outside the valid ones on the
+     * sub-perceptions). The perceptions not given are then completed with the centres of the
+     * answering context's ranges, as in {@link #exploit}. It never changes the learner.
+     *
+     * @param givenIndices the perceptions given, each in [0, n), none repeated (not modified)
+     * @param givenValues their finite values, in the same order (not modified)
+     * @return the completed perceptions, the m predictions and the answering context
+     * @throws IllegalArgumentException if an index is out of range or repeated, the lengths differ or
+     *     a value is not finite
+     * @throws IllegalStateException if nothing was learnt yet, or the learner does not hold its last
+     *     situation (restored from a state without it)
+     */
+    public Exploitation exploitAsOriginal(int[] givenIndices, double[] givenValues) {
+        Inputs.subPerceptions(givenIndices, givenValues, n);
+        requireContexts("exploitAsOriginal");
+        if (lastPerceptions.length != n) {
+            throw new IllegalStateException("exploitAsOriginal needs the last learnt situation's perceptions; this"
+                    + " learner was restored from a state that does not hold them: learn one situation first");
+        }
+        int[] indices = givenIndices.clone();
+        double[] values = givenValues.clone();
+        Thread me = Thread.currentThread();
+        if (user.compareAndSet(null, me)) {
+            try {
+                return exploiter.exploitAsOriginal(indices, values, lastPerceptions);
+            } finally {
+                user.set(null);
+            }
+        }
+        if (user.get() != me) {
+            throw busy("an exploitation", me);
+        }
+        return exploiter.exploitAsOriginal(indices, values, lastPerceptions);
+    }
+
+    /**
+     * @return a copy of the perceptions of the last exogenous situation learnt (what the original
+     *     implementation's perception vector still holds when it exploits), or an empty array if
+     *     the learner holds none (nothing learnt yet)
+     */
+    public double[] lastPerceptions() {
+        return lastPerceptions.clone();
+    }
+
+    /**
      * Runs an exploitation as the learner's user; from a listener (the thread already inside
      * {@link #learn}, whose cycle has committed) it runs as part of that call.
      */
@@ -384,7 +441,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             states.add(c.state());
         }
         return new LearnerState(config, nextAgentId(), environment().seededRandom().state(), scales.min(),
-                scales.max(), scales.oracleMin(), scales.oracleMax(), scales.reference(), statistics(), states);
+                scales.max(), scales.oracleMin(), scales.oracleMax(), scales.reference(), statistics(), states,
+                lastPerceptions);
     }
 
     /**
@@ -407,6 +465,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             learner.addAgent(new ContextAgent(learner, c));
         }
         learner.applyPendingChanges();
+        learner.lastPerceptions = state.lastPerceptions();
         learner.index.rebuild(learner.contexts(), learner.scales.maxLength(), learner.scales.span(),
                 learner.scales.min());
         return learner;

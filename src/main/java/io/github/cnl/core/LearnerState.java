@@ -19,6 +19,9 @@ import java.util.Objects;
  * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
  * @param statistics the counters
  * @param contexts every living context, in creation order
+ * @param lastPerceptions the perceptions of the last exogenous situation learnt, which the
+ *     original implementation's exploitation reads ({@link ContextLearner#exploitAsOriginal}), or
+ *     an empty array for none
  */
 public record LearnerState(
         LearnerConfig config,
@@ -30,7 +33,8 @@ public record LearnerState(
         double[] outputMax,
         double[] referenceSpans,
         LearnerStatistics statistics,
-        List<ContextState> contexts) {
+        List<ContextState> contexts,
+        double[] lastPerceptions) {
 
     /**
      * Copies the arrays and checks that every part has the configuration's dimension.
@@ -45,8 +49,10 @@ public record LearnerState(
      * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
      * @param statistics the counters
      * @param contexts every living context, in creation order
+     * @param lastPerceptions the perceptions of the last exogenous situation learnt, n finite values,
+     *     or an empty array for none
      * @throws IllegalArgumentException if a part has not the configuration's number of perceptions
-     *     or of outputs,
+     *     or of outputs, the last perceptions are neither empty nor n finite values,
      *     the context ids do not increase below {@code nextContextId}, or the statistics do not count
      *     as many living contexts as the state holds
      */
@@ -60,8 +66,19 @@ public record LearnerState(
         outputMin = outputMin.clone();
         outputMax = outputMax.clone();
         contexts = List.copyOf(contexts);
+        lastPerceptions = lastPerceptions.clone();
         int n = config.perceptions();
         int m = config.outputs();
+        if (lastPerceptions.length != 0 && lastPerceptions.length != n) {
+            throw new IllegalArgumentException("learner state: lastPerceptions must be empty or hold " + n
+                    + " perceptions, got " + lastPerceptions.length);
+        }
+        for (int i = 0; i < lastPerceptions.length; i++) {
+            if (!Double.isFinite(lastPerceptions[i])) {
+                throw new IllegalArgumentException("learner state: lastPerceptions[" + i + "] must be finite, got "
+                        + lastPerceptions[i]);
+            }
+        }
         if (perceptionMin.length != n || perceptionMax.length != n || referenceSpans.length != n) {
             throw new IllegalArgumentException("learner state: scales must have " + n + " perceptions, got "
                     + perceptionMin.length + ", " + perceptionMax.length + " and " + referenceSpans.length);
@@ -93,6 +110,28 @@ public record LearnerState(
     }
 
     /**
+     * A state that holds no last situation (as a file written before it was kept).
+     *
+     * @param config the configuration
+     * @param nextContextId the id the next created context will take
+     * @param randomState the state of the learner's {@link SeededRandom}
+     * @param perceptionMin minimum seen of each perception (meaningless before the first situation)
+     * @param perceptionMax maximum seen of each perception
+     * @param outputMin minimum oracle value seen of each output
+     * @param outputMax maximum oracle value seen of each output
+     * @param referenceSpans the spans at the last full uselessness pass (docs/SPECIFICATION.md §4)
+     * @param statistics the counters
+     * @param contexts every living context, in creation order
+     * @throws IllegalArgumentException as the canonical constructor
+     */
+    public LearnerState(LearnerConfig config, long nextContextId, long[] randomState, double[] perceptionMin,
+            double[] perceptionMax, double[] outputMin, double[] outputMax, double[] referenceSpans,
+            LearnerStatistics statistics, List<ContextState> contexts) {
+        this(config, nextContextId, randomState, perceptionMin, perceptionMax, outputMin, outputMax, referenceSpans,
+                statistics, contexts, new double[0]);
+    }
+
+    /**
      * The state of a learner of one output.
      *
      * @param config the configuration, of one output
@@ -111,7 +150,13 @@ public record LearnerState(
             double[] perceptionMax, double oracleMin, double oracleMax, double[] referenceSpans,
             LearnerStatistics statistics, List<ContextState> contexts) {
         this(config, nextContextId, randomState, perceptionMin, perceptionMax, new double[] {oracleMin},
-                new double[] {oracleMax}, referenceSpans, statistics, contexts);
+                new double[] {oracleMax}, referenceSpans, statistics, contexts, new double[0]);
+    }
+
+    /** @return the perceptions of the last exogenous situation learnt, empty for none (a copy) */
+    @Override
+    public double[] lastPerceptions() {
+        return lastPerceptions.clone();
     }
 
     /** @return the state of the learner's {@link SeededRandom} (a copy) */

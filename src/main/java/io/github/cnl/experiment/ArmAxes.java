@@ -46,11 +46,16 @@ public final class ArmAxes {
             ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, false, ComparisonMethod::named, ComparisonMethod::csvName,
             (a, b) -> a.csvName().compareTo(b.csvName()))
             .describedAs("Methods compared: " + ComparisonMethod.names());
-    /** How goals are answered: the paper's exploitation (default) or through learnt Jacobians; not in the seed. */
+    /**
+     * How goals are answered: the paper's exploitation (default), through learnt Jacobians, or the
+     * original implementation's; not in the seed.
+     */
     public static final Axis<Exploitation> EXPLOITATION = Axis.enums("exploitation", Exploitation.class,
             Exploitation.PAPER, false)
-            .describedAs("Exploitation: paper (the paper's, from a stored context) or jacobian (damped least squares"
-                    + " on local Jacobians of a forward model learnt by context agents; planar arm)");
+            .describedAs("Exploitation: paper (the paper's, from a stored context), jacobian (damped least squares"
+                    + " on local Jacobians of a forward model learnt by context agents; planar arm) or original"
+                    + " (the authors' implementation's: the context chosen with the stale angles of the last"
+                    + " training posture, a last angle outside [-pi, pi) decoded to pi; planar arm)");
     /** Executions per goal A &ge; 1 (1: open loop); not in the seed. */
     public static final Axis<Integer> ATTEMPTS = Axis.ints("attempts", 1, false, v -> v >= 1, ">= 1")
             .describedAs("Executions per goal in the closed loop, >= 1 (1: open loop; more needs --exploitation"

@@ -89,6 +89,9 @@ public final class ArmStudies {
                 if (jacobian(cell)) {
                     return JacobianSweepExperience.run(cell, seed);
                 }
+                if (cell.get(ArmAxes.EXPLOITATION) == Exploitation.ORIGINAL) {
+                    return OriginalSweepExperience.run(cell, seed);
+                }
                 return planar(cell) ? measures(runner.run(parameters(cell, seed))) : measures(experience(cell, seed).run());
             }
 
@@ -118,8 +121,13 @@ public final class ArmStudies {
             @Override
             public void check(Cell cell) {
                 if (jacobian(cell)) {
-                    throw new IllegalArgumentException("--exploitation is not read by compare: --method says how"
-                            + " each method answers (jacobian, closed-loop)");
+                    throw new IllegalArgumentException("--exploitation jacobian is not read by compare: --method says"
+                            + " how each method answers (jacobian, closed-loop); compare reads --exploitation paper or"
+                            + " original, how the learner methods answer");
+                }
+                if (cell.get(ArmAxes.EXPLOITATION) == Exploitation.ORIGINAL && !planar(cell)) {
+                    throw new IllegalArgumentException("--exploitation original is for the planar arm only (--task"
+                            + " planar)");
                 }
                 ComparisonMethod method = cell.get(ArmAxes.METHOD);
                 if (!planar(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
@@ -147,12 +155,14 @@ public final class ArmStudies {
     }
 
     private static void checkExploitation(Cell cell) {
-        if (jacobian(cell) && !planar(cell)) {
-            throw new IllegalArgumentException("--exploitation jacobian is for the planar arm only (--task planar)");
+        Exploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
+        String name = ArmAxes.EXPLOITATION.format(exploitation);
+        if (exploitation != Exploitation.PAPER && !planar(cell)) {
+            throw new IllegalArgumentException("--exploitation " + name + " is for the planar arm only (--task planar)");
         }
         if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 1) {
-            throw new IllegalArgumentException("--attempts must be 1 with --exploitation paper (the paper's"
-                    + " exploitation does not execute), got " + cell.get(ArmAxes.ATTEMPTS));
+            throw new IllegalArgumentException("--attempts must be 1 with --exploitation " + name + " (only jacobian"
+                    + " executes in a closed loop), got " + cell.get(ArmAxes.ATTEMPTS));
         }
     }
 

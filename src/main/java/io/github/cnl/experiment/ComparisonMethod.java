@@ -1,5 +1,6 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.tasks.arm.AnswerRule;
 import io.github.cnl.tasks.arm.DampedLeastSquaresInverseModel;
 import io.github.cnl.tasks.arm.InverseModel;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
@@ -94,10 +95,13 @@ public enum ComparisonMethod {
         return false;
     }
 
+    /** A learner answering by the cell's {@link ArmAxes#EXPLOITATION}: the original's rule, else the paper's. */
     private static InverseModel learner(String name, Cell cell, PlanarArm arm, long seed, double kN) {
+        AnswerRule rule = cell.get(ArmAxes.EXPLOITATION) == Exploitation.ORIGINAL ? AnswerRule.ORIGINAL
+                : AnswerRule.PAPER;
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION), kN,
                 cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(seed)));
+                LearnerInverseModel.learnerSeed(seed)), rule);
     }
 
     /**

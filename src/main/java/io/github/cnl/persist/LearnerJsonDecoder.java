@@ -61,6 +61,7 @@ final class LearnerJsonDecoder {
         LearnerStatistics statistics = statistics(o.object("statistics"));
         checkScales(scales, version, statistics.learningCycles() > 0, perceptionMin, perceptionMax, outputMin,
                 outputMax, referenceSpans);
+        double[] lastPerceptions = o.has("lastPerceptions") ? o.doubles("lastPerceptions") : new double[0];
         List<ContextState> contexts = new ArrayList<>();
         for (JsonObject c : o.objects("contexts")) {
             contexts.add(context(c, version));
@@ -68,7 +69,7 @@ final class LearnerJsonDecoder {
         o.requireNoOtherFields();
         try {
             return new LearnerState(config, nextContextId, random, perceptionMin, perceptionMax, outputMin, outputMax,
-                    referenceSpans, statistics, contexts);
+                    referenceSpans, statistics, contexts, lastPerceptions);
         } catch (IllegalArgumentException e) {
             throw o.corrupted((o.where().equals("(root)") ? "" : o.where() + ": ") + e.getMessage(), e);
         }

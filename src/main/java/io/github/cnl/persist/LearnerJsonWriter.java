@@ -15,8 +15,9 @@ import java.util.Map;
 
 /**
  * Builds the JSON tree of one learner of a learner file of version {@link LearnerFile#VERSION}: the
- * object {@code {"config", "nextContextId", "random", "scales", "statistics", "contexts"}}, the
- * fields in that order.
+ * object {@code {"config", "nextContextId", "random", "scales", "statistics", "lastPerceptions",
+ * "contexts"}}, the fields in that order; {@code "lastPerceptions"} (the last situation learnt, which
+ * the original implementation's exploitation reads) only when the learner holds one.
  */
 final class LearnerJsonWriter {
 
@@ -44,6 +45,9 @@ final class LearnerJsonWriter {
         scales.put("referenceSpans", values(state.referenceSpans()));
         o.put("scales", scales);
         o.put("statistics", statistics(state.statistics()));
+        if (state.lastPerceptions().length > 0) {
+            o.put("lastPerceptions", values(state.lastPerceptions()));
+        }
         List<Object> contexts = new ArrayList<>(state.contexts().size());
         for (ContextState c : state.contexts()) {
             contexts.add(context(c));

@@ -38,6 +38,8 @@
  *       "contextsDestroyed" : 58, "extensions" : 12, "goodPredictions" : 900,
  *       "badPredictions" : 80, "endogenousProposed" : 0, "endogenousKept" : 0,
  *       "neighborhoodSizeSum" : 0, "failedFits" : 0 },
+ *     "lastPerceptions" : [ ... ],       // n values of the last situation learnt (optional: absent
+ *                                        // when none, and in files written before it was kept)
  *     "contexts" : [                     // the living contexts, in creation (id) order
  *       { "id" : 3, "confidence" : 14, "absorbed" : 20,
  *         "start" : [ ... ], "end" : [ ... ],          // n validity ranges

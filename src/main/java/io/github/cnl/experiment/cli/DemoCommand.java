@@ -47,8 +47,8 @@ public final class DemoCommand implements Callable<Integer> {
     String task = "planar";
 
     @Option(names = "--exploitation", paramLabel = "VALUE",
-            description = "paper (the paper's exploitation) or jacobian (through learnt Jacobians, planar arm)"
-                    + " (default: paper).")
+            description = "paper (the paper's exploitation), jacobian (through learnt Jacobians, planar arm) or"
+                    + " original (the authors' implementation's exploitation, planar arm) (default: paper).")
     String exploitation = "paper";
 
     @Option(names = "--attempts", paramLabel = "VALUE",

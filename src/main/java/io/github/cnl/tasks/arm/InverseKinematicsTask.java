@@ -123,6 +123,31 @@ public final class InverseKinematicsTask {
     }
 
     /**
+     * The posture the authors' original implementation executes for an answer: as
+     * {@link #posture(Exploitation)}, except that a predicted θ<sub>n</sub> out of range is decoded
+     * to π, as the original decodes it. Out of range means outside [−π, π) once converted to
+     * radians: in {@link AngleUnit#CENTIRADIAN}, a prediction below −100π or at or above 100π.
+     *
+     * @param answer the learner's answer to an exploitation
+     * @return a new array of the joint angles θ<sub>1</sub>..θ<sub>n</sub>, in radians
+     * @throws IllegalArgumentException as {@link #posture(Exploitation)}
+     */
+    public double[] postureAsOriginal(Exploitation answer) {
+        double[] posture = posture(answer);
+        int last = posture.length - 1;
+        posture[last] = originalAngle(posture[last]);
+        return posture;
+    }
+
+    /**
+     * @param radians a predicted angle, in radians
+     * @return the angle itself if it lies in [−π, π), else π (the original implementation's decoding)
+     */
+    static double originalAngle(double radians) {
+        return radians >= -Math.PI && radians < Math.PI ? radians : Math.PI;
+    }
+
+    /**
      * The posture given by a perception vector and a value of the oracle, the inverse of
      * {@link #perceptions(double[])} and {@link #oracle(double[])} on the angles.
      *

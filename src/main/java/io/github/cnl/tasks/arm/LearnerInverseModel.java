@@ -1,9 +1,9 @@
 package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.ContextLearner;
-import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerSnapshot;
+import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
 import java.util.Objects;
 
@@ -97,6 +97,7 @@ public final class LearnerInverseModel implements InverseModel {
     private final String name;
     private final InverseKinematicsTask task;
     private final ContextLearner learner;
+    private final AnswerRule rule;
     private boolean trained;
 
     /**
@@ -106,7 +107,19 @@ public final class LearnerInverseModel implements InverseModel {
      * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
      */
     public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters) {
+        this(name, arm, parameters, AnswerRule.PAPER);
+    }
+
+    /**
+     * @param name the name to report, not blank
+     * @param arm the arm whose postures the learner will see, with at least 2 joints
+     * @param parameters the learner's parameters
+     * @param rule how the trained learner answers a goal
+     * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
+     */
+    public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters, AnswerRule rule) {
         Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(rule, "rule");
         if (name.isBlank()) {
             throw new IllegalArgumentException("name must not be blank");
         }
@@ -115,6 +128,7 @@ public final class LearnerInverseModel implements InverseModel {
         this.name = name;
         this.task = new InverseKinematicsTask(arm, AngleUnit.CENTIRADIAN);
         this.learner = new ContextLearner(parameters.config(task.perceptions()));
+        this.rule = rule;
     }
 
     /**
@@ -151,7 +165,7 @@ public final class LearnerInverseModel implements InverseModel {
 
     /**
      * @return the centres of the answering context's ranges for θ1..θ_{n−1} and its prediction for
-     *     θn, in radians
+     *     θn, in radians, the context chosen and θn decoded by the model's {@link AnswerRule}
      * @throws IllegalStateException if the model was not trained
      */
     @Override
@@ -160,8 +174,17 @@ public final class LearnerInverseModel implements InverseModel {
         if (!trained) {
             throw new IllegalStateException(name + " must be trained before it solves");
         }
-        Exploitation e = learner.exploit(InverseKinematicsTask.goalIndices(), new double[] {goal.x(), goal.y()});
-        return task.posture(e);
+        return rule.posture(learner, task, goal);
+    }
+
+    /** @return how the model answers a goal */
+    public AnswerRule rule() {
+        return rule;
+    }
+
+    /** @return the learner's counters */
+    public LearnerStatistics statistics() {
+        return learner.statistics();
     }
 
     /** @return the learner's configuration */

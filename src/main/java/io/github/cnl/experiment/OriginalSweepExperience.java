@@ -1,0 +1,60 @@
+package io.github.cnl.experiment;
+
+import io.github.cnl.tasks.SampleSummary;
+import io.github.cnl.tasks.arm.AnswerRule;
+import io.github.cnl.tasks.arm.GoalError;
+import io.github.cnl.tasks.arm.LearnerInverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import java.util.List;
+
+/**
+ * A sweep experience of the planar arm answered by the authors' original exploitation
+ * ({@link Exploitation#ORIGINAL}): the postures and goals of the paper's experience of the same seed
+ * ({@link ComparisonExperience#of}), learnt in training order by the learner the paper's experience
+ * builds ({@link LearnerInverseModel.Parameters} with the cell's values and
+ * {@link LearnerInverseModel#learnerSeed}), so the learner and its counts are those of the paper's
+ * row of the same cell and seed; only the answers differ. Each goal is answered once, by
+ * {@link AnswerRule#ORIGINAL}.
+ */
+final class OriginalSweepExperience {
+
+    private OriginalSweepExperience() {
+    }
+
+    /**
+     * @param cell a planar sweep cell
+     * @param seed the experience's seed
+     * @return its values under the sweep's metric names
+     */
+    static Measures run(Cell cell, long seed) {
+        return run(cell, seed, AnswerRule.ORIGINAL);
+    }
+
+    /**
+     * @param cell a planar sweep cell
+     * @param seed the experience's seed
+     * @param rule how the learner answers the goals
+     * @return its values under the sweep's metric names
+     */
+    static Measures run(Cell cell, long seed, AnswerRule rule) {
+        ComparisonExperience data = ComparisonExperience.of(cell, seed);
+        PlanarArm arm = data.arm();
+        LearnerInverseModel model = new LearnerInverseModel("learner", arm, new LearnerInverseModel.Parameters(
+                cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
+                cell.get(ArmAxes.ENDOGENOUS_WEIGHT), LearnerInverseModel.learnerSeed(seed)), rule);
+        long t0 = System.nanoTime();
+        model.train(data.training());
+        long t1 = System.nanoTime();
+        List<Point2> goals = data.goals();
+        double[] errors = new double[goals.size()];
+        for (int i = 0; i < errors.length; i++) {
+            Point2 goal = goals.get(i);
+            errors[i] = GoalError.normalized(goal, arm.endEffector(model.solve(goal)), arm.reachableZone());
+        }
+        long t2 = System.nanoTime();
+        SampleSummary summary = SampleSummary.of(errors);
+        return ArmStudies.measures(summary.mean(), summary.median(), summary.std(), model.statistics(),
+                (t1 - t0) * 1e-9, (t2 - t1) * 1e-9);
+    }
+}
