@@ -39,8 +39,8 @@ public final class ArmStudies {
             SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
-            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS), List.of(ArmAxes.ARM_LENGTH,
-                    ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT,
+            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS, ArmAxes.TRAIN),
+            List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT,
                     ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
@@ -65,7 +65,10 @@ public final class ArmStudies {
         return SWEEP_SCHEMA;
     }
 
-    /** @return the comparison's schema: method and joints as columns, the protocol and learners' values as settings */
+    /**
+     * @return the comparison's schema: method, joints, attempts and learning situations (train) as
+     *     columns, the rest of the protocol and the learners' values as settings
+     */
     public static Schema comparisonSchema() {
         return COMPARE_SCHEMA;
     }

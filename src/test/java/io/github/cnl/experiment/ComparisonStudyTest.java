@@ -36,11 +36,11 @@ class ComparisonStudyTest {
     @Test
     void rows_oneSortedRowPerMethodArmAndEpisode() throws Exception {
         List<String> lines = Files.readAllLines(shared.resolve("one").resolve("compare.csv"));
-        assertEquals("method,joints,attempts,episode,seed,mean_error,median_error,std_error,train_s,query_ms",
+        assertEquals("method,joints,attempts,train,episode,seed,mean_error,median_error,std_error,train_s,query_ms",
                 lines.get(0));
         assertEquals(1 + 4 * 2 * 2, lines.size());
-        assertTrue(lines.get(1).startsWith("damped-least-squares,2,0,0,"), lines.get(1));
-        assertTrue(lines.get(16).startsWith("nearest-neighbour,3,0,1,"), lines.get(16));
+        assertTrue(lines.get(1).startsWith("damped-least-squares,2,0,60,0,"), lines.get(1));
+        assertTrue(lines.get(16).startsWith("nearest-neighbour,3,0,60,1,"), lines.get(16));
     }
 
     @Test

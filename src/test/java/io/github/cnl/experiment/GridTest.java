@@ -40,8 +40,8 @@ class GridTest {
 
     @Test
     void settings_takeOneValue() {
-        assertEquals("--train takes one value, got 2", assertThrows(IllegalArgumentException.class,
-                () -> ArmStudies.comparisonGrid().values(ArmAxes.TRAIN, List.of(100, 200))).getMessage());
+        assertEquals("--exploit takes one value, got 2", assertThrows(IllegalArgumentException.class,
+                () -> ArmStudies.comparisonGrid().values(ArmAxes.EXPLOIT, List.of(100, 200))).getMessage());
     }
 
     @Test

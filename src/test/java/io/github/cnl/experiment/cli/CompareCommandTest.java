@@ -90,8 +90,8 @@ class CompareCommandTest {
     void notANumberOrSeveralValuesForOne_exitsWithUsageCode() {
         assertEquals(2, run("--train", "many"));
         assertTrue(firstErrorLine().contains("--train"), firstErrorLine());
-        assertEquals(2, run("--train", "100,200"));
-        assertTrue(err.toString().contains("--train takes one value, got 2"), err.toString());
+        assertEquals(2, run("--exploit", "100,200"));
+        assertTrue(err.toString().contains("--exploit takes one value, got 2"), err.toString());
     }
 
     @Test
