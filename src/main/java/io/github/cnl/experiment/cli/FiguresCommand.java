@@ -7,7 +7,9 @@ import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.Row;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.figures.ComparisonFigures;
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -21,17 +23,23 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
-/** {@code cnl figures}: the paper's figures from a sweep's CSV files. */
-@Command(name = "figures", header = "Draw the paper's figures from a sweep's episodes.csv.",
+/**
+ * {@code cnl figures}: the paper's figures from a sweep's CSV files, and a comparison's figures
+ * ({@link ComparisonFigures}) from its {@code compare.csv}.
+ */
+@Command(name = "figures", header = "Draw the figures of a sweep's episodes.csv or of a comparison's compare.csv.",
         mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Draws the paper's figures from DIR/episodes.csv, and a picture of one learnt arm: the "
-                + "first experience of the file (episode 0 of its first cell), replayed from its seed.")
+        description = {"Draws the paper's figures from DIR/episodes.csv, and a picture of one learnt arm: the "
+                + "first experience of the file (episode 0 of its first cell), replayed from its seed.",
+            "Draws a comparison's figures from DIR/compare.csv, as 'cnl compare' does: compare.png, and attempts.png"
+                + " and train.png when its rows hold several attempt counts or learning-situation counts."})
 public final class FiguresCommand implements Callable<Integer> {
 
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--in", paramLabel = "DIR", description = "Directory holding episodes.csv (required).")
+    @Option(names = "--in", paramLabel = "DIR",
+            description = "Directory holding episodes.csv or compare.csv, or both (required).")
     Path in;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Where to write the figures (default: IN/figures).")
@@ -58,14 +66,22 @@ public final class FiguresCommand implements Callable<Integer> {
         }
         Path target = out == null ? in.resolve("figures") : out;
         Optional<Row> first;
+        boolean sweep = Files.isRegularFile(in.resolve(EPISODES));
+        boolean comparison = Files.isRegularFile(in.resolve(COMPARE));
         try {
             checkInput(in);
-            first = noArm ? Optional.empty() : firstRow(in.resolve(EPISODES));
+            first = noArm || !sweep ? Optional.empty() : firstRow(in.resolve(EPISODES));
             OutputDirectory.prepare(target);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
         try (AutoCloseable logging = Cli.quietLogging(quiet)) {
+            if (comparison) {
+                drawComparison(in.resolve(COMPARE), target);
+            }
+            if (!sweep) {
+                return 0;
+            }
             Cli.drawFigures(spec, figures, in, target);
             if (first.isPresent()) {
                 Row row = first.get();
@@ -87,6 +103,20 @@ public final class FiguresCommand implements Callable<Integer> {
     }
 
     private static final String EPISODES = ArmStudies.sweepSchema().rowsFile();
+    private static final String COMPARE = ArmStudies.comparisonSchema().rowsFile();
+
+    private void drawComparison(Path compareCsv, Path target) throws IOException {
+        List<Path> files;
+        try {
+            files = ComparisonFigures.writeAll(compareCsv, target);
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        PrintWriter out = spec.commandLine().getOut();
+        out.println("figures:  " + target + " (" + String.join(", ", files.stream()
+                .map(f -> f.getFileName().toString()).toList()) + ")");
+        out.flush();
+    }
 
     /** The first experience of an episodes file (episode 0 of its first cell), read without its plan. */
     private static Optional<Row> firstRow(Path file) throws IOException {
@@ -106,14 +136,14 @@ public final class FiguresCommand implements Callable<Integer> {
     }
 
     /**
-     * Checks that a directory holds an episodes file.
+     * Checks that a directory holds an episodes file or a comparison's rows file.
      *
      * @param dir the directory
-     * @throws IllegalArgumentException if it does not
+     * @throws IllegalArgumentException if it holds neither
      */
     static void checkInput(Path dir) {
-        if (!Files.isRegularFile(dir.resolve(EPISODES))) {
-            throw new IllegalArgumentException("--in " + dir + " holds no " + EPISODES);
+        if (!Files.isRegularFile(dir.resolve(EPISODES)) && !Files.isRegularFile(dir.resolve(COMPARE))) {
+            throw new IllegalArgumentException("--in " + dir + " holds neither " + EPISODES + " nor " + COMPARE);
         }
     }
 }

@@ -105,7 +105,17 @@ final class ChartStyle {
             legend.setBackgroundPaint(Color.WHITE);
             legend.setFrame(BlockBorder.NONE);
         }
-        XYPlot plot = chart.getXYPlot();
+        plot(chart.getXYPlot());
+        return chart;
+    }
+
+    /**
+     * Applies the look to one XY plot (a whole chart's, or a panel of a combined plot): background,
+     * grid and axes; an axis the plot does not have is left alone.
+     *
+     * @param plot the plot (modified)
+     */
+    static void plot(XYPlot plot) {
         plot.setBackgroundPaint(Color.WHITE);
         plot.setOutlinePaint(Color.GRAY);
         plot.setDomainGridlinePaint(GRID);
@@ -115,10 +125,12 @@ final class ChartStyle {
         plot.setAxisOffset(RectangleInsets.ZERO_INSETS);
         axis(plot.getDomainAxis());
         axis(plot.getRangeAxis());
-        return chart;
     }
 
     private static void axis(ValueAxis axis) {
+        if (axis == null) {
+            return;
+        }
         axis.setLabelFont(AXIS_LABEL);
         axis.setTickLabelFont(TICK);
         axis.setLabelPaint(Color.BLACK);

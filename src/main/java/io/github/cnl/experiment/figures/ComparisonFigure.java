@@ -23,7 +23,10 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
  * mean errors, and a subtitle saying how many experiences each point averages. The CSV is read by
  * header name; it needs the columns {@code method}, {@code joints}, {@code episode} and
  * {@code mean_error} (a fraction), and when it has a column {@code attempts}, rows with attempts
- * &gt; 0 are drawn as one line per method and number of attempts.
+ * &gt; 0 are drawn as one line per method and number of attempts. When it has a column
+ * {@code train} with several learning-situation counts, the figure shows one of them only
+ * ({@link ComparisonRow#shownTrain}: 1000 when present) and its subtitle says so; the others are
+ * drawn against the learning situations by {@link TrainFigure}.
  */
 public final class ComparisonFigure {
 
@@ -63,7 +66,11 @@ public final class ComparisonFigure {
         return known != null ? known : method.replace('-', ' ');
     }
 
-    private static int rank(String method) {
+    /**
+     * @param method a method's name in {@code compare.csv}
+     * @return its place in the figures' order: the project's methods first, in a fixed order
+     */
+    static int rank(String method) {
         List<String> order = List.of("nearest-neighbour", "learner-kN0", "learner-kN-best", "learner", "jacobian",
                 "closed-loop", "damped-least-squares");
         int i = order.indexOf(method);
@@ -89,8 +96,13 @@ public final class ComparisonFigure {
     }
 
     /** One line of the figure: a method, and the number of attempts for methods that execute. */
-    private record Line(String method, int attempts) {
+    record Line(String method, int attempts) {
 
+        /** Lines in the figures' order: methods by rank, then by name, then by attempts. */
+        static final Comparator<Line> ORDER = Comparator.comparingInt((Line l) -> rank(l.method()))
+                .thenComparing(Line::method).thenComparingInt(Line::attempts);
+
+        /** @return its legend label */
         String label() {
             return ComparisonFigure.label(method) + (attempts > 0 ? ", after " + attempts
                     + (attempts == 1 ? " attempt" : " attempts") : "");
@@ -98,19 +110,22 @@ public final class ComparisonFigure {
     }
 
     static JFreeChart chart(CsvTable table) {
+        return chart(ComparisonRow.read(table));
+    }
+
+    /**
+     * @param all a comparison's rows, at least one
+     * @return the figure, drawn at {@link ComparisonRow#shownTrain} learning situations when the
+     *     rows hold several counts (the subtitle says so)
+     */
+    static JFreeChart chart(List<ComparisonRow> all) {
         PngFiles.headless();
-        table.require(List.of("method", "joints", "episode", "mean_error"));
-        if (table.size() == 0) {
-            throw new IllegalArgumentException(table.name() + " has no row to draw");
-        }
-        boolean withAttempts = table.has("attempts");
-        Map<Line, Map<Double, List<Double>>> lines = new TreeMap<>(Comparator.comparingInt((Line l) -> rank(l.method()))
-                .thenComparing(Line::method).thenComparingInt(Line::attempts));
-        for (int row = 0; row < table.size(); row++) {
-            int attempts = withAttempts ? (int) table.number(row, "attempts") : 0;
-            Line line = new Line(table.text(row, "method"), attempts);
-            lines.computeIfAbsent(line, l -> new TreeMap<>()).computeIfAbsent(table.number(row, "joints"),
-                    j -> new ArrayList<>()).add(100 * table.number(row, "mean_error"));
+        double train = ComparisonRow.shownTrain(all);
+        List<ComparisonRow> rows = ComparisonRow.at(all, train);
+        Map<Line, Map<Double, List<Double>>> lines = new TreeMap<>(Line.ORDER);
+        for (ComparisonRow row : rows) {
+            lines.computeIfAbsent(new Line(row.method(), row.attempts()), l -> new TreeMap<>())
+                    .computeIfAbsent(row.joints(), j -> new ArrayList<>()).add(row.errorPercent());
         }
         YIntervalSeriesCollection data = new YIntervalSeriesCollection();
         List<Double> joints = new ArrayList<>();
@@ -121,45 +136,48 @@ public final class ComparisonFigure {
             double offset = (index++ - (lines.size() - 1) / 2.0) * DODGE;
             YIntervalSeries series = new YIntervalSeries(e.getKey().label(), false, true);
             for (Map.Entry<Double, List<Double>> point : e.getValue().entrySet()) {
-                double[] errors = point.getValue().stream().mapToDouble(Double::doubleValue).toArray();
-                double mean = mean(errors);
-                double std = std(errors, mean);
-                series.add(point.getKey() + offset, mean, mean - std, mean + std);
+                Spread spread = Spread.of(point.getValue());
+                series.add(point.getKey() + offset, spread.mean(), spread.mean() - spread.std(),
+                        spread.mean() + spread.std());
                 if (!joints.contains(point.getKey())) {
                     joints.add(point.getKey());
                 }
-                fewest = Math.min(fewest, errors.length);
-                most = Math.max(most, errors.length);
+                fewest = Math.min(fewest, spread.count());
+                most = Math.max(most, spread.count());
             }
             data.addSeries(series);
         }
         double[] ticks = joints.stream().mapToDouble(Double::doubleValue).sorted().toArray();
-        return render(data, ticks, subtitle(fewest, most));
+        return render(data, ticks, subtitle(fewest, most) + trainNote(all, train));
+    }
+
+    /**
+     * @param fewest the fewest experiences of a point
+     * @param most the most experiences of a point
+     * @return "mean ± std over 15 experiences per point"
+     */
+    static String experiences(int fewest, int most) {
+        String count = fewest == most ? Integer.toString(most) : fewest + " to " + most;
+        return "mean \u00b1 std over " + count + (most == 1 ? " experience" : " experiences") + " per point";
     }
 
     private static String subtitle(int fewest, int most) {
-        String count = fewest == most ? Integer.toString(most) : fewest + " to " + most;
-        return "mean \u00b1 std over " + count + (most == 1 ? " experience" : " experiences")
-                + " per point; every method learns the same postures and answers the same goals";
+        return experiences(fewest, most) + "; every method learns the same postures and answers the same goals";
     }
 
-    private static double mean(double[] values) {
-        double sum = 0;
-        for (double v : values) {
-            sum += v;
+    /**
+     * @param all every row
+     * @param train the learning situations drawn
+     * @return nothing when the rows hold one count, else a second line saying which is drawn
+     */
+    static String trainNote(List<ComparisonRow> all, double train) {
+        List<Double> trains = ComparisonRow.trains(all);
+        if (trains.size() < 2) {
+            return "";
         }
-        return sum / values.length;
-    }
-
-    private static double std(double[] values, double mean) {
-        if (values.length < 2) {
-            return 0;
-        }
-        double sum = 0;
-        for (double v : values) {
-            sum += (v - mean) * (v - mean);
-        }
-        return Math.sqrt(sum / (values.length - 1));
+        return "\nat " + Columns.number(train) + " learning situations only; the rows also hold "
+                + trains.stream().filter(t -> t != train).map(Columns::number).reduce((a, b) -> a + ", " + b)
+                        .orElse("") + " (see " + TrainFigure.FILE + ")";
     }
 
     private static JFreeChart render(YIntervalSeriesCollection data, double[] joints, String subtitle) {

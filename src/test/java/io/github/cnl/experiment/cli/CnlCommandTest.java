@@ -100,7 +100,7 @@ class CnlCommandTest {
         "reproduce --out OUT --shard 1/0",
         "nosuchcommand",
         "compare --out OUT --joints 1,3",
-        "compare --out OUT --train 10,20",
+        "compare --out OUT --exploit 10,20",
         "compare --out OUT --method nearest",
         "merge --out OUT --bogus x",
     })
