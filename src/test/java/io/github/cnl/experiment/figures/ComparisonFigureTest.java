@@ -1,6 +1,7 @@
 package io.github.cnl.experiment.figures;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -62,6 +63,24 @@ class ComparisonFigureTest {
                 + "closed-loop,2,0,3,0.001\nnearest-neighbour,2,0,0,0.015\n");
         assertEquals(List.of("nearest neighbour (the data only)", "cnl, closed loop, after 1 attempt",
                 "cnl, closed loop, after 3 attempts"), keys(ComparisonFigure.chart(t)));
+    }
+
+    @Test
+    void chart_severalTrainCounts_drawsTheDefaultOnly_andSaysSo() throws IOException {
+        CsvTable t = table("method,joints,attempts,train,episode,mean_error\n", "jacobian,2,0,250,0,0.01\n"
+                + "jacobian,2,0,1000,0,0.002\njacobian,2,0,3000,0,0.001\n");
+        JFreeChart chart = ComparisonFigure.chart(t);
+        YIntervalSeriesCollection d = (YIntervalSeriesCollection) chart.getXYPlot().getDataset();
+        assertEquals(1, d.getItemCount(0));
+        assertEquals(0.2, d.getYValue(0, 0), 1e-12, "the row of 1000 learning situations");
+        String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
+        assertTrue(subtitle.contains("at 1000 learning situations only; the rows also hold 250, 3000"), subtitle);
+        t = table("method,joints,attempts,train,episode,mean_error\n", "jacobian,2,0,250,0,0.01\njacobian,2,0,500,0,0.004\n");
+        d = (YIntervalSeriesCollection) ComparisonFigure.chart(t).getXYPlot().getDataset();
+        assertEquals(0.4, d.getYValue(0, 0), 1e-12, "without 1000, the largest count");
+        t = table("method,joints,attempts,train,episode,mean_error\n", "jacobian,2,0,250,0,0.01\n");
+        subtitle = ((TextTitle) ComparisonFigure.chart(t).getSubtitle(0)).getText();
+        assertFalse(subtitle.contains("learning situations"), "one count: nothing to say, " + subtitle);
     }
 
     @Test

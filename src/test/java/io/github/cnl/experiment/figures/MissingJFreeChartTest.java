@@ -50,7 +50,7 @@ class MissingJFreeChartTest {
             Function<Path, List<String>> probe = (Function<Path, List<String>>) loader
                     .loadClass(NoJFreeChartProbe.class.getName()).getConstructor().newInstance();
             List<String> outcomes = probe.apply(dir);
-            assertEquals(6, outcomes.size());
+            assertEquals(7, outcomes.size());
             for (String outcome : outcomes) {
                 assertTrue(outcome.startsWith("java.lang.IllegalStateException: figures need "
                         + JFreeChartCheck.artifact() + " on the class path"), outcomes.toString());

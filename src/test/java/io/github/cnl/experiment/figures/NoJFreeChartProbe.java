@@ -29,6 +29,7 @@ public final class NoJFreeChartProbe implements Function<Path, List<String>> {
         outcomes.add(outcome(() -> ArmFigure.builder(50)));
         outcomes.add(outcome(() -> PaperFigures.writeAll(dir, dir.resolve("figures"))));
         outcomes.add(outcome(() -> ComparisonFigure.write(dir.resolve("compare.csv"), dir.resolve("c.png"))));
+        outcomes.add(outcome(() -> ComparisonFigures.writeAll(dir.resolve("compare.csv"), dir.resolve("figures"))));
         return outcomes;
     }
 
