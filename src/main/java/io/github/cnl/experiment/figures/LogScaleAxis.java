@@ -14,7 +14,8 @@ import org.jfree.chart.ui.TextAnchor;
 /**
  * An axis for positive data already drawn at log10(v): its ticks are labelled with v itself, at
  * given values (the learning-situation counts of a comparison, say) or at round values (1, 2, 5
- * times a power of ten, or only the powers of ten over more than three decades).
+ * times a power of ten; 1, 2, 3, 5 over at most a decade and a half; only the powers of ten over
+ * more than three decades).
  */
 final class LogScaleAxis extends NumberAxis {
 
@@ -22,6 +23,8 @@ final class LogScaleAxis extends NumberAxis {
 
     /** Over more decades than this, only powers of ten get a round tick. */
     private static final double DECADES_FOR_1_2_5 = 3;
+    /** Over at most this many decades, 3 times a power of ten gets a round tick too. */
+    private static final double DECADES_FOR_1_2_3_5 = 1.5;
 
     /** The tick values, or null for round ones. */
     private final double[] values;
@@ -57,7 +60,9 @@ final class LogScaleAxis extends NumberAxis {
      */
     static List<Double> roundValues(double low, double high) {
         List<Double> ticks = new ArrayList<>();
-        double[] steps = high - low > DECADES_FOR_1_2_5 ? new double[] {1} : new double[] {1, 2, 5};
+        double decades = high - low;
+        double[] steps = decades > DECADES_FOR_1_2_5 ? new double[] {1}
+                : decades > DECADES_FOR_1_2_3_5 ? new double[] {1, 2, 5} : new double[] {1, 2, 3, 5};
         for (int exponent = (int) Math.floor(low); exponent <= Math.ceil(high); exponent++) {
             for (double step : steps) {
                 double at = Math.log10(step) + exponent;

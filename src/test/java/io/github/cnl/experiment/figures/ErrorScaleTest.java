@@ -42,8 +42,9 @@ class ErrorScaleTest {
     }
 
     @Test
-    void roundTicks_oneTwoFive_orPowersOfTenOverMoreThanThreeDecades() {
-        assertEquals(List.of(0.1, 0.2, 0.5, 1.0, 2.0), LogScaleAxis.roundValues(-1.05, 0.4));
+    void roundTicks_oneTwoThreeFive_oneTwoFive_orPowersOfTenOverMoreThanThreeDecades() {
+        assertEquals(List.of(0.1, 0.2, 0.5, 1.0, 2.0), LogScaleAxis.roundValues(-1.05, 0.6));
+        assertEquals(List.of(0.2, 0.3, 0.5, 1.0, 2.0, 3.0), LogScaleAxis.roundValues(-0.8, 0.55));
         assertEquals(List.of(1.0E-4, 0.001, 0.01, 0.1, 1.0), LogScaleAxis.roundValues(-4.2, 0.3));
     }
 
