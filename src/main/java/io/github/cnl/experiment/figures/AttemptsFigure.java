@@ -104,7 +104,8 @@ final class AttemptsFigure {
         int most = 0;
         boolean openLoop = false;
         for (Key key : keys) {
-            YIntervalSeries series = new YIntervalSeries(key.method() + "/" + Columns.number(key.joints()), false, true);
+            String name = key.method() + "/" + Columns.number(key.joints());
+            YIntervalSeries series = new YIntervalSeries(name, false, true);
             double place = joints.indexOf(key.joints()) - (joints.size() - 1) / 2.0;
             double spreadOut = Math.max(1, joints.size() - 1);
             for (Map.Entry<Integer, List<Double>> p : points.get(key).entrySet()) {
@@ -126,7 +127,8 @@ final class AttemptsFigure {
         counts.forEach(k -> ticks.add((double) k));
         String protocolText = protocol.describe(train);
         String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
-                + ComparisonFigure.experiences(fewest, most) + "\nclosed loop: every attempt executed and its landing learnt"
+                + ComparisonFigure.experiences(fewest, most)
+                + "\nclosed loop: every attempt executed and its landing learnt"
                 + (openLoop ? "; markers at 0: the methods that do not execute" : "");
         return Drawing.render(data, keys.stream().map(k -> methods.indexOf(k.method())).toList(),
                 keys.stream().map(k -> joints.indexOf(k.joints())).toList(), keys.stream().map(k -> !points.get(k)

@@ -74,7 +74,8 @@ record ComparisonProtocol(Map<String, String> settings) {
         String goals = settings.get("goals");
         String count = settings.getOrDefault("exploit", "");
         String spread = goals == null ? "" : switch (goals) {
-            case "area" -> "spatial".equals(task) ? " uniform in the reachable volume" : " uniform over the reachable area";
+            case "area" -> "spatial".equals(task) ? " uniform in the reachable volume"
+                    : " uniform over the reachable area";
             case "radius" -> " uniform in radius";
             default -> " (" + goals + ")";
         };

@@ -92,7 +92,8 @@ final class TrainFigure {
                 if (byTrain == null) {
                     continue;
                 }
-                YIntervalSeries series = new YIntervalSeries(keys.get(l).label() + "/" + Columns.number(n), false, true);
+                String name = keys.get(l).label() + "/" + Columns.number(n);
+                YIntervalSeries series = new YIntervalSeries(name, false, true);
                 for (Map.Entry<Double, List<Double>> p : byTrain.entrySet()) {
                     Spread spread = Spread.of(p.getValue());
                     scale.add(series, Math.log10(p.getKey()), spread);
@@ -106,7 +107,8 @@ final class TrainFigure {
             colours.add(colourOf);
         }
         String protocolText = protocol.describe(0);
-        String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ") + ComparisonFigure.experiences(fewest, most)
+        String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
+                + ComparisonFigure.experiences(fewest, most)
                 + "\nthe same goals for every method; a smaller training set is the start of a larger one";
         double[] trains = ComparisonRow.trains(rows).stream().mapToDouble(Double::doubleValue).toArray();
         return Drawing.render(panels, colours, keys.stream().map(ComparisonFigure.Line::label).toList(), joints,
