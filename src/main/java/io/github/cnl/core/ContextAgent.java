@@ -13,7 +13,7 @@ import io.github.cnl.core.model.LocalModel;
  * (docs/SPECIFICATION.md §5, step 2). The learner's system-level rules (best context, extension, creation,
  * cooperation) use the package-private methods.
  */
-public final class ContextAgent extends Agent<ContextLearner, LearningEnvironment> {
+public final class ContextAgent extends Agent<LearnerAmas, LearningEnvironment> {
 
     private final ValidityBox box;
     private final LocalModel model;
@@ -28,14 +28,14 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     private int visitStamp;
 
     ContextAgent(ContextLearner learner, ValidityBox box, LocalModel model) {
-        super(learner);
+        super(learner.amas());
         this.box = box;
         this.model = model;
         this.notedHalfWidths = new double[box.dimension()];
     }
 
     ContextAgent(ContextLearner learner, ContextState state) {
-        super(learner, state.id());
+        super(learner.amas(), state.id());
         this.box = new ValidityBox(state.start(), state.end());
         this.model = LocalModel.of(state.models());
         this.confidence = state.confidence();
@@ -56,7 +56,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
                 notedHalfWidths[i] = box.halfWidth(i);
             }
             double[] oracle = environment().oracle();
-            Judge judge = amas().judge();
+            Judge judge = amas().learner().judge();
             error = judge.error(model, p, oracle);
             judgement = judge.isGood(model, p, oracle, error) ? Judgement.GOOD : Judgement.BAD;
             judgedInCycle = amas().cycles();
@@ -65,7 +65,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
 
     @Override
     protected void onAct() {
-        ContextLearner learner = amas();
+        ContextLearner learner = amas().learner();
         if (judgement != Judgement.NONE) {
             double[] p = environment().perceptions();
             boolean updated = false;
@@ -97,7 +97,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
                 }
             }
         }
-        if (isUseless(amas().scales().aed())) {
+        if (isUseless(amas().learner().scales().aed())) {
             learner.destroyUseless(this);
         }
     }
@@ -136,7 +136,7 @@ public final class ContextAgent extends Agent<ContextLearner, LearningEnvironmen
     }
 
     boolean isYoung() {
-        return absorbed < amas().config().youngSituations();
+        return absorbed < amas().learner().config().youngSituations();
     }
 
     void absorbed() {

@@ -1,8 +1,5 @@
 package io.github.cnl.core;
 
-import io.github.cnl.amas.Agent;
-import io.github.cnl.amas.Amas;
-import io.github.cnl.amas.ExecutionPolicy;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,16 +11,18 @@ import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 
 /**
- * A context learner with cooperative neighbourhood learning: an AMAS of {@link ContextAgent}s that
- * learns a function of n perceptions to m outputs from exogenous learning situations
- * (docs/SPECIFICATION.md §2-8; the paper's §2.3-3.4).
+ * A context learner with cooperative neighbourhood learning: it learns a function of n perceptions
+ * to m outputs from exogenous learning situations (docs/SPECIFICATION.md §2-8; the paper's §2.3-3.4),
+ * through an AMAS of context agents that it holds and does not expose: a user learns, predicts,
+ * exploits, observes and saves, and can neither run a cycle nor add an agent nor draw from the
+ * learner's random generator.
  *
  * <p>Each {@link #learn} is one AMAS cycle that activates only the contexts the situation concerns:
  * the valid ones and the neighbourhood, found through a spatial index. Step 1 (perceive, scales,
- * full uselessness pass when a span doubles) runs in {@link #onSystemCycleBegin()}; the agents judge
+ * full uselessness pass when a span doubles) runs when the cycle begins; the agents judge
  * themselves and apply the bad-prediction and uselessness rules in their own hooks (step 2-3); the
  * best context, the unproductive situation (extension or creation) and cooperative neighbourhood
- * learning (step 4-6) run in {@link #onSystemCycleEnd()}; creations and destructions take effect at
+ * learning (step 4-6) run when it ends; creations and destructions take effect at
  * the end of the cycle.
  *
  * <pre>{@code
@@ -61,7 +60,7 @@ import java.util.function.Consumer;
  * time, or synchronised by the caller). Listeners are notified after the cycle has committed
  * (see {@link LearnerListener}); a {@link #learn} from a listener is refused.
  */
-public final class ContextLearner extends Amas<ContextLearner, LearningEnvironment> {
+public final class ContextLearner {
 
     /**
      * The largest magnitude of a perception or an oracle value {@link #learn} accepts, 10<sup>100</sup>:
@@ -71,6 +70,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
      */
     public static final double MAX_MAGNITUDE = 1e100;
 
+    private final LearnerAmas amas;
     private final LearnerConfig config;
     private final int n;
     private final int m;
@@ -105,7 +105,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     }
 
     private ContextLearner(LearnerConfig config, SeededRandom random) {
-        super(new LearningEnvironment(random), ExecutionPolicy.TWO_PHASES);
+        this.amas = new LearnerAmas(this, random);
         this.config = config;
         this.n = config.perceptions();
         this.m = config.outputs();
@@ -216,7 +216,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private void run(double[] perceptions) {
         events.clear();
         environment().present(perceptions.clone(), oracle);
-        cycle();
+        amas.cycle();
         if (!listeners.isEmpty()) {
             notifyListeners();
         }
@@ -383,7 +383,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         for (ContextAgent c : contexts()) {
             states.add(c.state());
         }
-        return new LearnerState(config, nextAgentId(), environment().seededRandom().state(), scales.min(),
+        return new LearnerState(config, amas.nextContextId(), environment().seededRandom().state(), scales.min(),
                 scales.max(), scales.oracleMin(), scales.oracleMax(), scales.reference(), statistics(), states);
     }
 
@@ -401,21 +401,21 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         learner.scales.restore(state.perceptionMin(), state.perceptionMax(), state.outputMin(), state.outputMax(),
                 state.referenceSpans(), s.learningCycles() > 0);
         learner.index.rebuild(List.of(), learner.scales.maxLength(), learner.scales.span(), learner.scales.min());
-        learner.restoreCounters(state.nextContextId(), s.learningCycles());
+        learner.amas.restore(state.nextContextId(), s.learningCycles());
         learner.counters.restore(s);
         for (ContextState c : state.contexts()) {
-            learner.addAgent(new ContextAgent(learner, c));
+            learner.amas.addAgent(new ContextAgent(learner, c));
         }
-        learner.applyPendingChanges();
+        learner.amas.commitAdditions();
         learner.index.rebuild(learner.contexts(), learner.scales.maxLength(), learner.scales.span(),
                 learner.scales.min());
         return learner;
     }
 
-    // ---- the learning cycle -------------------------------------------------------------------
+    // ---- the learning cycle, run by the AMAS ----------------------------------------------------
 
-    @Override
-    protected void onSystemCycleBegin() {
+    /** Step 1: perceives, updates the scales (full uselessness pass), finds the neighbourhood. */
+    void onSystemCycleBegin() {
         double[] p = environment().perceptions();
         boolean first = !scales.seen();
         boolean pass = scales.observe(p, environment().oracle());
@@ -445,13 +445,13 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         }
     }
 
-    @Override
-    protected List<ContextAgent> agentsToActivate() {
+    /** @return the contexts the cycle activates: the neighbourhood, in id order */
+    List<ContextAgent> agentsToActivate() {
         return neighbours;
     }
 
-    @Override
-    protected void onSystemCycleEnd() {
+    /** Steps 4-6: the best context, the unproductive situation and cooperation. */
+    void onSystemCycleEnd() {
         double[] p = environment().perceptions();
         double[] oracle = environment().oracle();
         ContextAgent best = null;
@@ -497,21 +497,33 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         return chosen;
     }
 
-    @Override
-    protected void onAgentAdded(Agent<ContextLearner, LearningEnvironment> agent) {
-        index.add((ContextAgent) agent);
-    }
-
-    @Override
-    protected void onAgentRemoved(Agent<ContextLearner, LearningEnvironment> agent) {
-        index.remove((ContextAgent) agent);
-    }
-
     // ---- services for the agents and the rules ---------------------------------------------------
 
-    @SuppressWarnings("unchecked")
+    /** @return the AMAS the contexts belong to */
+    LearnerAmas amas() {
+        return amas;
+    }
+
     Collection<ContextAgent> contexts() {
-        return (Collection<ContextAgent>) (Collection<?>) agents();
+        return amas.contexts();
+    }
+
+    /** @return the current situation and the generator, for the rules of this package */
+    LearningEnvironment environment() {
+        return amas.environment();
+    }
+
+    private long cycles() {
+        return amas.cycles();
+    }
+
+    private int agentCount() {
+        return amas.agentCount();
+    }
+
+    /** Adds a context created in this cycle; it joins the population at the end of the cycle. */
+    void addContext(ContextAgent c) {
+        amas.addAgent(c);
     }
 
     Scales scales() {

@@ -82,7 +82,7 @@ final class UnproductiveSituation {
                 c -> learner.judge().isGood(c.model(), p, oracle));
         LocalModel model = source != null ? source.model().copy() : LocalModel.constant(n, oracle);
         ContextAgent created = new ContextAgent(learner, ValidityBox.centred(p, half), model);
-        learner.addAgent(created);
+        learner.addContext(created);
         learner.learnExogenous(created);
         learner.created(created);
         return created;
