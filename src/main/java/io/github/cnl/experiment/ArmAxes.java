@@ -1,5 +1,6 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.tasks.arm.GoalSampling;
 
 /**
@@ -29,9 +30,10 @@ public final class ArmAxes {
     /** Error margin ε &gt; 0, in centiradians. */
     public static final Axis<Double> ERROR_MARGIN = Axis.doubles("error_margin", 1, false, v -> v > 0,
             "finite and > 0").describedAs("Error margins ε > 0, in centiradians");
-    /** Weight of endogenous situations, in (0, 1). */
+    /** Weight of endogenous situations, in [{@value LearnerConfig#MIN_WEIGHT}, 1): what the learner accepts. */
     public static final Axis<Double> ENDOGENOUS_WEIGHT = Axis.doubles("endogenous_weight", 0.1, false,
-            v -> v > 0 && v < 1, "in (0, 1)").describedAs("Weights of endogenous situations, in (0, 1)");
+            v -> v >= LearnerConfig.MIN_WEIGHT && v < 1, "in [" + LearnerConfig.MIN_WEIGHT + ", 1)")
+            .describedAs("Weights of endogenous situations, in [" + LearnerConfig.MIN_WEIGHT + ", 1)");
     /** Learning cycles: training postures, at least 1. */
     public static final Axis<Integer> TRAIN = Axis.ints("train", 1000, false, v -> v >= 1, ">= 1")
             .describedAs("Learning cycles (training postures)");

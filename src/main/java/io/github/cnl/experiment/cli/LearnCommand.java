@@ -77,7 +77,8 @@ public final class LearnCommand implements Callable<Integer> {
     List<Double> errorMargins = new ArrayList<>();
 
     @Option(names = "--endogenous-weight", paramLabel = "W",
-            description = "Weight of the endogenous situations in (0, 1) (default: ${DEFAULT-VALUE}).")
+            description = "Weight of the endogenous situations in [" + LearnerConfig.MIN_WEIGHT + ", 1)"
+                    + " (default: ${DEFAULT-VALUE}).")
     double endogenousWeight = LearnerConfig.DEFAULT_ENDOGENOUS_WEIGHT;
 
     @Option(names = "--passes", paramLabel = "P", description = "Passes over the rows, >= 1 (default: ${DEFAULT-VALUE}).")

@@ -1,5 +1,6 @@
 package io.github.cnl.tasks.arm;
 
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.tasks.Protocol;
 import java.util.Objects;
 
@@ -13,7 +14,7 @@ import java.util.Objects;
  * @param precisionRange the learner's ρ, in (0, 1]
  * @param neighborhoodMultiplier the learner's k<sub>N</sub>, finite and &ge; 0 (0: no cooperation)
  * @param errorMargin the learner's ε, finite and &gt; 0, in hundredths of a radian
- * @param endogenousWeight the learner's w<sub>endo</sub>, in (0, 1)
+ * @param endogenousWeight the learner's w<sub>endo</sub>, in [{@value LearnerConfig#MIN_WEIGHT}, 1)
  * @param trainingCycles the number of exogenous learning situations, at least 1
  * @param exploitationCycles the number of goals asked for, at least 1
  * @param goals how the goals are drawn in the reachable zone
@@ -39,7 +40,7 @@ public record ExperienceParameters(
      * @param precisionRange the learner's ρ, in (0, 1]
      * @param neighborhoodMultiplier the learner's k<sub>N</sub>, finite and &ge; 0 (0: no cooperation)
      * @param errorMargin the learner's ε, finite and &gt; 0, in hundredths of a radian
-     * @param endogenousWeight the learner's w<sub>endo</sub>, in (0, 1)
+     * @param endogenousWeight the learner's w<sub>endo</sub>, in [{@value LearnerConfig#MIN_WEIGHT}, 1)
      * @param trainingCycles the number of exogenous learning situations, at least 1
      * @param exploitationCycles the number of goals asked for, at least 1
      * @param goals how the goals are drawn in the reachable zone
@@ -135,8 +136,8 @@ public record ExperienceParameters(
     }
 
     private static void checkEndogenousWeight(double w) {
-        if (!(w > 0 && w < 1)) {
-            throw new IllegalArgumentException("endogenousWeight must be in (0, 1), got " + w);
+        if (!(w >= LearnerConfig.MIN_WEIGHT && w < 1)) {
+            throw new IllegalArgumentException("endogenousWeight must be in [" + LearnerConfig.MIN_WEIGHT + ", 1), got " + w);
         }
     }
 
@@ -222,7 +223,7 @@ public record ExperienceParameters(
         }
 
         /**
-         * @param w w<sub>endo</sub> in (0, 1)
+         * @param w w<sub>endo</sub> in [{@value LearnerConfig#MIN_WEIGHT}, 1)
          * @return this builder
          */
         public Builder endogenousWeight(double w) {
