@@ -24,6 +24,9 @@ import java.util.Objects;
  *     and updates its model whatever its judgement; 0 or 1 turns that off
  * @param predictionError how the error of a prediction is measured
  * @param seed the only source of randomness
+ * @param perceptionRanges the perception ranges fixed by the user, whose spans replace the spans
+ *     seen in every scale (docs/SPECIFICATION.md §4); null, the default, to measure the spans from the
+ *     data as the paper does
  */
 public record LearnerConfig(
         int perceptions,
@@ -35,7 +38,8 @@ public record LearnerConfig(
         double learningWeight,
         int youngSituations,
         PredictionError predictionError,
-        long seed) {
+        long seed,
+        PerceptionRanges perceptionRanges) {
 
     /** The paper's error margin in the arm study. */
     public static final double DEFAULT_ERROR_MARGIN = 1.0;
@@ -67,6 +71,8 @@ public record LearnerConfig(
      *     and updates its model whatever its judgement; 0 or 1 turns that off
      * @param predictionError how the error of a prediction is measured
      * @param seed the only source of randomness
+     * @param perceptionRanges the perception ranges fixed by the user, one per perception, or null to
+     *     measure the spans from the data (the paper's)
      * @throws IllegalArgumentException naming the first parameter out of its range
      */
     public LearnerConfig {
@@ -98,6 +104,35 @@ public record LearnerConfig(
             throw new IllegalArgumentException("youngSituations must be >= 0, got " + youngSituations);
         }
         Objects.requireNonNull(predictionError, "predictionError");
+        if (perceptionRanges != null && perceptionRanges.perceptions() != perceptions) {
+            throw new IllegalArgumentException("perceptionRanges must hold one range per perception (" + perceptions
+                    + "), got " + perceptionRanges.perceptions());
+        }
+    }
+
+    /**
+     * A configuration whose spans are measured from the data (no fixed perception ranges), validated
+     * as the canonical constructor does.
+     *
+     * @param perceptions number of perceptions n, at least 1
+     * @param outputs number of outputs m, at least 1
+     * @param errorMargins ε<sub>k</sub>, finite and &gt; 0, one per output (copied)
+     * @param precisionRange ρ in (0, 1]: the creation radius of a context is ρ times the span seen
+     * @param neighborhoodMultiplier k_N &ge; 0: the neighbourhood radius in creation radii; 0 turns
+     *     cooperation off
+     * @param endogenousWeight w_endo in [{@value #MIN_WEIGHT}, 1): weight of the endogenous situations in a model update
+     * @param learningWeight w_exo in [{@value #MIN_WEIGHT}, 1]: weight of one exogenous situation in a model update
+     * @param youngSituations a context that has absorbed fewer exogenous situations than this is young
+     *     and updates its model whatever its judgement; 0 or 1 turns that off
+     * @param predictionError how the error of a prediction is measured
+     * @param seed the only source of randomness
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
+    public LearnerConfig(int perceptions, int outputs, double[] errorMargins, double precisionRange,
+            double neighborhoodMultiplier, double endogenousWeight, double learningWeight, int youngSituations,
+            PredictionError predictionError, long seed) {
+        this(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier, endogenousWeight,
+                learningWeight, youngSituations, predictionError, seed, null);
     }
 
     /**
@@ -187,13 +222,15 @@ public record LearnerConfig(
                 && Double.compare(neighborhoodMultiplier, c.neighborhoodMultiplier) == 0
                 && Double.compare(endogenousWeight, c.endogenousWeight) == 0
                 && Double.compare(learningWeight, c.learningWeight) == 0
-                && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed;
+                && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed
+                && Objects.equals(perceptionRanges, c.perceptionRanges);
     }
 
     @Override
     public int hashCode() {
         return Objects.hash(perceptions, outputs, Arrays.hashCode(errorMargins), precisionRange,
-                neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed);
+                neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed,
+                perceptionRanges);
     }
 
     @Override
@@ -202,7 +239,7 @@ public record LearnerConfig(
                 + Arrays.toString(errorMargins) + ", precisionRange=" + precisionRange + ", neighborhoodMultiplier="
                 + neighborhoodMultiplier + ", endogenousWeight=" + endogenousWeight + ", learningWeight="
                 + learningWeight + ", youngSituations=" + youngSituations + ", predictionError=" + predictionError
-                + ", seed=" + seed + "]";
+                + ", seed=" + seed + (perceptionRanges == null ? "" : ", perceptionRanges=" + perceptionRanges) + "]";
     }
 
     /** @return a builder with the paper's defaults and no number of perceptions yet */
@@ -227,6 +264,7 @@ public record LearnerConfig(
         b.youngSituations = youngSituations;
         b.predictionError = predictionError;
         b.seed = seed;
+        b.perceptionRanges = perceptionRanges;
         return b;
     }
 
@@ -253,6 +291,7 @@ public record LearnerConfig(
         private int youngSituations = -1;
         private PredictionError predictionError = PredictionError.ABSOLUTE;
         private long seed;
+        private PerceptionRanges perceptionRanges;
 
         private Builder() {
         }
@@ -388,9 +427,28 @@ public record LearnerConfig(
         }
 
         /**
+         * Fixes the range of each perception (docs/SPECIFICATION.md §4, "Units and scales"): its span
+         * {@code max[i] - min[i]} replaces the span of the values seen in the creation radius, the
+         * maximum range length, the approximation error distance, the neighbourhood radius and the
+         * distances, so an outlier cannot widen them and the scales follow the units the ranges are
+         * given in. Values outside the ranges are still learnt; they do not change the spans.
+         *
+         * @param min the lower end of each perception's range, finite, one per perception (copied)
+         * @param max the upper end, finite and &gt; {@code min[i]}, one per perception (copied)
+         * @return this builder
+         * @throws IllegalArgumentException if a value is not finite, {@code min[i] >= max[i]}, or the
+         *     lengths differ or are 0; {@link #build()} checks the length against the perceptions
+         */
+        public Builder perceptionRanges(double[] min, double[] max) {
+            this.perceptionRanges = new PerceptionRanges(min, max);
+            return this;
+        }
+
+        /**
          * @return the configuration
          * @throws IllegalStateException if the number of perceptions was not set, or
-         *     {@link #errorMargins(double...)} gave another number of margins than of outputs
+         *     {@link #errorMargins(double...)} gave another number of margins than of outputs, or
+         *     {@link #perceptionRanges(double[], double[])} another number of ranges than of perceptions
          */
         public LearnerConfig build() {
             if (perceptions < 1) {
@@ -406,9 +464,13 @@ public record LearnerConfig(
             } else {
                 margins = errorMargins;
             }
+            if (perceptionRanges != null && perceptionRanges.perceptions() != perceptions) {
+                throw new IllegalStateException("perceptionRanges gave " + perceptionRanges.perceptions()
+                        + " ranges for " + perceptions + " perceptions: give one per perception");
+            }
             int young = youngSituations >= 0 ? youngSituations : perceptions + 3;
             return new LearnerConfig(perceptions, outputs, margins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, young, predictionError, seed);
+                    endogenousWeight, learningWeight, young, predictionError, seed, perceptionRanges);
         }
     }
 }

@@ -6,6 +6,9 @@ package io.github.cnl.core;
  * radius, the maximum range length, the approximation error distance, the neighbourhood radii and
  * the prediction neighbourhood radius of each output. A zero span counts as 1. It also tracks the
  * reference spans of the last full uselessness pass (the outputs' spans play no part in it).
+ * With {@link LearnerConfig#perceptionRanges() fixed perception ranges} the spans of the perceptions
+ * are the fixed ones from the start and never change (so no full pass is ever due); the minimum and
+ * maximum seen are still tracked.
  */
 final class Scales {
 
@@ -25,12 +28,15 @@ final class Scales {
     private final double[] maxLength;
     private final double[] aed;
     private final double[] neighborhoodRadius;
+    /** The spans fixed by the user, or null to measure them from the data. */
+    private final PerceptionRanges fixed;
 
     Scales(LearnerConfig config) {
         n = config.perceptions();
         m = config.outputs();
         precision = config.precisionRange();
         multiplier = config.neighborhoodMultiplier();
+        fixed = config.perceptionRanges();
         min = new double[n];
         max = new double[n];
         span = new double[n];
@@ -92,7 +98,7 @@ final class Scales {
 
     private void derive() {
         for (int i = 0; i < n; i++) {
-            double s = seen ? max[i] - min[i] : 0;
+            double s = fixed != null ? fixed.span(i) : seen ? max[i] - min[i] : 0;
             span[i] = s > 0 ? s : 1;
             creationRadius[i] = span[i] * precision;
             maxLength[i] = 2 * creationRadius[i];

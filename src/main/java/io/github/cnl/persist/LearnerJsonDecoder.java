@@ -4,6 +4,7 @@ import io.github.cnl.core.ContextState;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
+import io.github.cnl.core.PerceptionRanges;
 import io.github.cnl.core.PredictionError;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
@@ -142,12 +143,26 @@ final class LearnerJsonDecoder {
                     + ", got \"" + kind + "\"", e);
         }
         long seed = c.longValue("seed");
+        PerceptionRanges ranges = version >= 2 && c.has("perceptionRanges") ? ranges(c.object("perceptionRanges"))
+                : null;
         c.requireNoOtherFields();
         try {
             return new LearnerConfig(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, youngSituations, predictionError, seed);
+                    endogenousWeight, learningWeight, youngSituations, predictionError, seed, ranges);
         } catch (IllegalArgumentException e) {
             throw c.corrupted(c.where() + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** The optional fixed perception ranges of a version-2 configuration: {@code {"min": [..], "max": [..]}}. */
+    private static PerceptionRanges ranges(JsonObject r) throws InvalidLearnerFileException {
+        double[] min = r.doubles("min");
+        double[] max = r.doubles("max");
+        r.requireNoOtherFields();
+        try {
+            return new PerceptionRanges(min, max);
+        } catch (IllegalArgumentException e) {
+            throw r.corrupted(r.where() + ": " + e.getMessage(), e);
         }
     }
 

@@ -64,6 +64,12 @@ final class LearnerJsonWriter {
         o.put("youngSituations", integer(c.youngSituations()));
         o.put("predictionError", c.predictionError().name());
         o.put("seed", Long.toString(c.seed()));
+        if (c.perceptionRanges() != null) {
+            Map<String, Object> ranges = new LinkedHashMap<>();
+            ranges.put("min", values(c.perceptionRanges().min()));
+            ranges.put("max", values(c.perceptionRanges().max()));
+            o.put("perceptionRanges", ranges);
+        }
         return o;
     }
 

@@ -14,8 +14,9 @@
  *
  * <p>UTF-8, pretty-printed JSON, one object (the comments below explain, they are not in the file).
  * The fields are written in this order; all are required but {@code task}, {@code learners} and
- * {@code tables}, which are written only when not empty; a reader refuses a missing, mistyped or
- * unknown field:
+ * {@code tables}, which are written only when not empty, and the configuration's
+ * {@code perceptionRanges}, written only when the user fixed them (a file without it loads with the
+ * spans measured from the data, as before); a reader refuses a missing, mistyped or unknown field:
  *
  * <pre>{@code
  * {
@@ -26,7 +27,8 @@
  *     "config" : {                       // every LearnerConfig component, by name
  *       "perceptions" : 3, "outputs" : 2, "errorMargins" : [ 1.0, 0.5 ], "precisionRange" : 0.03,
  *       "neighborhoodMultiplier" : 8.0, "endogenousWeight" : 0.1, "learningWeight" : 0.1,
- *       "youngSituations" : 6, "predictionError" : "ABSOLUTE", "seed" : "42" },
+ *       "youngSituations" : 6, "predictionError" : "ABSOLUTE", "seed" : "42",
+ *       "perceptionRanges" : { "min" : [ ... ], "max" : [ ... ] } },   // only when fixed: n values each
  *     "nextContextId" : 57,              // the id of the next context created
  *     "random" : [ "-3916...", "...", "...", "..." ],   // the 4 state words of SeededRandom
  *     "scales" : {                       // what the learner has seen (docs/SPECIFICATION.md §4)
