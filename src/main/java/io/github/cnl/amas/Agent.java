@@ -14,6 +14,9 @@ import java.util.Objects;
  * <p>The constructor does not register the agent, so {@code this} does not escape before the
  * subclass is built. Ids are counted per system, in creation order.
  *
+ * <p><b>Not part of the stable API</b>: public only because the learner ({@code io.github.cnl.core})
+ * builds on it; a user of cnl never needs it, and it may change in any release (README, "Stable API").
+ *
  * @param <A> the system's type
  * @param <E> the environment's type
  */
@@ -62,7 +65,7 @@ public abstract class Agent<A extends Amas<A, E>, E extends Environment> {
     }
 
     /** @return the criticality computed last, 0 before any */
-    public final double criticality() {
+    final double criticality() {
         return criticality;
     }
 

@@ -18,6 +18,9 @@ import java.util.Objects;
  * population iterates in id order. Failures of agents are gathered into one
  * {@link AgentFailureException}, thrown after the phase in which they happened.
  *
+ * <p><b>Not part of the stable API</b>: public only because the learner ({@code io.github.cnl.core})
+ * builds on it; a user of cnl never needs it, and it may change in any release (README, "Stable API").
+ *
  * @param <A> the concrete system type
  * @param <E> the environment type
  */
@@ -46,7 +49,7 @@ public abstract class Amas<A extends Amas<A, E>, E extends Environment> {
     }
 
     /** @return the execution policy */
-    public final ExecutionPolicy executionPolicy() {
+    final ExecutionPolicy executionPolicy() {
         return executionPolicy;
     }
 

@@ -6,6 +6,9 @@ import java.util.random.RandomGenerator;
 /**
  * What the agents of an {@link Amas} perceive. It owns the system's one random generator, given at
  * construction and never replaced, so that a system seeded once is deterministic.
+ *
+ * <p><b>Not part of the stable API</b>: public only because the learner ({@code io.github.cnl.core})
+ * builds on it; a user of cnl never needs it, and it may change in any release (README, "Stable API").
  */
 public abstract class Environment {
 

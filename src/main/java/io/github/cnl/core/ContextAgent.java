@@ -13,7 +13,7 @@ import io.github.cnl.core.model.LocalModel;
  * (docs/SPECIFICATION.md §5, step 2). The learner's system-level rules (best context, extension, creation,
  * cooperation) use the package-private methods.
  */
-public final class ContextAgent extends Agent<LearnerAmas, LearningEnvironment> {
+final class ContextAgent extends Agent<LearnerAmas, LearningEnvironment> {
 
     private final ValidityBox box;
     private final LocalModel model;

@@ -5,6 +5,9 @@ import java.util.Arrays;
 /**
  * The full state of one context agent, for saving and restoring a learner exactly.
  *
+ * <p><b>Not part of the stable API</b>: public for the learner files ({@code io.github.cnl.persist});
+ * it follows the file format and may change with it (README, "Stable API").
+ *
  * @param id the context's id
  * @param start the start of each validity range
  * @param end the end of each validity range

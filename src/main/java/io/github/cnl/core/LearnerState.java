@@ -9,6 +9,10 @@ import java.util.Objects;
  * learner makes the same decisions and random draws as the original would have. Persistence
  * formats write and read this record.
  *
+ * <p><b>Not part of the stable API</b>: public for the learner files ({@code io.github.cnl.persist});
+ * its components follow the file format and may change with it. To keep a learner, use
+ * {@code LearnerFile.save} and {@code LearnerFile.load} (README, "Stable API").
+ *
  * @param config the configuration
  * @param nextContextId the id the next created context will take
  * @param randomState the state of the learner's {@link SeededRandom}

@@ -7,7 +7,7 @@ import io.github.cnl.amas.Environment;
  * exogenous learning situation {@code (P, O)}, O holding one value per output, and the learner's
  * random generator.
  */
-public final class LearningEnvironment extends Environment {
+final class LearningEnvironment extends Environment {
 
     private double[] perceptions;
     private double[] oracle;

@@ -30,6 +30,9 @@ import java.util.Optional;
  * above all), and those of the older naming {@code .<name>.<pid>-<k>.tmp}; so stale temporaries
  * never pile up, while the temporaries of saves still running, in this process or another, are left
  * alone.
+ *
+ * <p><b>Not part of the stable API</b>: public for the experiment runner's and the tasks' files; it
+ * may change in any release (README, "Stable API").
  */
 public final class AtomicFile {
 

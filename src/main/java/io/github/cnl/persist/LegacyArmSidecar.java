@@ -9,6 +9,9 @@ import java.nio.file.Path;
  * {@code angleUnit}). Models are one file now; this reads the old pairs so they still load. The
  * values are checked for form only (types, no other field); their meaning is the arm task's.
  *
+ * <p><b>Not part of the stable API</b>: public for the arm task's model file
+ * ({@code io.github.cnl.tasks.arm.ArmModelFile}); it may change in any release.
+ *
  * @param joints the number of joints
  * @param armLength the arm's length
  * @param angleUnit the name of the angle unit, as written

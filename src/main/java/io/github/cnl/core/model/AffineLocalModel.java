@@ -12,7 +12,7 @@ import java.util.random.RandomGenerator;
  * {@link MillerLocalModel} itself, see {@link LocalModel#of}). Outputs fit independently: one whose
  * fit fails keeps its previous function while the others take their new one.
  */
-public final class AffineLocalModel implements LocalModel {
+final class AffineLocalModel implements LocalModel {
 
     private final MillerLocalModel[] outputs;
 
