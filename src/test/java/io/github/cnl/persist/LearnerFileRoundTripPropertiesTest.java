@@ -69,6 +69,21 @@ class LearnerFileRoundTripPropertiesTest {
         LearnerFileTest.assertBits(end, back.contexts().get(0).end());
     }
 
+    @Property(tries = 200, seed = "105")
+    void perceptionRanges_anyFiniteBounds_roundTripBitExactly(@ForAll double a, @ForAll double b) throws IOException {
+        double lo = Math.max(-1e300, Math.min(a, b));
+        double hi = Math.min(1e300, Math.max(a, b));
+        if (!(lo < hi)) {
+            hi = lo + Math.max(1, Math.abs(lo));
+        }
+        LearnerConfig fixed = CONFIG.toBuilder().perceptionRanges(new double[] {lo, -1}, new double[] {hi, 1}).build();
+        LearnerState state = new ContextLearner(fixed).exportState();
+        LearnerState back = roundTrip(state);
+        assertEquals(fixed, back.config());
+        LearnerFileTest.assertBits(new double[] {lo, -1}, back.config().perceptionRanges().min());
+        LearnerFileTest.assertBits(new double[] {hi, 1}, back.config().perceptionRanges().max());
+    }
+
     @Property(tries = 200, seed = "103")
     void randomStateAndSeed_anyLongs_roundTripExactly(@ForAll long w0, @ForAll long w1, @ForAll long w2,
             @ForAll long seed) throws IOException {
