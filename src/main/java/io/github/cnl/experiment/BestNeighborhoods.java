@@ -14,7 +14,7 @@ import java.util.TreeMap;
  *
  * @param byJoints k_N by number of joints (an unmodifiable sorted copy)
  */
-public record BestNeighborhoods(SortedMap<Integer, Double> byJoints) {
+record BestNeighborhoods(SortedMap<Integer, Double> byJoints) {
 
     /** The k_N of an arm not listed. */
     public static final double OTHERWISE = 8;

@@ -17,7 +17,7 @@ import java.util.Objects;
  * @param trainSeconds the training time, in seconds
  * @param queryMillis the mean time of one answer, in milliseconds
  */
-public record ComparisonResult(String method, int joints, int episode, long seed, double meanError,
+record ComparisonResult(String method, int joints, int episode, long seed, double meanError,
         double medianError, double stdError, double trainSeconds, double queryMillis) {
 
     /**

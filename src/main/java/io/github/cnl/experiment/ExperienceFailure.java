@@ -1,7 +1,7 @@
 package io.github.cnl.experiment;
 
 /** Thrown when one experience of a run fails; names the experience and carries the cause. */
-public final class ExperienceFailure extends RuntimeException {
+final class ExperienceFailure extends RuntimeException {
 
     private static final long serialVersionUID = 1L;
 

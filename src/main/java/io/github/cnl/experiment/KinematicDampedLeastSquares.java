@@ -15,7 +15,7 @@ import org.ejml.dense.row.CommonOps_DDRM;
  * {@value #TOLERANCE} of the reach diameter, after {@value #MAX_ITERATIONS} trials, or when λ has
  * grown past {@code 1e8} arm lengths. Immutable.
  */
-public final class KinematicDampedLeastSquares {
+final class KinematicDampedLeastSquares {
 
     /** The method's name in {@code compare.csv}. */
     public static final String NAME = "damped-least-squares";

@@ -18,7 +18,7 @@ import java.util.function.Function;
  * Every malformed list gives an {@link IllegalArgumentException} whose message names the option,
  * the list and what is wrong with it.
  */
-public final class ListOption {
+final class ListOption {
 
     /** The most values one list may expand to: a guard against a mistyped range. */
     public static final int MAX_VALUES = 10_000;

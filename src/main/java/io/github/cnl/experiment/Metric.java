@@ -11,7 +11,7 @@ import java.util.Objects;
  * @param kind how its values are written
  * @param wallTime whether it measures time, so that equal experiences may differ in it
  */
-public record Metric(String name, Kind kind, boolean wallTime) {
+record Metric(String name, Kind kind, boolean wallTime) {
 
     /** How a metric's values are written. */
     public enum Kind {

@@ -26,7 +26,7 @@ import java.util.TreeMap;
  * {@link #finalise} rewrites the file sorted by cell then episode through a temporary file and an
  * atomic rename, so that a reader never sees it half written.
  */
-public final class RowsCsv {
+final class RowsCsv {
 
     private RowsCsv() {
     }

@@ -41,7 +41,7 @@ import org.jfree.data.xy.XYSeriesCollection;
  *     .build().write(Path.of("arm.png"));
  * }</pre>
  */
-public final class ArmFigure {
+final class ArmFigure {
 
     /** Default picture side in pixels (the picture is square unless {@link Builder#size} says otherwise). */
     public static final int DEFAULT_SIDE = 800;

@@ -44,7 +44,7 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
  *     .write(sweepDir.resolve("episodes.csv"), out.resolve("error-vs-kN.png"));
  * }</pre>
  */
-public final class SweepFigure {
+final class SweepFigure {
 
     /** Default picture width in pixels. */
     public static final int DEFAULT_WIDTH = 900;

@@ -14,7 +14,7 @@ import java.util.Objects;
  *
  * <p>Immutable and safe to query from several threads.
  */
-public final class KdTree2 {
+final class KdTree2 {
 
     private static final byte X = 0;
     private static final byte Y = 1;
