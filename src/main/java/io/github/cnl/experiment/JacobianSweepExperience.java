@@ -23,7 +23,7 @@ import java.util.Arrays;
  */
 final class JacobianSweepExperience {
 
-    /** The stream of the experience seed the forward model's learners are seeded from. */
+    /** The stream of the experience seed the forward model's learner is seeded from. */
     static final long FORWARD_STREAM = 4;
 
     private JacobianSweepExperience() {

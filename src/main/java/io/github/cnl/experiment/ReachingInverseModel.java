@@ -14,7 +14,7 @@ import java.util.Objects;
 
 /**
  * A comparison's method that reaches through learnt Jacobians ({@link Reacher}): the forward model's
- * learners seeded from stream {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed;
+ * learner seeded from stream {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed;
  * with 0 attempts it answers by the open loop and executes nothing, with A &ge; 1 it runs the closed
  * loop (each execution learnt) and answers the best executed posture. Not thread-safe.
  */

@@ -25,7 +25,7 @@ import java.util.Locale;
  * defaults of {@link ReachSettings} and {@link FitSettings} and the Jacobians from the forward
  * model's contexts. The open loop plans goals on fixed learners (nothing is learnt). The closed loop
  * executes, learns and corrects: its time includes one learning cycle of each learner per execution
- * (the two coordinates of the forward model and the paper's inverse learner), and the Jacobians
+ * (the forward model's learner, of d outputs, and the paper's inverse learner), and the Jacobians
  * include bringing the view of the forward model's contexts up to date after those cycles; both
  * parts are reported apart. Each time is given as wall time and as the thread's CPU time, which a
  * machine shared with other work inflates less.

@@ -20,7 +20,7 @@ import java.util.List;
  * One experience of the reaching studies, on the seed plan of the comparisons: from the experience
  * seed s, training postures from {@code derive(s, 1)} ({@link TrainingSet#forExperience}), goals
  * from {@code derive(s, 2)} (uniform over the area), the paper's learner seeded with
- * {@code derive(s, 3)}; the forward model's learners are seeded from {@code derive(s, 4)}.
+ * {@code derive(s, 3)}; the forward model's learner is seeded from {@code derive(s, 4)}.
  */
 final class ReachExperience {
 

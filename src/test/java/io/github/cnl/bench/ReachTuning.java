@@ -3,6 +3,7 @@ package io.github.cnl.bench;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.reach.ClosedLoop;
+import io.github.cnl.tasks.reach.ContextCloud;
 import io.github.cnl.tasks.reach.ContextJacobian;
 import io.github.cnl.tasks.reach.FitSettings;
 import io.github.cnl.tasks.reach.ForwardModel;
@@ -138,9 +139,9 @@ public final class ReachTuning {
                         double[] p = ex.data.posture(i);
                         m.learn(p, ex.arm.position(p));
                     }
-                    f[x] = (m.contexts(0).slopedCount() + m.contexts(1).slopedCount())
-                            / (double) (m.contexts(0).size() + m.contexts(1).size());
-                    contexts += (m.contexts(0).size() + m.contexts(1).size()) / 2.0 / experiences;
+                    ContextCloud cloud = m.contexts();
+                    f[x] = cloud.slopedCount() / (double) cloud.size();
+                    contexts += cloud.size() / (double) experiences;
                 }
                 row.append(String.format(Locale.ROOT, " | k_N %.0f: %s %% sloped, %.0f contexts", kN, Stats.percent(f),
                         contexts));

@@ -3,15 +3,14 @@ package io.github.cnl.tasks.reach;
 import java.util.Objects;
 
 /**
- * The Jacobian that the context agents of a {@link ForwardModel} give at a posture: for each
- * coordinate, the contexts of its learner whose centres are nearest to the posture (joint space,
- * wrapped differences) pool what they hold in a weighted local affine fit ({@link FitSettings}).
- * Where every context holds one situation and a constant model (the learner's state from about 6
- * joints on without cooperation), only their centres and values carry information: the fit is then
- * a secant fit through the neighbourhood. Where contexts have learnt slopes, {@link Pooling} says
- * how those enter. Its support is the distance to the farthest context used. When every
- * coordinate's learner holds contexts with the same centres, one neighbour search and one fit serve
- * all coordinates (the same result as one fit per coordinate). Not thread-safe.
+ * The Jacobian that the context agents of a {@link ForwardModel} give at a posture: the contexts
+ * whose centres are nearest to the posture (joint space, wrapped differences) pool what they hold
+ * in one weighted local affine fit of the d coordinates ({@link FitSettings}). Where every context
+ * holds one situation and constant models (the learner's state from about 6 joints on without
+ * cooperation), only their centres and values carry information: the fit is then a secant fit
+ * through the neighbourhood. Where contexts have learnt slopes (each context's d models are the d
+ * rows of a local Jacobian), {@link Pooling} says how those enter. Its support is the distance to
+ * the farthest context used. Not thread-safe.
  */
 public final class ContextJacobian implements JacobianProvider {
 
@@ -36,9 +35,6 @@ public final class ContextJacobian implements JacobianProvider {
     private final Pooling pooling;
     private final NearestSelection selection;
     private final WeightedAffineFit fit;
-    private final WeightedAffineFit sharedFit;
-    private final double[][] row;
-    private final double[][][] slopeRows;
 
     /**
      * @param model the learnt forward model (read at each call, so what it learns later counts)
@@ -50,10 +46,7 @@ public final class ContextJacobian implements JacobianProvider {
         this.settings = Objects.requireNonNull(settings, "settings");
         this.pooling = Objects.requireNonNull(pooling, "pooling");
         this.selection = new NearestSelection(settings.neighbours());
-        this.fit = new WeightedAffineFit(model.joints(), 1, settings.neighbours());
-        this.sharedFit = new WeightedAffineFit(model.joints(), model.taskDimension(), settings.neighbours());
-        this.row = new double[1][model.joints()];
-        this.slopeRows = new double[settings.neighbours()][1][];
+        this.fit = new WeightedAffineFit(model.joints(), model.taskDimension(), settings.neighbours());
     }
 
     @Override
@@ -77,46 +70,28 @@ public final class ContextJacobian implements JacobianProvider {
     }
 
     /**
-     * @throws IllegalStateException if a coordinate's learner has fewer than 2 contexts
+     * @throws IllegalStateException if the learner has fewer than 2 contexts
      */
     @Override
     public LocalJacobian at(double[] posture) {
         int n = model.joints();
-        int d = model.taskDimension();
         Vectors.check(posture, n, "posture");
-        for (int i = 0; i < d; i++) {
-            if (model.mirror(i).size() < 2) {
-                throw new IllegalStateException("a pooled fit needs >= 2 contexts, output " + i + " has "
-                        + model.mirror(i).size());
-            }
+        ContextMirror cloud = model.mirror();
+        if (cloud.size() < 2) {
+            throw new IllegalStateException("a pooled fit needs >= 2 contexts, the forward model has " + cloud.size());
         }
         double[] query = JointSpace.wrapped(posture);
-        if (pooling == Pooling.CENTRES && d > 1 && model.sharedCentres()) {
-            LocalJacobian shared = sharedFit(query);
-            if (shared != null) {
-                return shared;
-            }
-            if (model.sharedCentres()) {
-                return sharedFit(query);
-            }
+        double farthest = select(cloud, query);
+        double[][] matrix = pooling == Pooling.SLOPES ? meanSlopes(cloud, farthest) : null;
+        if (matrix == null) {
+            matrix = fitRows(cloud, query, farthest);
         }
-        double[][] matrix = new double[d][];
-        double support = 0;
-        for (int i = 0; i < d; i++) {
-            ContextMirror cloud = model.mirror(i);
-            double farthest = select(cloud, query);
-            support = Math.max(support, SampleJacobian.support(farthest));
-            matrix[i] = pooling == Pooling.SLOPES ? meanSlopes(cloud, farthest) : null;
-            if (matrix[i] == null) {
-                matrix[i] = fitRow(cloud, query, farthest);
-            }
-        }
-        return new LocalJacobian(matrix, support);
+        return new LocalJacobian(matrix, SampleJacobian.support(farthest));
     }
 
     /**
-     * Selects the contexts of a view nearest to a posture, taking a snapshot first if a context
-     * changed since the view's last snapshot might be among them.
+     * Selects the contexts nearest to a posture, taking a snapshot first if a context changed since
+     * the view's last snapshot might be among them.
      *
      * @return the squared distance of the farthest selected
      */
@@ -133,52 +108,9 @@ public final class ContextJacobian implements JacobianProvider {
         return farthest;
     }
 
-    /**
-     * One neighbour search and one fit for every coordinate, when their contexts have the same
-     * centres.
-     *
-     * @return the Jacobian, or null if a view had to take a snapshot (the centres may then differ)
-     */
-    private LocalJacobian sharedFit(double[] posture) {
+    private double[][] fitRows(ContextMirror cloud, double[] posture, double farthest) {
         int n = model.joints();
         int d = model.taskDimension();
-        ContextMirror first = model.mirror(0);
-        selection.reset(Math.min(settings.neighbours(), first.size()));
-        first.nearest(posture, selection);
-        double farthest = selection.distance(selection.size() - 1);
-        boolean rebuilt = false;
-        ContextMirror[] mirrors = new ContextMirror[d];
-        for (int i = 0; i < d; i++) {
-            mirrors[i] = model.mirror(i);
-            if (mirrors[i].changedWithin(posture, farthest)) {
-                mirrors[i].rebuild();
-                rebuilt = true;
-            }
-        }
-        if (rebuilt) {
-            return null;
-        }
-        double[] centres = first.centresView();
-        sharedFit.clear();
-        for (int r = 0; r < selection.size(); r++) {
-            int k = selection.index(r);
-            double[] offset = sharedFit.nextOffset();
-            for (int j = 0; j < n; j++) {
-                offset[j] = JointSpace.wrappedDifference(centres[k * n + j], posture[j]);
-            }
-            double[] values = sharedFit.nextValues();
-            for (int i = 0; i < d; i++) {
-                values[i] = mirrors[i].value(k);
-            }
-            sharedFit.add(settings.weight(selection.distance(r), farthest), null);
-        }
-        double[][] matrix = new double[d][n];
-        sharedFit.solve(settings.ridge(), 0, matrix);
-        return new LocalJacobian(matrix, SampleJacobian.support(farthest));
-    }
-
-    private double[] fitRow(ContextMirror cloud, double[] posture, double farthest) {
-        int n = model.joints();
         double[] centres = cloud.centresView();
         boolean withSlopes = pooling == Pooling.CENTRES_AND_SLOPES;
         fit.clear();
@@ -188,38 +120,42 @@ public final class ContextJacobian implements JacobianProvider {
             for (int j = 0; j < n; j++) {
                 offset[j] = JointSpace.wrappedDifference(centres[k * n + j], posture[j]);
             }
-            fit.nextValues()[0] = cloud.value(k);
-            double[][] slopes = null;
-            if (withSlopes && cloud.slopesView(k) != null) {
-                slopes = slopeRows[r];
-                slopes[0] = cloud.slopesView(k);
+            double[] values = fit.nextValues();
+            for (int i = 0; i < d; i++) {
+                values[i] = cloud.value(k, i);
             }
-            fit.add(settings.weight(selection.distance(r), farthest), slopes);
+            fit.add(settings.weight(selection.distance(r), farthest), withSlopes ? cloud.slopesView(k) : null);
         }
         double h = settings.bandwidth() * Math.sqrt(farthest);
-        fit.solve(settings.ridge(), h * h, row);
-        return row[0].clone();
+        double[][] rows = new double[d][n];
+        fit.solve(settings.ridge(), h * h, rows);
+        return rows;
     }
 
-    private double[] meanSlopes(ContextMirror cloud, double farthest) {
+    private double[][] meanSlopes(ContextMirror cloud, double farthest) {
         int n = model.joints();
-        double[] mean = new double[n];
+        int d = model.taskDimension();
+        double[][] mean = new double[d][n];
         double total = 0;
         for (int r = 0; r < selection.size(); r++) {
-            double[] s = cloud.slopesView(selection.index(r));
+            double[][] s = cloud.slopesView(selection.index(r));
             if (s != null) {
                 double w = settings.weight(selection.distance(r), farthest);
                 total += w;
-                for (int j = 0; j < n; j++) {
-                    mean[j] += w * s[j];
+                for (int i = 0; i < d; i++) {
+                    for (int j = 0; j < n; j++) {
+                        mean[i][j] += w * s[i][j];
+                    }
                 }
             }
         }
         if (total == 0) {
             return null;
         }
-        for (int j = 0; j < n; j++) {
-            mean[j] /= total;
+        for (int i = 0; i < d; i++) {
+            for (int j = 0; j < n; j++) {
+                mean[i][j] /= total;
+            }
         }
         return mean;
     }

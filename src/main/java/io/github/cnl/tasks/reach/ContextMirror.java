@@ -10,9 +10,10 @@ import java.util.Arrays;
 import java.util.List;
 
 /**
- * What the contexts of one learner hold, in joint space, kept up to date as the learner learns:
- * each context's centre (radians, wrapped), its model's value there and its slopes per radian
- * (null for a constant model), in creation order.
+ * What the contexts of the forward model's learner hold, in joint space, kept up to date as the
+ * learner learns: each context's centre (radians, wrapped), its models' values there (one per
+ * output) and their slopes per radian, one row per output (null for a constant context), in
+ * creation order.
  *
  * <p>It listens to the learner. Creations (with their snapshots) and destructions are applied as
  * they come. A context whose state changes otherwise (judged, shrunk, extended, or the best of a
@@ -31,6 +32,7 @@ final class ContextMirror implements LearnerListener {
 
     private final ContextLearner learner;
     private final int n;
+    private final int d;
     private final double perRadian;
     private final List<Object> pending = new ArrayList<>();
     private final List<Long> changed = new ArrayList<>();
@@ -42,22 +44,23 @@ final class ContextMirror implements LearnerListener {
     private double[] regionHi;
     private boolean[] marked;
     private double[] values;
-    private double[][] slopes;
+    private double[][][] slopes;
     private long[] ids;
     private int size;
     private int sloped;
     private int markedCount;
-    private long version;
 
     /**
      * A view of a learner, listening to it from now on; built from a snapshot if it has contexts.
      *
-     * @param learner the learner, whose perceptions are the n joint angles in {@code unit}
+     * @param learner the learner, whose perceptions are the n joint angles in {@code unit} and
+     *     whose d outputs are the task coordinates
      * @param unit the unit of its angle perceptions
      */
     ContextMirror(ContextLearner learner, AngleUnit unit) {
         this.learner = learner;
         this.n = learner.perceptions();
+        this.d = learner.outputs();
         this.perRadian = unit.perRadian();
         this.situation = new double[n];
         allocate(INITIAL_CAPACITY);
@@ -83,9 +86,6 @@ final class ContextMirror implements LearnerListener {
                 remove((Long) op);
             }
         }
-        if (!pending.isEmpty()) {
-            version++;
-        }
         pending.clear();
         for (Long id : changed) {
             int k = rank(id);
@@ -106,7 +106,6 @@ final class ContextMirror implements LearnerListener {
         }
         pending.clear();
         changed.clear();
-        version++;
     }
 
     /**
@@ -127,25 +126,6 @@ final class ContextMirror implements LearnerListener {
         return false;
     }
 
-    /** @return whether some entry is not known exactly */
-    boolean hasChanged() {
-        return markedCount > 0;
-    }
-
-    /** @return a number that changes whenever entries are added, removed or rebuilt */
-    long version() {
-        return version;
-    }
-
-    /**
-     * @param other another view
-     * @return whether both hold the same centres in the same order
-     */
-    boolean sameCentres(ContextMirror other) {
-        return size == other.size && n == other.n
-                && Arrays.equals(centres, 0, size * n, other.centres, 0, size * n);
-    }
-
     /** @return the number of contexts */
     int size() {
         return size;
@@ -156,19 +136,26 @@ final class ContextMirror implements LearnerListener {
         return centres;
     }
 
-    /**
-     * @param k a context's rank in creation order
-     * @return its model's value at its centre
-     */
-    double value(int k) {
-        return values[k];
+    /** @return the number of outputs d */
+    int outputs() {
+        return d;
     }
 
     /**
      * @param k a context's rank in creation order
-     * @return its slopes per radian, or null for a constant model (not to be modified)
+     * @param output an output in [0, d)
+     * @return that output's model's value at the context's centre
      */
-    double[] slopesView(int k) {
+    double value(int k, int output) {
+        return values[k * d + output];
+    }
+
+    /**
+     * @param k a context's rank in creation order
+     * @return its models' slopes per radian, one row of n per output, or null for a constant
+     *     context (not to be modified)
+     */
+    double[][] slopesView(int k) {
         return slopes[k];
     }
 
@@ -177,7 +164,7 @@ final class ContextMirror implements LearnerListener {
         if (markedCount > 0) {
             rebuild();
         }
-        return new ContextCloud(n, Arrays.copyOf(centres, size * n), Arrays.copyOf(values, size),
+        return new ContextCloud(n, d, Arrays.copyOf(centres, size * n), Arrays.copyOf(values, size * d),
                 Arrays.copyOf(slopes, size), sloped);
     }
 
@@ -280,36 +267,44 @@ final class ContextMirror implements LearnerListener {
         regionLo = regionLo == null ? new double[capacity * n] : Arrays.copyOf(regionLo, capacity * n);
         regionHi = regionHi == null ? new double[capacity * n] : Arrays.copyOf(regionHi, capacity * n);
         marked = marked == null ? new boolean[capacity] : Arrays.copyOf(marked, capacity);
-        values = values == null ? new double[capacity] : Arrays.copyOf(values, capacity);
-        slopes = slopes == null ? new double[capacity][] : Arrays.copyOf(slopes, capacity);
+        values = values == null ? new double[capacity * d] : Arrays.copyOf(values, capacity * d);
+        slopes = slopes == null ? new double[capacity][][] : Arrays.copyOf(slopes, capacity);
         ids = ids == null ? new long[capacity] : Arrays.copyOf(ids, capacity);
     }
 
     private void append(ContextSnapshot c) {
-        if (size == values.length) {
-            allocate(2 * values.length);
+        if (size == ids.length) {
+            allocate(2 * ids.length);
         }
-        double[] a = c.coefficients();
-        double value = a[0];
-        double norm = 0;
+        double[][] models = c.models();
         int base = size * n;
         for (int j = 0; j < n; j++) {
-            double centre = c.center(j);
-            value += a[j + 1] * centre;
-            centres[base + j] = Angles.wrap(centre / perRadian);
+            centres[base + j] = Angles.wrap(c.center(j) / perRadian);
             starts[base + j] = c.start(j) / perRadian;
             ends[base + j] = c.end(j) / perRadian;
-            double s = a[j + 1] * perRadian;
-            norm += s * s;
         }
-        values[size] = value;
+        boolean constant = true;
+        for (int i = 0; i < d; i++) {
+            double[] a = models[i];
+            double value = a[0];
+            double norm = 0;
+            for (int j = 0; j < n; j++) {
+                value += a[j + 1] * c.center(j);
+                double s = a[j + 1] * perRadian;
+                norm += s * s;
+            }
+            values[size * d + i] = value;
+            constant &= Math.sqrt(norm) <= ContextCloud.SLOPE_THRESHOLD;
+        }
         ids[size] = c.id();
         marked[size] = false;
         slopes[size] = null;
-        if (Math.sqrt(norm) > ContextCloud.SLOPE_THRESHOLD) {
-            double[] s = new double[n];
-            for (int j = 0; j < n; j++) {
-                s[j] = a[j + 1] * perRadian;
+        if (!constant) {
+            double[][] s = new double[d][n];
+            for (int i = 0; i < d; i++) {
+                for (int j = 0; j < n; j++) {
+                    s[i][j] = models[i][j + 1] * perRadian;
+                }
             }
             slopes[size] = s;
             sloped++;
@@ -335,7 +330,7 @@ final class ContextMirror implements LearnerListener {
         System.arraycopy(regionLo, (k + 1) * n, regionLo, k * n, tail * n);
         System.arraycopy(regionHi, (k + 1) * n, regionHi, k * n, tail * n);
         System.arraycopy(marked, k + 1, marked, k, tail);
-        System.arraycopy(values, k + 1, values, k, tail);
+        System.arraycopy(values, (k + 1) * d, values, k * d, tail * d);
         System.arraycopy(slopes, k + 1, slopes, k, tail);
         System.arraycopy(ids, k + 1, ids, k, tail);
         size--;

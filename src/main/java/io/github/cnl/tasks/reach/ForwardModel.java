@@ -6,35 +6,34 @@ import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.Angles;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Objects;
 
 /**
- * The forward model θ → x of an arm learnt by context agents: perceptions are the n joint angles,
- * outputs the d coordinates of the end effector, each exogenous situation the observed position of
- * a posture. A context's affine model is then a row of a local Jacobian.
+ * The forward model θ → x of an arm learnt by context agents: one {@link ContextLearner} of d
+ * outputs whose perceptions are the n joint angles and whose oracle is the d coordinates of the end
+ * effector, each exogenous situation the observed position of a posture. A context's d affine
+ * models are then the d rows of a local Jacobian, valid over one box.
  *
- * <p>Angles enter the learners wrapped to [−π, π) and in the settings' {@link AngleUnit}: every
+ * <p>Angles enter the learner wrapped to [−π, π) and in the settings' {@link AngleUnit}: every
  * joint is an angle on the circle (θ<sub>1</sub> is drawn on the whole of it) and the position is
  * 2π-periodic in each, so wrapping loses nothing; a validity box never straddles the seam at ±π,
  * and {@link ContextJacobian} pools contexts from both sides of it through wrapped differences.
  *
- * <p>Today the learner has one output, so there is one {@link ContextLearner} per task coordinate,
- * all fed the same situations, learner i seeded with {@code SeededRandom.derive(seed, i)}. Not
+ * <p>The learner judges a context's prediction good when every coordinate is within the error
+ * margin ε (docs/SPECIFICATION.md §8); it is seeded with {@code SeededRandom.derive(seed, 0)}. Not
  * thread-safe.
  */
 public final class ForwardModel implements ObservationLearner {
 
     /**
-     * The learners' parameters; the others keep {@link LearnerConfig}'s defaults.
+     * The learner's parameters; the others keep {@link LearnerConfig}'s defaults.
      *
      * @param precisionRange ρ in (0, 1]
      * @param neighborhoodMultiplier k_N, finite and &ge; 0 (0: no cooperation)
-     * @param errorMargin ε in length units, finite and &gt; 0: a context's prediction of a
-     *     coordinate is good within ε
+     * @param errorMargin ε in length units, finite and &gt; 0, the margin of every coordinate: a
+     *     context's prediction is good when each coordinate is within ε
      * @param unit the unit of the angle perceptions
-     * @param seed the seed from which each output's learner seed is derived
+     * @param seed the seed from which the learner's seed is derived
      */
     public record Settings(double precisionRange, double neighborhoodMultiplier, double errorMargin,
             AngleUnit unit, long seed) {
@@ -46,7 +45,7 @@ public final class ForwardModel implements ObservationLearner {
          * @param neighborhoodMultiplier k_N, finite and &ge; 0
          * @param errorMargin ε in length units, finite and &gt; 0
          * @param unit the unit of the angle perceptions
-         * @param seed the seed of the learners
+         * @param seed the seed from which the learner's seed is derived
          * @throws IllegalArgumentException naming the first value out of its range
          */
         public Settings {
@@ -56,7 +55,7 @@ public final class ForwardModel implements ObservationLearner {
         }
 
         /**
-         * @param seed the learners' seed
+         * @param seed the seed from which the learner's seed is derived
          * @return the paper's ρ = 3 %, ε = 1 length unit, angles in centiradians, and no cooperation
          */
         public static Settings defaults(long seed) {
@@ -71,19 +70,18 @@ public final class ForwardModel implements ObservationLearner {
             return new Settings(precisionRange, kN, errorMargin, unit, seed);
         }
 
-        LearnerConfig config(int joints, int output) {
-            return LearnerConfig.builder().perceptions(joints).precisionRange(precisionRange)
+        LearnerConfig config(int joints, int outputs) {
+            return LearnerConfig.builder().perceptions(joints).outputs(outputs).precisionRange(precisionRange)
                     .neighborhoodMultiplier(neighborhoodMultiplier).errorMargin(errorMargin)
-                    .seed(SeededRandom.derive(seed, output)).build();
+                    .seed(SeededRandom.derive(seed, 0)).build();
         }
     }
 
     private final int joints;
+    private final int dimension;
     private final Settings settings;
-    private final List<ContextLearner> learners = new ArrayList<>();
-    private final List<ContextMirror> mirrors = new ArrayList<>();
-    private final long[] comparedVersions;
-    private boolean shared;
+    private final ContextLearner learner;
+    private final ContextMirror mirror;
     private final double[] perceptions;
 
     /**
@@ -91,7 +89,7 @@ public final class ForwardModel implements ObservationLearner {
      *
      * @param joints the number of joints n, &ge; 1
      * @param taskDimension the number of coordinates d, &ge; 1
-     * @param settings the learners' parameters
+     * @param settings the learner's parameters
      * @throws IllegalArgumentException if a count is below 1
      */
     public ForwardModel(int joints, int taskDimension, Settings settings) {
@@ -103,14 +101,10 @@ public final class ForwardModel implements ObservationLearner {
         }
         this.settings = Objects.requireNonNull(settings, "settings");
         this.joints = joints;
-        for (int i = 0; i < taskDimension; i++) {
-            ContextLearner learner = new ContextLearner(settings.config(joints, i));
-            learners.add(learner);
-            mirrors.add(new ContextMirror(learner, settings.unit()));
-        }
+        this.dimension = taskDimension;
+        this.learner = new ContextLearner(settings.config(joints, taskDimension));
+        this.mirror = new ContextMirror(learner, settings.unit());
         this.perceptions = new double[joints];
-        this.comparedVersions = new long[taskDimension];
-        java.util.Arrays.fill(comparedVersions, -1);
     }
 
     /** @return the number of joints n */
@@ -120,28 +114,26 @@ public final class ForwardModel implements ObservationLearner {
 
     /** @return the number of coordinates d */
     public int taskDimension() {
-        return learners.size();
+        return dimension;
     }
 
-    /** @return the learners' parameters */
+    /** @return the learner's parameters */
     public Settings settings() {
         return settings;
     }
 
-    /** Learns the situation in every output's learner: one learning cycle each. */
+    /** Learns the situation: one learning cycle of the learner, whose oracle is the whole position. */
     @Override
     public void learn(double[] posture, double[] position) {
         Vectors.check(posture, joints, "posture");
-        Vectors.check(position, learners.size(), "position");
+        Vectors.check(position, dimension, "position");
         double[] p = perceive(posture);
-        for (int i = 0; i < learners.size(); i++) {
-            learners.get(i).learn(p, position[i]);
-            mirrors.get(i).cycleEnded(p);
-        }
+        learner.learn(p, position);
+        mirror.cycleEnded(p);
     }
 
     /**
-     * The learnt model's prediction (each learner's answering context, ALGORITHM.md §5).
+     * The learnt model's prediction (the answering context's d models, ALGORITHM.md §5).
      *
      * @param posture n finite angles in radians (not modified)
      * @return the predicted position, d coordinates
@@ -150,68 +142,36 @@ public final class ForwardModel implements ObservationLearner {
      */
     public double[] predict(double[] posture) {
         Vectors.check(posture, joints, "posture");
-        double[] p = perceive(posture);
-        double[] x = new double[learners.size()];
-        for (int i = 0; i < x.length; i++) {
-            x[i] = learners.get(i).predict(p);
-        }
-        return x;
+        return learner.predictAll(perceive(posture));
     }
 
-    /** @return the number of situations learnt (every output's learner has learnt each of them) */
+    /** @return the number of situations learnt */
     public long learningCycles() {
-        return learners.get(0).statistics().learningCycles();
+        return learner.statistics().learningCycles();
+    }
+
+    /** @return the learner's counters */
+    public LearnerStatistics statistics() {
+        return learner.statistics();
+    }
+
+    /** @return the learner's configuration: n perceptions, d outputs */
+    public LearnerConfig config() {
+        return learner.config();
     }
 
     /**
-     * @param output a coordinate in [0, d)
-     * @return the counters of that coordinate's learner
-     * @throws IndexOutOfBoundsException if {@code output} is out of range
-     */
-    public LearnerStatistics statistics(int output) {
-        return learners.get(output).statistics();
-    }
-
-    /**
-     * What the contexts of one coordinate's learner hold now.
+     * What the contexts hold now.
      *
-     * @param output a coordinate in [0, d)
-     * @return an immutable view of its contexts
-     * @throws IndexOutOfBoundsException if {@code output} is out of range
+     * @return an immutable view of the contexts: centres, values and local Jacobians
      */
-    public ContextCloud contexts(int output) {
-        return mirror(output).copy();
+    public ContextCloud contexts() {
+        return mirror.copy();
     }
 
-    /**
-     * @param output a coordinate in [0, d)
-     * @return the live view of its contexts, which later learning changes
-     */
-    ContextMirror mirror(int output) {
-        return mirrors.get(output);
-    }
-
-    /**
-     * Whether every coordinate's view holds the same contexts' centres (their learners, fed the
-     * same situations, made the same contexts: the rule from about 6 joints on without
-     * cooperation), so that one neighbour search serves every coordinate.
-     *
-     * @return whether every view has the centres of the first one, entries as they stand
-     */
-    boolean sharedCentres() {
-        boolean changed = false;
-        for (int i = 0; i < mirrors.size(); i++) {
-            ContextMirror m = mirror(i);
-            changed |= m.version() != comparedVersions[i];
-            comparedVersions[i] = m.version();
-        }
-        if (changed) {
-            shared = true;
-            for (int i = 1; i < mirrors.size() && shared; i++) {
-                shared = mirrors.get(i).sameCentres(mirrors.get(0));
-            }
-        }
-        return shared;
+    /** @return the live view of the contexts, which later learning changes */
+    ContextMirror mirror() {
+        return mirror;
     }
 
     private double[] perceive(double[] posture) {
@@ -223,6 +183,6 @@ public final class ForwardModel implements ObservationLearner {
 
     @Override
     public String toString() {
-        return "ForwardModel[joints=" + joints + ", taskDimension=" + learners.size() + ", " + settings + "]";
+        return "ForwardModel[joints=" + joints + ", taskDimension=" + dimension + ", " + settings + "]";
     }
 }

@@ -149,7 +149,7 @@ public final class Reacher implements ObservationLearner {
         }
 
         /**
-         * @param settings the forward model's learners' parameters (used with
+         * @param settings the forward model's learner's parameters (used with
          *     {@link JacobianSource#CONTEXTS})
          * @return this builder
          */

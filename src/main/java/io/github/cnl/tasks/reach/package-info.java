@@ -7,7 +7,7 @@
  *   <li>{@link io.github.cnl.tasks.reach.SampleStore}: the situations actually observed (posture,
  *       position); the starts of every reach are taken from it, anchored at their exact positions.</li>
  *   <li>{@link io.github.cnl.tasks.reach.ForwardModel}: the forward model θ → x learnt by context
- *       agents (one learner per coordinate for now), whose contexts
+ *       agents (one learner of d outputs), whose contexts
  *       ({@link io.github.cnl.tasks.reach.ContextCloud}) give local Jacobians.</li>
  *   <li>{@link io.github.cnl.tasks.reach.JacobianProvider}: where a Jacobian comes from: the arm's
  *       exact one ({@link io.github.cnl.tasks.reach.ExactJacobian}, for tests), a local fit over the

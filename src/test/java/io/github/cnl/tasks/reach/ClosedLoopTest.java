@@ -60,7 +60,7 @@ class ClosedLoopTest {
             executions += r.executions();
             stoppedEarly |= r.executions() < 3;
             assertEquals(300 + executions, forward.learningCycles());
-            assertEquals(300 + executions, forward.statistics(1).learningCycles());
+            assertEquals(300 + executions, forward.statistics().learningCycles());
             assertEquals(300 + executions, inverse.statistics().learningCycles());
             assertEquals(300 + executions, reacher.store().size());
             assertArrayEquals(r.posture(), reacher.store().posture(300 + executions - r.executions()

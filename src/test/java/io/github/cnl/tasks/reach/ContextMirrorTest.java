@@ -31,8 +31,7 @@ class ContextMirrorTest {
                     fresh.learn(postures[i], x);
                     if (i >= 20 && i % 3 == 0) {
                         for (double[] q : new double[][] {postures[i], postures[i - 1], probes[i]}) {
-                            fresh.contexts(0);
-                            fresh.contexts(1);
+                            fresh.contexts();
                             LocalJacobian expected = reference.at(q);
                             LocalJacobian actual = incremental.at(q);
                             assertEquals(expected, actual, n + " joints, k_N " + kN + ", cycle " + i);
@@ -41,8 +40,8 @@ class ContextMirrorTest {
                     }
                 }
                 assertTrue(compared > 200);
-                assertEquals(fresh.contexts(0).size(), followed.contexts(0).size());
-                assertEquals(fresh.contexts(1).slopedCount(), followed.contexts(1).slopedCount());
+                assertEquals(fresh.contexts().size(), followed.contexts().size());
+                assertEquals(fresh.contexts().slopedCount(), followed.contexts().slopedCount());
             }
         }
     }

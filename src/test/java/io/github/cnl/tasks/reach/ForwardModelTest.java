@@ -13,14 +13,16 @@ import org.junit.jupiter.api.Test;
 class ForwardModelTest {
 
     @Test
-    void learn_isOneCycleOfEveryCoordinatesLearner() {
+    void learn_isOneCycleOfOneLearnerOfEveryCoordinate() {
         PlanarArm arm = PlanarArm.equalSegments(3);
         ForwardModel m = new ForwardModel(3, 2, ForwardModel.Settings.defaults(4));
         Arms.train(m, arm, 50, 31);
         assertEquals(50, m.learningCycles());
-        assertEquals(50, m.statistics(0).learningCycles());
-        assertEquals(50, m.statistics(1).learningCycles());
+        assertEquals(50, m.statistics().learningCycles());
+        assertEquals(2, m.config().outputs());
+        assertEquals(3, m.config().perceptions());
         assertEquals(2, m.predict(new double[] {0.1, 0.2, 0.3}).length);
+        assertEquals(2, m.contexts().outputs());
     }
 
     @Test
@@ -44,7 +46,7 @@ class ForwardModelTest {
         for (double[] p : postures) {
             m.learn(p, arm.position(p));
         }
-        ContextCloud c = m.contexts(0);
+        ContextCloud c = m.contexts();
         assertEquals(0, c.slopedCount());
         assertTrue(c.size() >= 295, "one context per situation (a few destroyed as useless), got " + c.size());
         int matched = 0;
@@ -52,7 +54,9 @@ class ForwardModelTest {
             for (double[] p : postures) {
                 if (Math.abs(Angles.wrap(p[0]) - c.centre(k)[0]) < 1e-12) {
                     assertArrayEquals(JointSpace.wrapped(p), c.centre(k), 1e-12);
-                    assertEquals(arm.position(p)[0], c.value(k), 1e-9);
+                    assertEquals(arm.position(p)[0], c.value(k, 0), 1e-9);
+                    assertEquals(arm.position(p)[1], c.value(k, 1), 1e-9);
+                    assertArrayEquals(new double[6], c.slopes(k, 1));
                     matched++;
                 }
             }
@@ -65,7 +69,13 @@ class ForwardModelTest {
         PlanarArm arm = PlanarArm.equalSegments(6);
         ForwardModel m = new ForwardModel(6, 2, ForwardModel.Settings.defaults(4).withNeighborhoodMultiplier(8));
         Arms.train(m, arm, 300, 34);
-        assertTrue(m.contexts(1).slopedCount() > m.contexts(1).size() / 2, "" + m.contexts(1).slopedCount());
+        ContextCloud c = m.contexts();
+        assertTrue(c.slopedCount() > c.size() / 2, "" + c.slopedCount());
+        int k = 0;
+        while (Vectors.norm(c.slopes(k, 0)) == 0) {
+            k++;
+        }
+        assertTrue(Vectors.norm(c.slopes(k, 1)) > 0, "a sloped context has slopes on both coordinates");
     }
 
     @Test

@@ -61,7 +61,7 @@ class JacobianProvidersTest {
         }
         // The store holds the situations whose context is alive (a few early ones were destroyed as useless).
         SampleStore store = new SampleStore(n, 2);
-        ContextCloud cloud = model.contexts(0);
+        ContextCloud cloud = model.contexts();
         for (int k = 0; k < cloud.size(); k++) {
             for (double[] p : postures) {
                 if (Vectors.distance(JointSpace.wrapped(p), cloud.centre(k)) < 1e-12) {
@@ -70,7 +70,6 @@ class JacobianProvidersTest {
             }
         }
         assertEquals(cloud.size(), store.size());
-        assertEquals(cloud.size(), model.contexts(1).size());
         ContextJacobian contexts = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES);
         SampleJacobian samples = new SampleJacobian(store, FitSettings.DEFAULT);
         for (int i = 0; i < 20; i++) {
@@ -89,17 +88,31 @@ class JacobianProvidersTest {
         PlanarArm arm = PlanarArm.equalSegments(n);
         ForwardModel model = new ForwardModel(n, 2, ForwardModel.Settings.defaults(44));
         Arms.train(model, arm, 500, 45);
-        assertTrue(model.contexts(0).slopedCount() > 0);
-        double[] p = {1.0, 0.5};
-        double[][] centres = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES).at(p).matrix();
-        double[][] slopes = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.SLOPES).at(p).matrix();
-        double[][] both = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES_AND_SLOPES).at(p).matrix();
-        double[][] exact = arm.jacobian(p);
-        for (int a = 0; a < 2; a++) {
-            assertTrue(Vectors.distance(centres[a], exact[a]) < 0.3 * Vectors.norm(exact[a]), "row " + a);
-            assertTrue(Vectors.distance(slopes[a], centres[a]) > 1e-9, "the models' slopes differ from the fit");
-            assertTrue(Vectors.distance(both[a], centres[a]) > 1e-9);
+        assertTrue(model.contexts().slopedCount() > 0);
+        ContextJacobian centres = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES);
+        ContextJacobian slopes = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.SLOPES);
+        ContextJacobian both = new ContextJacobian(model, FitSettings.DEFAULT, ContextJacobian.Pooling.CENTRES_AND_SLOPES);
+        double relative = 0;
+        double[][] probes = Arms.postures(n, 20, 46);
+        for (double[] p : probes) {
+            double[][] c = centres.at(p).matrix();
+            double[][] s = slopes.at(p).matrix();
+            double[][] b = both.at(p).matrix();
+            double[][] exact = arm.jacobian(p);
+            relative += frobenius(c, exact) / frobenius(exact, new double[2][n]) / probes.length;
+            assertTrue(frobenius(s, c) > 1e-9, "the models' slopes differ from the fit");
+            assertTrue(frobenius(b, c) > 1e-9, "the slopes' prior moves the fit");
         }
+        assertTrue(relative < 0.3, "mean relative error of the centres' fit " + relative);
+    }
+
+    private static double frobenius(double[][] a, double[][] b) {
+        double s = 0;
+        for (int i = 0; i < a.length; i++) {
+            double e = Vectors.distance(a[i], b[i]);
+            s += e * e;
+        }
+        return Math.sqrt(s);
     }
 
     @Test
