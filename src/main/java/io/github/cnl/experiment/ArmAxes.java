@@ -50,7 +50,7 @@ public final class ArmAxes {
     public static final Axis<Exploitation> EXPLOITATION = Axis.enums("exploitation", Exploitation.class,
             Exploitation.PAPER, false)
             .describedAs("Exploitation: paper (the paper's, from a stored context) or jacobian (damped least squares"
-                    + " on local Jacobians of a forward model learnt by context agents; planar arm)");
+                    + " on local Jacobians of a forward model learnt by context agents)");
     /** Executions per goal A &ge; 1 (1: open loop); not in the seed. */
     public static final Axis<Integer> ATTEMPTS = Axis.ints("attempts", 1, false, v -> v >= 1, ">= 1")
             .describedAs("Executions per goal in the closed loop, >= 1 (1: open loop; more needs --exploitation"

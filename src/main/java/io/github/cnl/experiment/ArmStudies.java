@@ -74,8 +74,9 @@ public final class ArmStudies {
      * The sweep study: each experience is the task-generic {@link Experience} of its cell
      * ({@link #experience}); a planar cell runs through {@code runner} on the cell's
      * {@link #parameters} ({@link ExperienceRunner#learning()} runs that same {@link Experience}),
-     * a spatial cell runs its {@link Experience} directly. Its output beside {@code episodes.csv} is
-     * {@code summary.csv}.
+     * a spatial cell runs its {@link Experience} directly; a cell of {@link Exploitation#JACOBIAN},
+     * planar or spatial, runs {@link JacobianSweepExperience}. Its output beside {@code episodes.csv}
+     * is {@code summary.csv}.
      *
      * @param runner runs one learning experience of the planar arm, {@link ExperienceRunner#learning()}
      *     but in tests
@@ -121,10 +122,6 @@ public final class ArmStudies {
                     throw new IllegalArgumentException("--exploitation is not read by compare: --method says how"
                             + " each method answers (jacobian, closed-loop)");
                 }
-                ComparisonMethod method = cell.get(ArmAxes.METHOD);
-                if (!planar(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
-                    throw new IllegalArgumentException("--method " + method.csvName() + " is for the planar arm only");
-                }
                 if (!planar(cell)) {
                     spatialTask(cell);
                 }
@@ -147,9 +144,6 @@ public final class ArmStudies {
     }
 
     private static void checkExploitation(Cell cell) {
-        if (jacobian(cell) && !planar(cell)) {
-            throw new IllegalArgumentException("--exploitation jacobian is for the planar arm only (--task planar)");
-        }
         if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 1) {
             throw new IllegalArgumentException("--attempts must be 1 with --exploitation paper (the paper's"
                     + " exploitation does not execute), got " + cell.get(ArmAxes.ATTEMPTS));

@@ -1,25 +1,32 @@
 package io.github.cnl.experiment;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.VectorSource;
+import io.github.cnl.tasks.arm.ArmKinematics;
+import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
-import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
 import io.github.cnl.tasks.reach.ClosedLoop;
 import io.github.cnl.tasks.reach.ForwardModel;
 import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.ReachableShell;
+import io.github.cnl.tasks.reach.ReachableSet;
 import io.github.cnl.tasks.reach.Reacher;
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
 
 /**
- * A sweep experience of the planar arm exploited through learnt Jacobians
- * ({@link Exploitation#JACOBIAN}): the postures and goals of the paper's experience of the same seed
- * ({@link ComparisonExperience#of}), learnt by a {@link Reacher} whose forward model is seeded from
- * stream {@value #FORWARD_STREAM} of the experience seed and whose inverse learner is the paper's
- * with the cell's parameters; each goal is reached by the closed loop in {@link ArmAxes#ATTEMPTS}
- * executions (1: the open loop), each execution learnt. The error is the one after the last attempt;
- * the learner's counts are the inverse learner's.
+ * A sweep experience exploited through learnt Jacobians ({@link Exploitation#JACOBIAN}), on the
+ * planar or the spatial arm: the postures and goals of the paper's experience of the same seed (for
+ * the planar arm {@link ComparisonExperience#of}, for the spatial arm the streams of
+ * {@link Experience}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
+ * learnt by a {@link Reacher} whose forward model is seeded from stream {@value #FORWARD_STREAM} of
+ * the experience seed and whose inverse learner is the paper's with the cell's parameters (seeded as
+ * the paper's learner of that experience); each goal is reached by the closed loop in
+ * {@link ArmAxes#ATTEMPTS} executions (1: the open loop), each execution learnt. The error is the one
+ * after the last attempt, over the reach diameter; the learner's counts are the inverse learner's.
  */
 final class JacobianSweepExperience {
 
@@ -30,37 +37,69 @@ final class JacobianSweepExperience {
     }
 
     /**
-     * @param cell a planar sweep cell
+     * @param cell a sweep cell, planar or spatial
      * @param seed the experience's seed
      * @return its values under the sweep's metric names
+     * @throws IllegalArgumentException if the cell does not make a valid experience
      */
     static Measures run(Cell cell, long seed) {
-        ComparisonExperience data = ComparisonExperience.of(cell, seed);
-        PlanarArm arm = data.arm();
+        Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
+        ArmKinematics arm = data.arm;
         LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
                 cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
                 LearnerInverseModel.learnerSeed(seed));
-        Reacher reacher = Reacher.builder(arm.joints(), 2)
+        Reacher reacher = Reacher.builder(arm.joints(), arm.taskDimension())
                 .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM)))
                 .inverseLearner(inverse)
                 .reach(ReachSettings.builder().attempts(cell.get(ArmAxes.ATTEMPTS)).build()).build();
         long t0 = System.nanoTime();
-        TrainingSet training = data.training();
-        for (int i = 0; i < training.size(); i++) {
-            double[] p = training.posture(i);
+        for (double[] p : data.postures) {
             reacher.learn(p, arm.position(p));
         }
         long t1 = System.nanoTime();
-        ClosedLoop loop = reacher.closedLoop(arm::position, ReachableShell.of(arm));
-        double[] errors = new double[data.goals().size()];
+        ClosedLoop loop = reacher.closedLoop(arm::position, ReachableSet.of(arm));
+        double[] errors = new double[data.goals.size()];
         for (int i = 0; i < errors.length; i++) {
-            Point2 g = data.goals().get(i);
-            errors[i] = loop.reach(new double[] {g.x(), g.y()}).finalError();
+            errors[i] = loop.reach(data.goals.get(i)).finalError();
         }
         long t2 = System.nanoTime();
         MeanStd summary = MeanStd.of(errors);
         return ArmStudies.measures(summary.mean(), median(errors), summary.std(),
                 reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9);
+    }
+
+    private static Data planar(Cell cell, long seed) {
+        ComparisonExperience experience = ComparisonExperience.of(cell, seed);
+        TrainingSet training = experience.training();
+        List<double[]> postures = new ArrayList<>(training.size());
+        for (int i = 0; i < training.size(); i++) {
+            postures.add(training.posture(i));
+        }
+        List<double[]> goals = new ArrayList<>(experience.goals().size());
+        for (Point2 g : experience.goals()) {
+            goals.add(new double[] {g.x(), g.y()});
+        }
+        return new Data(experience.arm(), postures, goals);
+    }
+
+    private static Data spatial(Cell cell, long seed) {
+        ArmTask task = ArmStudies.spatialTask(cell);
+        VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
+                Experience.EXPLORATION_STREAM)));
+        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
+        List<double[]> postures = new ArrayList<>();
+        for (int i = 0; i < cell.get(ArmAxes.TRAIN); i++) {
+            postures.add(exploration.next());
+        }
+        List<double[]> goals = new ArrayList<>();
+        for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
+            goals.add(goalSource.next());
+        }
+        return new Data(task.arm(), postures, goals);
+    }
+
+    /** The arm, the training postures and the goals of one experience. */
+    private record Data(ArmKinematics arm, List<double[]> postures, List<double[]> goals) {
     }
 
     private static double median(double[] values) {

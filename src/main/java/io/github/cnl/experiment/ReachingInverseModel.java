@@ -40,7 +40,22 @@ final class ReachingInverseModel implements InverseModel {
         this.name = Objects.requireNonNull(name, "name");
         this.arm = Objects.requireNonNull(arm, "arm");
         this.attempts = attempts;
-        this.reacher = Reacher.builder(arm.joints(), 2)
+        this.reacher = reacher(arm.joints(), 2, attempts, experienceSeed);
+    }
+
+    /**
+     * The reacher of a comparison's Jacobian methods, planar or spatial.
+     *
+     * @param joints the arm's joints n
+     * @param taskDimension its task coordinates d
+     * @param attempts 0 for the open loop, else the closed loop's executions per goal
+     * @param experienceSeed the experience's seed
+     * @return a reacher whose forward model is seeded from stream
+     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, with the default
+     *     reach settings and max(1, attempts) attempts
+     */
+    static Reacher reacher(int joints, int taskDimension, int attempts, long experienceSeed) {
+        return Reacher.builder(joints, taskDimension)
                 .forwardModel(ForwardModel.Settings.defaults(
                         SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)))
                 .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();

@@ -8,6 +8,9 @@ import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.reach.ClosedLoop;
+import io.github.cnl.tasks.reach.ReachableSet;
+import io.github.cnl.tasks.reach.Reacher;
 import java.util.Arrays;
 import java.util.Objects;
 
@@ -18,7 +21,11 @@ import java.util.Objects;
  * are that {@link Experience} itself (the paper's exploitation, open loop); nearest neighbour
  * answers the posture of the training end point nearest to the goal (a plain scan, the earliest on
  * a tie); damped least squares starts from that posture and searches on the exact model
- * ({@link KinematicDampedLeastSquares}). Errors are distances to the goal over the reach diameter.
+ * ({@link KinematicDampedLeastSquares}); the Jacobian methods learn the same postures in a
+ * {@link Reacher} (the forward model seeded as {@link ReachingInverseModel}'s) and answer by the open
+ * loop ({@code jacobian}) or by the closed loop of {@link ArmAxes#COMPARE_ATTEMPTS} executions, each
+ * learnt ({@code closed-loop}: the best executed posture). Errors are distances to the goal over the
+ * reach diameter.
  */
 final class SpatialComparison {
 
@@ -43,8 +50,8 @@ final class SpatialComparison {
                     cell.get(ArmAxes.BEST_NEIGHBORHOOD).of(task.joints()));
             case NEAREST_NEIGHBOUR, DAMPED_LEAST_SQUARES -> baseline(cell, task, seed,
                     method == ComparisonMethod.DAMPED_LEAST_SQUARES);
-            case JACOBIAN, CLOSED_LOOP -> throw new IllegalArgumentException("--method " + method.csvName()
-                    + " is for the planar arm only");
+            case JACOBIAN -> reaching(cell, task, seed, 0);
+            case CLOSED_LOOP -> reaching(cell, task, seed, cell.get(ArmAxes.COMPARE_ATTEMPTS));
         };
     }
 
@@ -94,6 +101,34 @@ final class SpatialComparison {
             if (refine) {
                 posture = dls.solve(posture, goal);
             }
+            queryNanos += System.nanoTime() - q0;
+            errors[g] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / diameter;
+        }
+        MeanStd summary = MeanStd.of(errors);
+        return measures(summary.mean(), median(errors), summary.std(), (t1 - t0) / NANOS_PER_SECOND,
+                queryNanos / NANOS_PER_MILLI / errors.length);
+    }
+
+    private static Measures reaching(Cell cell, ArmTask task, long seed, int attempts) {
+        ArmKinematics arm = task.arm();
+        Reacher reacher = ReachingInverseModel.reacher(arm.joints(), arm.taskDimension(), attempts, seed);
+        VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
+                Experience.EXPLORATION_STREAM)));
+        long t0 = System.nanoTime();
+        for (int i = 0; i < cell.get(ArmAxes.TRAIN); i++) {
+            double[] p = exploration.next();
+            reacher.learn(p, arm.position(p));
+        }
+        long t1 = System.nanoTime();
+        ClosedLoop loop = attempts == 0 ? null : reacher.closedLoop(arm::position, ReachableSet.of(arm));
+        double diameter = task.reach().diameter();
+        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
+        double[] errors = new double[cell.get(ArmAxes.EXPLOIT)];
+        long queryNanos = 0;
+        for (int g = 0; g < errors.length; g++) {
+            double[] goal = goalSource.next();
+            long q0 = System.nanoTime();
+            double[] posture = loop == null ? reacher.openLoop().solve(goal) : loop.reach(goal).posture();
             queryNanos += System.nanoTime() - q0;
             errors[g] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / diameter;
         }

@@ -47,7 +47,7 @@ public final class DemoCommand implements Callable<Integer> {
     String task = "planar";
 
     @Option(names = "--exploitation", paramLabel = "VALUE",
-            description = "paper (the paper's exploitation) or jacobian (through learnt Jacobians, planar arm)"
+            description = "paper (the paper's exploitation) or jacobian (through learnt Jacobians)"
                     + " (default: paper).")
     String exploitation = "paper";
 

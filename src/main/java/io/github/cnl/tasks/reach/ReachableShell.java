@@ -9,7 +9,7 @@ import io.github.cnl.tasks.arm.ReachableZone;
  * arm in space. It says whether a goal can be reached, gives the nearest point that can, and the
  * diameter that normalises goal errors. Immutable.
  */
-public final class ReachableShell {
+public final class ReachableShell implements ReachableSet {
 
     /** Relative tolerance of {@link #contains}, so that rounding keeps border points in. */
     private static final double TOLERANCE = 1e-12;
@@ -50,6 +50,7 @@ public final class ReachableShell {
     }
 
     /** @return the number of coordinates d */
+    @Override
     public int dimension() {
         return dimension;
     }
@@ -65,6 +66,7 @@ public final class ReachableShell {
     }
 
     /** @return the diameter 2 × outer radius, the normaliser of the goal error */
+    @Override
     public double diameter() {
         return 2 * outer;
     }
@@ -74,6 +76,7 @@ public final class ReachableShell {
      * @return whether the point lies in the shell, borders included (to a relative 1e-12)
      * @throws IllegalArgumentException if the point is malformed
      */
+    @Override
     public boolean contains(double[] point) {
         Vectors.check(point, dimension, "point");
         double r = Vectors.norm(point);
@@ -90,6 +93,7 @@ public final class ReachableShell {
      * @return a new array, the nearest reachable point
      * @throws IllegalArgumentException if the point is malformed
      */
+    @Override
     public double[] nearest(double[] point) {
         if (contains(point)) {
             return point.clone();

@@ -93,7 +93,7 @@ public final class Reacher implements ObservationLearner {
      * @return a closed loop over these parts: every execution is stored and learnt by the forward
      *     model and the inverse learner
      */
-    public ClosedLoop closedLoop(World world, ReachableShell reachable) {
+    public ClosedLoop closedLoop(World world, ReachableSet reachable) {
         List<ObservationLearner> learners = new ArrayList<>();
         if (forward != null) {
             learners.add(forward);

@@ -27,7 +27,7 @@ class ReachingClaimsTest {
         for (int c = 0; c < joints.length; c++) {
             int n = joints[c];
             PlanarArm arm = PlanarArm.equalSegments(n);
-            Differences d = new Differences();
+            PairedDifferences d = new PairedDifferences();
             for (int e = 0; e < 2; e++) {
                 long seed = SeededRandom.derive(BASE_SEED, n, e);
                 LearnerInverseModel paper = new LearnerInverseModel("learner", arm,
@@ -50,8 +50,8 @@ class ReachingClaimsTest {
     void theClosedLoopsMeanError_fallsWithEachAttempt() {
         for (int n : new int[] {3, 10}) {
             PlanarArm arm = PlanarArm.equalSegments(n);
-            Differences first = new Differences();
-            Differences second = new Differences();
+            PairedDifferences first = new PairedDifferences();
+            PairedDifferences second = new PairedDifferences();
             for (int e = 0; e < 2; e++) {
                 long seed = SeededRandom.derive(BASE_SEED + 1, n, e);
                 Reacher reacher = Reacher.builder(n, 2).forwardModel(ForwardModel.Settings.defaults(seed))
@@ -66,34 +66,6 @@ class ReachingClaimsTest {
             }
             assertTrue(first.mean() > 4 * first.standardError(), n + " joints, attempt 1 to 2: " + first);
             assertTrue(second.mean() > 4 * second.standardError(), n + " joints, attempt 2 to 3: " + second);
-        }
-    }
-
-    /** A running mean and standard error of paired differences. */
-    private static final class Differences {
-        private double sum;
-        private double squares;
-        private int count;
-
-        void add(double v) {
-            sum += v;
-            squares += v * v;
-            count++;
-        }
-
-        double mean() {
-            return sum / count;
-        }
-
-        double standardError() {
-            double m = mean();
-            return Math.sqrt((squares / count - m * m) * count / (count - 1) / count);
-        }
-
-        @Override
-        public String toString() {
-            return String.format(java.util.Locale.ROOT, "mean difference %.5f, standard error %.5f, %d pairs", mean(),
-                    standardError(), count);
         }
     }
 }
