@@ -18,6 +18,9 @@
  *   <li>{@link io.github.cnl.tasks.reach.ClosedLoop}: execute, observe, learn, correct the Jacobian by
  *       a multi-secant update, start again from the best observed posture; its results are
  *       {@link io.github.cnl.tasks.reach.ReachResult}s.</li>
+ *   <li>{@link io.github.cnl.tasks.reach.ReachableSet}: what a goal outside the arm's reach is
+ *       replaced by, the nearest reachable point: {@link io.github.cnl.tasks.reach.ReachableShell}
+ *       for a planar arm, {@link io.github.cnl.tasks.reach.SpatialReachableSet} for the 3-D arm.</li>
  *   <li>{@link io.github.cnl.tasks.reach.InverseLearner}: the paper's inverse model, learning every
  *       execution too; {@link io.github.cnl.tasks.reach.Reacher} puts the parts together.</li>
  * </ul>
