@@ -44,7 +44,7 @@ public final class ClosedLoop {
      * @param exploitation the open loop, whose store, provider and settings (attempts included) the
      *     loop uses
      * @param world where executed postures land
-     * @param reachable the reachable zone of the task space
+     * @param reachable the reachable set of the task space (what a goal outside it is replaced by)
      * @param learners the learners of every execution besides the store (the forward model, the
      *     paper's inverse learner...); the store itself must not be among them
      * @throws IllegalArgumentException if the store is among the learners, or the zone's dimension

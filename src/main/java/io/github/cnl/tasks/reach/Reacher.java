@@ -89,7 +89,7 @@ public final class Reacher implements ObservationLearner {
 
     /**
      * @param world where executed postures land
-     * @param reachable the reachable zone
+     * @param reachable the reachable set (what a goal outside it is replaced by)
      * @return a closed loop over these parts: every execution is stored and learnt by the forward
      *     model and the inverse learner
      */
