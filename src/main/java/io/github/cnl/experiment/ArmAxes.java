@@ -55,7 +55,7 @@ public final class ArmAxes {
     public static final Axis<Exploitation> EXPLOITATION = Axis.enums("exploitation", Exploitation.class,
             Exploitation.PAPER, false)
             .describedAs("Exploitation: paper (the paper's, from a stored context), jacobian (damped least squares"
-                    + " on local Jacobians of a forward model learnt by context agents; planar arm) or original"
+                    + " on local Jacobians of a forward model learnt by context agents) or original"
                     + " (the authors' implementation's: the context chosen with the stale angles of the last"
                     + " training posture, a last angle outside [-pi, pi) decoded to pi; planar arm)");
     /** Executions per goal A &ge; 1 (1: open loop); not in the seed. */

@@ -77,8 +77,9 @@ public final class ArmStudies {
      * The sweep study: each experience is the task-generic {@link Experience} of its cell
      * ({@link #experience}); a planar cell runs through {@code runner} on the cell's
      * {@link #parameters} ({@link ExperienceRunner#learning()} runs that same {@link Experience}),
-     * a spatial cell runs its {@link Experience} directly. Its output beside {@code episodes.csv} is
-     * {@code summary.csv}.
+     * a spatial cell runs its {@link Experience} directly; a cell of {@link Exploitation#JACOBIAN},
+     * planar or spatial, runs {@link JacobianSweepExperience}. Its output beside {@code episodes.csv}
+     * is {@code summary.csv}.
      *
      * @param runner runs one learning experience of the planar arm, {@link ExperienceRunner#learning()}
      *     but in tests
@@ -132,10 +133,6 @@ public final class ArmStudies {
                     throw new IllegalArgumentException("--exploitation original is for the planar arm only (--task"
                             + " planar)");
                 }
-                ComparisonMethod method = cell.get(ArmAxes.METHOD);
-                if (!planar(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
-                    throw new IllegalArgumentException("--method " + method.csvName() + " is for the planar arm only");
-                }
                 if (!planar(cell)) {
                     spatialTask(cell);
                 }
@@ -160,7 +157,7 @@ public final class ArmStudies {
     private static void checkExploitation(Cell cell) {
         Exploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
         String name = ArmAxes.EXPLOITATION.format(exploitation);
-        if (exploitation != Exploitation.PAPER && !planar(cell)) {
+        if (exploitation == Exploitation.ORIGINAL && !planar(cell)) {
             throw new IllegalArgumentException("--exploitation " + name + " is for the planar arm only (--task planar)");
         }
         if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 1) {

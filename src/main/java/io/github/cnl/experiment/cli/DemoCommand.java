@@ -47,7 +47,7 @@ public final class DemoCommand implements Callable<Integer> {
     String task = "planar";
 
     @Option(names = "--exploitation", paramLabel = "VALUE",
-            description = "paper (the paper's exploitation), jacobian (through learnt Jacobians, planar arm) or"
+            description = "paper (the paper's exploitation), jacobian (through learnt Jacobians) or"
                     + " original (the authors' implementation's exploitation, planar arm) (default: paper).")
     String exploitation = "paper";
 

@@ -33,7 +33,7 @@ public final class ClosedLoop {
 
     private final JacobianExploitation exploitation;
     private final World world;
-    private final ReachableShell reachable;
+    private final ReachableSet reachable;
     private final List<ObservationLearner> learners;
     private final ReachSettings settings;
     private final int n;
@@ -44,13 +44,13 @@ public final class ClosedLoop {
      * @param exploitation the open loop, whose store, provider and settings (attempts included) the
      *     loop uses
      * @param world where executed postures land
-     * @param reachable the reachable zone of the task space
+     * @param reachable the reachable set of the task space (what a goal outside it is replaced by)
      * @param learners the learners of every execution besides the store (the forward model, the
      *     paper's inverse learner...); the store itself must not be among them
      * @throws IllegalArgumentException if the store is among the learners, or the zone's dimension
      *     is not the task's
      */
-    public ClosedLoop(JacobianExploitation exploitation, World world, ReachableShell reachable,
+    public ClosedLoop(JacobianExploitation exploitation, World world, ReachableSet reachable,
             List<? extends ObservationLearner> learners) {
         this.exploitation = Objects.requireNonNull(exploitation, "exploitation");
         this.world = Objects.requireNonNull(world, "world");

@@ -89,11 +89,11 @@ public final class Reacher implements ObservationLearner {
 
     /**
      * @param world where executed postures land
-     * @param reachable the reachable zone
+     * @param reachable the reachable set (what a goal outside it is replaced by)
      * @return a closed loop over these parts: every execution is stored and learnt by the forward
      *     model and the inverse learner
      */
-    public ClosedLoop closedLoop(World world, ReachableShell reachable) {
+    public ClosedLoop closedLoop(World world, ReachableSet reachable) {
         List<ObservationLearner> learners = new ArrayList<>();
         if (forward != null) {
             learners.add(forward);
@@ -149,7 +149,7 @@ public final class Reacher implements ObservationLearner {
         }
 
         /**
-         * @param settings the forward model's learners' parameters (used with
+         * @param settings the forward model's learner's parameters (used with
          *     {@link JacobianSource#CONTEXTS})
          * @return this builder
          */
