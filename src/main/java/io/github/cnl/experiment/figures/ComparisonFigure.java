@@ -92,7 +92,8 @@ public final class ComparisonFigure {
         JFreeChartCheck.require();
         Objects.requireNonNull(compareCsv, "compareCsv");
         Objects.requireNonNull(png, "png");
-        return PngFiles.save(chart(CsvTable.read(compareCsv)), WIDTH, HEIGHT, png);
+        return PngFiles.save(chart(ComparisonRow.read(CsvTable.read(compareCsv)),
+                ComparisonProtocol.beside(compareCsv)), WIDTH, HEIGHT, png);
     }
 
     /** One line of the figure: a method, and the number of attempts for methods that execute. */
@@ -119,6 +120,15 @@ public final class ComparisonFigure {
      *     rows hold several counts (the subtitle says so)
      */
     static JFreeChart chart(List<ComparisonRow> all) {
+        return chart(all, new ComparisonProtocol(Map.of()));
+    }
+
+    /**
+     * @param all a comparison's rows, at least one
+     * @param protocol the plan beside the rows: its task and goals open the subtitle
+     * @return the figure, as {@link #chart(List)} draws it
+     */
+    static JFreeChart chart(List<ComparisonRow> all, ComparisonProtocol protocol) {
         PngFiles.headless();
         double train = ComparisonRow.shownTrain(all);
         List<ComparisonRow> rows = ComparisonRow.at(all, train);
@@ -148,7 +158,9 @@ public final class ComparisonFigure {
             data.addSeries(series);
         }
         double[] ticks = joints.stream().mapToDouble(Double::doubleValue).sorted().toArray();
-        return render(data, ticks, subtitle(fewest, most) + trainNote(all, train));
+        String described = protocol.describe(ComparisonRow.trains(all).size() < 2 ? train : 0);
+        return render(data, ticks, (described.isEmpty() ? "" : described + "\n") + subtitle(fewest, most)
+                + trainNote(all, train));
     }
 
     /**

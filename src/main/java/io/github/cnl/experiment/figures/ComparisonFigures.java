@@ -80,7 +80,7 @@ public final class ComparisonFigures {
         for (String name : fileNames(rows)) {
             Path png = outDir.resolve(name);
             written.add(switch (name) {
-                case COMPARE_FILE -> PngFiles.save(ComparisonFigure.chart(rows), ComparisonFigure.WIDTH,
+                case COMPARE_FILE -> PngFiles.save(ComparisonFigure.chart(rows, protocol), ComparisonFigure.WIDTH,
                         ComparisonFigure.HEIGHT, png);
                 case ATTEMPTS_FILE -> PngFiles.save(AttemptsFigure.chart(rows, protocol), AttemptsFigure.WIDTH,
                         AttemptsFigure.HEIGHT, png);

@@ -80,7 +80,20 @@ class ComparisonFigureTest {
         assertEquals(0.4, d.getYValue(0, 0), 1e-12, "without 1000, the largest count");
         t = table("method,joints,attempts,train,episode,mean_error\n", "jacobian,2,0,250,0,0.01\n");
         subtitle = ((TextTitle) ComparisonFigure.chart(t).getSubtitle(0)).getText();
-        assertFalse(subtitle.contains("learning situations"), "one count: nothing to say, " + subtitle);
+        assertFalse(subtitle.contains("the rows also hold"), "one count: no note, " + subtitle);
+        assertTrue(subtitle.startsWith("250 learning situations\n"), "one count: stated, " + subtitle);
+    }
+
+    @Test
+    void chart_withThePlanBeside_namesTheTaskAndTheGoalsInTheSubtitle() throws IOException {
+        table(HEADER, "nearest-neighbour,3,0,1,0.045,0,0,0,0\n");
+        Files.writeString(dir.resolve("plan.txt"), "# a plan\ntask=spatial\nexploit=200\ngoals=area\n");
+        List<ComparisonRow> rows = ComparisonRow.read(CsvTable.read(dir.resolve("compare.csv")));
+        JFreeChart chart = ComparisonFigure.chart(rows, ComparisonProtocol.beside(dir.resolve("compare.csv")));
+        String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
+        assertTrue(subtitle.startsWith("3-D arm, 200 goals uniform in the reachable volume\n"), subtitle);
+        subtitle = ((TextTitle) ComparisonFigure.chart(rows).getSubtitle(0)).getText();
+        assertFalse(subtitle.contains("arm"), "without a plan nothing is said of the task: " + subtitle);
     }
 
     @Test
