@@ -3,6 +3,7 @@ package io.github.cnl.core;
 import io.github.cnl.amas.Agent;
 import io.github.cnl.amas.Amas;
 import io.github.cnl.amas.ExecutionPolicy;
+import io.github.cnl.core.model.AffineModelUpdate;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -94,6 +95,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final double[][] oneY = new double[1][];
     private final double[] oracle;
     private final double[] lastPrediction;
+    /** Every model update of this learner, with no allocation per row. */
+    private final AffineModelUpdate modelUpdate;
 
     /**
      * A learner with no context yet.
@@ -119,6 +122,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         this.exploiter = new Exploiter(this, n);
         this.lo = new double[n];
         this.hi = new double[n];
+        this.modelUpdate = new AffineModelUpdate(n, config.updateWeighting());
         index.rebuild(List.of(), scales.maxLength(), scales.span(), scales.min());
     }
 
@@ -531,15 +535,15 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         oneX[0] = environment().perceptions();
         oneY[0] = environment().oracle();
         ValidityBox box = c.box();
-        counters.failedFits += c.model().update(oneX, oneY, 1, config.learningWeight(), box.startsView(),
-                box.endsView(), environment().random());
+        counters.failedFits += modelUpdate.update(c.model(), oneX, oneY, 1, config.learningWeight(),
+                box.startsView(), box.endsView(), environment().random());
         c.absorbed();
     }
 
     void learnEndogenous(ContextAgent best, double[][] xs, double[][] ys, int count) {
         ValidityBox box = best.box();
-        counters.failedFits += best.model().update(xs, ys, count, config.endogenousWeight(), box.startsView(),
-                box.endsView(), environment().random());
+        counters.failedFits += modelUpdate.update(best.model(), xs, ys, count, config.endogenousWeight(),
+                box.startsView(), box.endsView(), environment().random());
     }
 
     void judged(ContextAgent c, boolean good, double error) {

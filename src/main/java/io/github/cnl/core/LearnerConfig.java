@@ -1,5 +1,6 @@
 package io.github.cnl.core;
 
+import io.github.cnl.core.model.UpdateWeighting;
 import java.util.Arrays;
 import java.util.Objects;
 
@@ -24,6 +25,10 @@ import java.util.Objects;
  *     and updates its model whatever its judgement; 0 or 1 turns that off
  * @param predictionError how the error of a prediction is measured
  * @param seed the only source of randomness
+ * @param updateWeighting how a model update gives its situations their weight
+ *     ({@link UpdateWeighting#ARTIFICIAL_SITUATIONS}, the paper's form, by default)
+ * @param neighborhoodCap the most neighbours a cycle activates and asks for endogenous situations, the
+ *     nearest to the situation kept; {@value #NO_NEIGHBORHOOD_CAP} for none (the paper: the radius only)
  */
 public record LearnerConfig(
         int perceptions,
@@ -35,7 +40,9 @@ public record LearnerConfig(
         double learningWeight,
         int youngSituations,
         PredictionError predictionError,
-        long seed) {
+        long seed,
+        UpdateWeighting updateWeighting,
+        int neighborhoodCap) {
 
     /** The paper's error margin in the arm study. */
     public static final double DEFAULT_ERROR_MARGIN = 1.0;
@@ -51,6 +58,8 @@ public record LearnerConfig(
      * seconds and then all the memory per cycle for a change of the model below 0.1 %.
      */
     public static final double MIN_WEIGHT = 1e-3;
+    /** The {@link #neighborhoodCap()} that caps nothing: the neighbourhood is the paper's radius only. */
+    public static final int NO_NEIGHBORHOOD_CAP = 0;
 
     /**
      * Validates every parameter; the messages name the parameter and the accepted range.
@@ -67,6 +76,9 @@ public record LearnerConfig(
      *     and updates its model whatever its judgement; 0 or 1 turns that off
      * @param predictionError how the error of a prediction is measured
      * @param seed the only source of randomness
+     * @param updateWeighting how a model update gives its situations their weight
+     * @param neighborhoodCap the most neighbours kept, the nearest, &ge; 1, or {@value #NO_NEIGHBORHOOD_CAP}
+     *     for none
      * @throws IllegalArgumentException naming the first parameter out of its range
      */
     public LearnerConfig {
@@ -98,6 +110,32 @@ public record LearnerConfig(
             throw new IllegalArgumentException("youngSituations must be >= 0, got " + youngSituations);
         }
         Objects.requireNonNull(predictionError, "predictionError");
+        Objects.requireNonNull(updateWeighting, "updateWeighting");
+        checkNeighborhoodCap(neighborhoodCap);
+    }
+
+    /**
+     * A configuration with the paper's update ({@link UpdateWeighting#ARTIFICIAL_SITUATIONS}) and no
+     * neighbourhood cap, validated as the canonical constructor does.
+     *
+     * @param perceptions number of perceptions n, at least 1
+     * @param outputs number of outputs m, at least 1
+     * @param errorMargins ε<sub>k</sub>, finite and &gt; 0, one per output (copied)
+     * @param precisionRange ρ in (0, 1]
+     * @param neighborhoodMultiplier k_N &ge; 0; 0 turns cooperation off
+     * @param endogenousWeight w_endo in [{@value #MIN_WEIGHT}, 1)
+     * @param learningWeight w_exo in [{@value #MIN_WEIGHT}, 1]
+     * @param youngSituations the number of absorbed situations below which a context is young, &ge; 0
+     * @param predictionError how the error of a prediction is measured
+     * @param seed the only source of randomness
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
+    public LearnerConfig(int perceptions, int outputs, double[] errorMargins, double precisionRange,
+            double neighborhoodMultiplier, double endogenousWeight, double learningWeight, int youngSituations,
+            PredictionError predictionError, long seed) {
+        this(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier, endogenousWeight,
+                learningWeight, youngSituations, predictionError, seed, UpdateWeighting.ARTIFICIAL_SITUATIONS,
+                NO_NEIGHBORHOOD_CAP);
     }
 
     /**
@@ -135,6 +173,18 @@ public record LearnerConfig(
             throw new IllegalArgumentException("learningWeight must be in [" + MIN_WEIGHT + ", 1], got " + w
                     + " (a weight w costs about (1 - w) / w rows per update)");
         }
+    }
+
+    private static void checkNeighborhoodCap(int cap) {
+        if (cap < 0) {
+            throw new IllegalArgumentException("neighborhoodCap must be >= 1, or " + NO_NEIGHBORHOOD_CAP
+                    + " for none, got " + cap);
+        }
+    }
+
+    /** @return whether the neighbourhood is capped in count ({@code neighborhoodCap > 0}) */
+    public boolean neighborhoodCapped() {
+        return neighborhoodCap != NO_NEIGHBORHOOD_CAP;
     }
 
     private static void checkMargin(double margin, String name) {
@@ -187,13 +237,15 @@ public record LearnerConfig(
                 && Double.compare(neighborhoodMultiplier, c.neighborhoodMultiplier) == 0
                 && Double.compare(endogenousWeight, c.endogenousWeight) == 0
                 && Double.compare(learningWeight, c.learningWeight) == 0
-                && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed;
+                && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed
+                && updateWeighting == c.updateWeighting && neighborhoodCap == c.neighborhoodCap;
     }
 
     @Override
     public int hashCode() {
         return Objects.hash(perceptions, outputs, Arrays.hashCode(errorMargins), precisionRange,
-                neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed);
+                neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed,
+                updateWeighting, neighborhoodCap);
     }
 
     @Override
@@ -202,7 +254,8 @@ public record LearnerConfig(
                 + Arrays.toString(errorMargins) + ", precisionRange=" + precisionRange + ", neighborhoodMultiplier="
                 + neighborhoodMultiplier + ", endogenousWeight=" + endogenousWeight + ", learningWeight="
                 + learningWeight + ", youngSituations=" + youngSituations + ", predictionError=" + predictionError
-                + ", seed=" + seed + "]";
+                + ", seed=" + seed + ", updateWeighting=" + updateWeighting + ", neighborhoodCap=" + neighborhoodCap
+                + "]";
     }
 
     /** @return a builder with the paper's defaults and no number of perceptions yet */
@@ -227,6 +280,8 @@ public record LearnerConfig(
         b.youngSituations = youngSituations;
         b.predictionError = predictionError;
         b.seed = seed;
+        b.updateWeighting = updateWeighting;
+        b.neighborhoodCap = neighborhoodCap;
         return b;
     }
 
@@ -239,7 +294,8 @@ public record LearnerConfig(
      * Builds a {@link LearnerConfig}. Each setter checks its argument at once and throws
      * {@link IllegalArgumentException} naming it; {@link #build()} requires the number of
      * perceptions. Defaults: one output, ε = 1 for every output, ρ = 0.03, k_N = 0, w_endo = 0.1, w_exo = 0.1,
-     * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0.
+     * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0,
+     * {@link UpdateWeighting#ARTIFICIAL_SITUATIONS}, no neighbourhood cap.
      */
     public static final class Builder {
         private int perceptions = -1;
@@ -253,6 +309,8 @@ public record LearnerConfig(
         private int youngSituations = -1;
         private PredictionError predictionError = PredictionError.ABSOLUTE;
         private long seed;
+        private UpdateWeighting updateWeighting = UpdateWeighting.ARTIFICIAL_SITUATIONS;
+        private int neighborhoodCap = NO_NEIGHBORHOOD_CAP;
 
         private Builder() {
         }
@@ -388,6 +446,26 @@ public record LearnerConfig(
         }
 
         /**
+         * @param weighting how a model update gives its situations their weight
+         * @return this builder
+         */
+        public Builder updateWeighting(UpdateWeighting weighting) {
+            this.updateWeighting = Objects.requireNonNull(weighting, "updateWeighting");
+            return this;
+        }
+
+        /**
+         * @param cap the most neighbours a cycle keeps, the nearest to the situation, &ge; 1, or
+         *     {@value LearnerConfig#NO_NEIGHBORHOOD_CAP} for none (the paper's radius only)
+         * @return this builder
+         */
+        public Builder neighborhoodCap(int cap) {
+            checkNeighborhoodCap(cap);
+            this.neighborhoodCap = cap;
+            return this;
+        }
+
+        /**
          * @return the configuration
          * @throws IllegalStateException if the number of perceptions was not set, or
          *     {@link #errorMargins(double...)} gave another number of margins than of outputs
@@ -408,7 +486,7 @@ public record LearnerConfig(
             }
             int young = youngSituations >= 0 ? youngSituations : perceptions + 3;
             return new LearnerConfig(perceptions, outputs, margins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, young, predictionError, seed);
+                    endogenousWeight, learningWeight, young, predictionError, seed, updateWeighting, neighborhoodCap);
         }
     }
 }

@@ -106,6 +106,11 @@ public final class AffineLocalModel implements LocalModel {
         return failed;
     }
 
+    /** The model of output {@code k} itself, for {@link AffineModelUpdate}, which updates it in place. */
+    MillerLocalModel output(int k) {
+        return outputs[k];
+    }
+
     @Override
     public AffineLocalModel copy() {
         MillerLocalModel[] models = new MillerLocalModel[outputs.length];

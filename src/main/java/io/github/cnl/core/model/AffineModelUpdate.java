@@ -13,8 +13,9 @@ import java.util.random.RandomGenerator;
  *
  * <p>With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the coefficients are bit-identical to those
  * of {@link MillerLocalModel#update} for the same generator state: the same draws, rows, order and
- * arithmetic. One instance serves every update of models of its dimension and allocates nothing
- * after construction; it is not thread-safe (a learner owns one).
+ * arithmetic, output by output for a model of several outputs. One instance serves every update of
+ * models of its dimension and allocates nothing once its buffer of artificial vectors has grown to the
+ * largest update; it is not thread-safe (a learner owns one).
  */
 public final class AffineModelUpdate {
 
@@ -23,7 +24,12 @@ public final class AffineModelUpdate {
     private final WeightedMillerRegression regression;
     private final double[] centre;
     private final double[] spread;
-    private final double[] draw;
+    /** The artificial perception vectors of the current update, row after row; grown, never shrunk. */
+    private double[] drawn = new double[0];
+    /** The weight of each real row in the current update. */
+    private double realWeight;
+    /** The repetitions of each real row in the current update. */
+    private int repetitions;
 
     /**
      * @param dimension the number of perceptions n &ge; 1
@@ -38,7 +44,6 @@ public final class AffineModelUpdate {
         this.dimension = dimension;
         centre = new double[dimension];
         spread = new double[dimension];
-        draw = new double[dimension];
     }
 
     /** @return the number of perceptions n */
@@ -117,10 +122,92 @@ public final class AffineModelUpdate {
      */
     public boolean update(double[] coefficients, double[][] xs, double[] ys, int count, double weight,
             double[] start, double[] end, RandomGenerator random) {
-        checkArguments(coefficients, xs, ys, count, weight, start, end, random);
+        Objects.requireNonNull(ys, "ys");
+        checkArguments(coefficients, xs, ys.length, count, weight, start, end, random);
+        int artificial = draw(count, weight, start, end, random);
+        for (int s = 0; s < count; s++) {
+            if (!isFinite(xs[s], 0) || !Double.isFinite(ys[s])) {
+                return false;
+            }
+        }
+        return fit(coefficients, artificial, xs, null, ys, 0, count);
+    }
+
+    /**
+     * Updates every output of {@code model} in place so that the first {@code count} situations
+     * {@code (xs[s], ys[s])} make up the fraction {@code weight} of each output's fit: the artificial
+     * situations are drawn once, in the order {@link LocalModel#update} draws them, and labelled by each
+     * output's own function. With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the new coefficients are
+     * bit-identical to those of {@link LocalModel#update} for the same generator state.
+     *
+     * @param model a {@link MillerLocalModel} or an {@link AffineLocalModel} of n perceptions; an output
+     *     whose fit fails keeps its function
+     * @param xs perception vectors of n values (not modified)
+     * @param ys their outputs, {@code ys[s][k]} for output k (not modified)
+     * @param count number of situations to use, in [1, min(xs.length, ys.length)]
+     * @param weight their weight, in (0, 1]
+     * @param start starts of the validity ranges, n finite values (not modified)
+     * @param end ends of the validity ranges, n finite values, none below its start (not modified)
+     * @param random the generator the artificial situations are drawn from (always consumed as in a
+     *     successful update)
+     * @return the number of outputs whose fit failed (singular, not finite, or a situation or an
+     *     artificial label not finite), 0 when every fit succeeded
+     * @throws IllegalArgumentException if the model is of another kind or dimension, an array has the
+     *     wrong length, a range is not finite or ends before it starts, or {@code count} or {@code weight}
+     *     is out of range; nothing is drawn or changed
+     * @throws NullPointerException if an argument is null
+     */
+    public int update(LocalModel model, double[][] xs, double[][] ys, int count, double weight, double[] start,
+            double[] end, RandomGenerator random) {
+        Objects.requireNonNull(model, "model");
+        Objects.requireNonNull(ys, "ys");
+        if (!(model instanceof MillerLocalModel) && !(model instanceof AffineLocalModel)) {
+            throw new IllegalArgumentException("model must be a MillerLocalModel or an AffineLocalModel, got "
+                    + model.getClass().getName());
+        }
+        if (model.dimension() != dimension) {
+            throw new IllegalArgumentException("model must have " + dimension + " perceptions, got "
+                    + model.dimension());
+        }
+        int outputs = model.outputs();
+        checkArguments(coefficientsOf(model, 0), xs, ys.length, count, weight, start, end, random);
+        for (int s = 0; s < count; s++) {
+            if (ys[s] == null) {
+                throw new NullPointerException("ys[" + s + "]");
+            }
+            if (ys[s].length < outputs) {
+                throw new IllegalArgumentException("ys[" + s + "] must hold " + outputs + " outputs, got "
+                        + ys[s].length);
+            }
+        }
+        int artificial = draw(count, weight, start, end, random);
+        for (int s = 0; s < count; s++) {
+            if (!isFinite(xs[s], 0) || !isFinite(ys[s], 0, outputs)) {
+                return outputs;
+            }
+        }
+        int failed = 0;
+        for (int k = 0; k < outputs; k++) {
+            if (!fit(coefficientsOf(model, k), artificial, xs, ys, null, k, count)) {
+                failed++;
+            }
+        }
+        return failed;
+    }
+
+    private static double[] coefficientsOf(LocalModel model, int output) {
+        return model instanceof MillerLocalModel single ? single.coefficientsView()
+                : ((AffineLocalModel) model).output(output).coefficientsView();
+    }
+
+    /**
+     * Sets the share of the real rows for {@code count} situations of weight {@code weight} and draws the
+     * artificial perception vectors into {@link #drawn}, row after row.
+     *
+     * @return the number of artificial vectors drawn
+     */
+    private int draw(int count, double weight, double[] start, double[] end, RandomGenerator random) {
         int artificial = artificialCount(count, weight);
-        double realWeight;
-        int repetitions;
         if (weighting == UpdateWeighting.ROW_WEIGHTS) {
             realWeight = realRowWeight(count, weight, dimension);
             repetitions = 1;
@@ -132,45 +219,61 @@ public final class AffineModelUpdate {
             centre[i] = (start[i] + end[i]) / 2;
             spread[i] = Math.sqrt((end[i] - start[i]) / 10);
         }
+        long needed = (long) artificial * dimension;
+        if (needed > drawn.length) {
+            drawn = new double[(int) Math.min(Integer.MAX_VALUE - 8, Math.max(needed, 2L * drawn.length))];
+        }
+        for (int k = 0, at = 0; k < artificial; k++) {
+            for (int i = 0; i < dimension; i++, at++) {
+                drawn[at] = centre[i] + spread[i] * random.nextGaussian();
+            }
+        }
+        return artificial;
+    }
+
+    /**
+     * Fits one output on the artificial vectors of {@link #draw}, labelled by {@code coefficients}, and
+     * the real situations (their values {@code ys[s][output]}, or {@code values[s]} when {@code ys} is
+     * null, all known to be finite), writing the new coefficients if the fit succeeds.
+     */
+    private boolean fit(double[] coefficients, int artificial, double[][] xs, double[][] ys, double[] values,
+            int output, int count) {
         regression.clear();
-        boolean finite = true;
-        for (int k = 0; k < artificial; k++) {
-            for (int i = 0; i < dimension; i++) {
-                draw[i] = centre[i] + spread[i] * random.nextGaussian();
-            }
-            double label = predict(coefficients, draw);
-            if (finite && isFinite(draw) && Double.isFinite(label)) {
-                regression.addRow(draw, 0, label);
-            } else {
-                finite = false;
-            }
-        }
-        if (!finite) {
-            return false;
-        }
-        for (int s = 0; s < count; s++) {
-            double[] x = xs[s];
-            if (!isFinite(x) || !Double.isFinite(ys[s])) {
+        for (int k = 0, at = 0; k < artificial; k++, at += dimension) {
+            if (!isFinite(drawn, at)) {
                 return false;
             }
+            double label = predict(coefficients, drawn, at);
+            if (!Double.isFinite(label)) {
+                return false;
+            }
+            regression.addRow(drawn, at, label);
+        }
+        for (int s = 0; s < count; s++) {
+            double y = ys == null ? values[s] : ys[s][output];
             for (int r = 0; r < repetitions; r++) {
-                regression.addRow(x, 0, ys[s], realWeight);
+                regression.addRow(xs[s], 0, y, realWeight);
             }
         }
         return regression.fit(coefficients);
     }
 
-    /** {@link MillerLocalModel#predict}'s arithmetic on a coefficient array. */
-    private static double predict(double[] a, double[] p) {
+    /** {@link MillerLocalModel#predict}'s arithmetic on a coefficient array and a row at an offset. */
+    private static double predict(double[] a, double[] p, int offset) {
         double y = a[0];
         for (int i = 1; i < a.length; i++) {
-            y += a[i] * p[i - 1];
+            y += a[i] * p[offset + i - 1];
         }
         return y;
     }
 
-    private boolean isFinite(double[] x) {
-        for (int i = 0; i < dimension; i++) {
+    /** Whether the {@code dimension} values of {@code x} from {@code offset} are finite. */
+    private boolean isFinite(double[] x, int offset) {
+        return isFinite(x, offset, dimension);
+    }
+
+    private static boolean isFinite(double[] x, int offset, int length) {
+        for (int i = offset; i < offset + length; i++) {
             if (!Double.isFinite(x[i])) {
                 return false;
             }
@@ -187,11 +290,10 @@ public final class AffineModelUpdate {
         }
     }
 
-    private void checkArguments(double[] coefficients, double[][] xs, double[] ys, int count, double weight,
+    private void checkArguments(double[] coefficients, double[][] xs, int situations, int count, double weight,
             double[] start, double[] end, RandomGenerator random) {
         Objects.requireNonNull(coefficients, "coefficients");
         Objects.requireNonNull(xs, "xs");
-        Objects.requireNonNull(ys, "ys");
         Objects.requireNonNull(start, "start");
         Objects.requireNonNull(end, "end");
         Objects.requireNonNull(random, "random");
@@ -200,8 +302,8 @@ public final class AffineModelUpdate {
                     + coefficients.length);
         }
         checkCountAndWeight(count, weight);
-        if (count > xs.length || count > ys.length) {
-            throw new IllegalArgumentException("count must be at most the " + Math.min(xs.length, ys.length)
+        if (count > xs.length || count > situations) {
+            throw new IllegalArgumentException("count must be at most the " + Math.min(xs.length, situations)
                     + " situations given, got " + count);
         }
         if (start.length != dimension || end.length != dimension) {

@@ -247,6 +247,11 @@ public final class MillerLocalModel implements LocalModel {
         return true;
     }
 
+    /** The coefficients themselves, for {@link AffineModelUpdate}, which updates them in place. */
+    double[] coefficientsView() {
+        return coefficients;
+    }
+
     /** @return a copy of the coefficients {@code a_0, a_1, ..., a_n} */
     public double[] coefficients() {
         return coefficients.clone();

@@ -73,6 +73,52 @@ class AffineModelUpdateTest {
         }
     }
 
+    @Property(tries = 150, seed = "5103")
+    void localModelUpdate_isBitIdenticalToTheModelsOwnUpdate(@ForAll @IntRange(min = 1, max = 31) int n,
+            @ForAll @IntRange(min = 1, max = 12) int m, @ForAll @IntRange(min = 1, max = 4) int outputs,
+            @ForAll long seed) {
+        Case c = Case.random(n, m, seed);
+        SeededRandom random = new SeededRandom(seed ^ 77);
+        double[][] coefficients = new double[outputs][];
+        double[][] ys = new double[c.xs().length][outputs];
+        for (int k = 0; k < outputs; k++) {
+            coefficients[k] = c.coefficients().clone();
+            coefficients[k][0] += 3 * k;
+            for (int s = 0; s < ys.length; s++) {
+                ys[s][k] = c.ys()[s] * (k + 1) - k;
+            }
+        }
+        LocalModel today = LocalModel.of(coefficients);
+        LocalModel lean = LocalModel.of(coefficients);
+        SeededRandom todayRandom = new SeededRandom(seed + 1);
+        SeededRandom leanRandom = new SeededRandom(seed + 1);
+        AffineModelUpdate update = new AffineModelUpdate(n, UpdateWeighting.ARTIFICIAL_SITUATIONS);
+        for (int round = 0; round < 3; round++) {
+            double weight = round == 0 ? c.weight() : 0.05 + 0.9 * random.nextDouble();
+            int expected = today.update(c.xs(), ys, c.count(), weight, c.start(), c.end(), todayRandom);
+            assertEquals(expected, update.update(lean, c.xs(), ys, c.count(), weight, c.start(), c.end(),
+                    leanRandom), "round " + round);
+            for (int k = 0; k < outputs; k++) {
+                assertArrayEquals(today.coefficients(k), lean.coefficients(k), 0.0, "round " + round + " output " + k);
+            }
+            assertArrayEquals(todayRandom.state(), leanRandom.state(), "the same draws, round " + round);
+        }
+    }
+
+    @Test
+    void localModelUpdate_refusesAModelOfAnotherDimension() {
+        AffineModelUpdate update = new AffineModelUpdate(2, UpdateWeighting.ARTIFICIAL_SITUATIONS);
+        LocalModel model = MillerLocalModel.constant(3, 1);
+        SeededRandom random = new SeededRandom(1);
+        long[] before = random.state();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> update.update(model,
+                new double[][] {{0, 0, 0}}, new double[][] {{1}}, 1, 0.1, new double[] {0, 0}, new double[] {1, 1},
+                random));
+        assertTrue(e.getMessage().contains("model must have 2 perceptions"), e.getMessage());
+        assertArrayEquals(before, random.state());
+        assertArrayEquals(new double[] {1, 0, 0, 0}, model.coefficients(0), 0.0);
+    }
+
     @Test
     void artificialSituations_thatOverflow_failLikeMillerLocalModel() {
         double[] start = {-1, 2};
