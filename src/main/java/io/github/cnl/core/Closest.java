@@ -13,7 +13,7 @@ final class Closest {
     }
 
     /**
-     * @param candidates contexts in id order
+     * @param candidates contexts in any order (ties go to the lowest id)
      * @param indices the perceptions concerned, or null for all
      * @param values the point's values on those perceptions
      * @param span the spans
@@ -34,7 +34,8 @@ final class Closest {
                 continue;
             }
             double centre = c.box().centreDistance2(indices, values, span);
-            if (best == null || box < bestBox || centre < bestCentre) {
+            if (best == null || box < bestBox || centre < bestCentre
+                    || (centre == bestCentre && c.id() < best.id())) {
                 best = c;
                 bestBox = box;
                 bestCentre = centre;

@@ -24,8 +24,10 @@ import java.util.Map;
  * </ul>
  * Each query goes to the grid that estimates it cheaper, among those whose perceptions the query
  * bounds. The learner rebuilds the index when a span doubles (the full uselessness pass) and when
- * the population doubles, so the choices follow the data. Query results are sorted by id: the index
- * changes costs, never results.
+ * the population doubles, so the choices follow the data. The index changes costs, never results:
+ * {@link #query} answers in id order, the order of the population whatever the index's history (a
+ * restored learner continues exactly); {@link #queryInAnyOrder} answers in the index's order, for
+ * callers whose choice does not depend on it (a minimum with ties broken by id).
  */
 final class ContextIndex {
 
@@ -38,6 +40,7 @@ final class ContextIndex {
     private double[] span;
     private int stamp;
     private int populationAtRebuild;
+    private final IdOrder idOrder = new IdOrder();
 
     ContextIndex(int n) {
         this.n = n;
@@ -169,10 +172,28 @@ final class ContextIndex {
 
     /**
      * Appends to {@code out}, sorted by id, every context whose box intersects {@code [lo, hi]} on
-     * every perception (use infinities for unconstrained perceptions).
+     * every perception (use infinities for unconstrained perceptions). The grids' cells list their
+     * contexts in id order, so an answer from one cell is sorted already; one gathered from several
+     * is sorted only if it is not.
      */
     void query(double[] lo, double[] hi, List<ContextAgent> out) {
         int start = out.size();
+        queryInAnyOrder(lo, hi, out);
+        int end = out.size();
+        for (int k = start + 1; k < end; k++) {
+            if (out.get(k - 1).id() > out.get(k).id()) {
+                idOrder.sort(out, start, end);
+                return;
+            }
+        }
+    }
+
+    /**
+     * Appends to {@code out}, in the index's order, every context whose box intersects {@code [lo, hi]}
+     * on every perception (use infinities for unconstrained perceptions): the same contexts as
+     * {@link #query}, for a caller whose use of them does not depend on their order.
+     */
+    void queryInAnyOrder(double[] lo, double[] hi, List<ContextAgent> out) {
         Grid best = grids[0];
         double bestCost = best.cost(lo, hi, span);
         for (int g = 1; g < grids.length; g++) {
@@ -183,8 +204,5 @@ final class ContextIndex {
             }
         }
         best.collect(lo, hi, ++stamp, out);
-        if (out.size() - start > 1) {
-            out.subList(start, out.size()).sort((x, y) -> Long.compare(x.id(), y.id()));
-        }
     }
 }

@@ -8,7 +8,8 @@ import java.util.Map;
 
 /**
  * One uniform grid of {@link ContextIndex} over at most {@value #MAX_DIMS} perceptions: each context
- * is registered in every cell its box overlaps on those perceptions.
+ * is registered in every cell its box overlaps on those perceptions, and every cell lists its
+ * contexts in id order (as does the list of oversized ones), whatever the order of registration.
  *
  * <p>Cells are counted from an origin taken from the data (the minimum seen of each perception at
  * the last rebuild), so data far from 0 spread over cells as data near 0 do. Cell indices are
@@ -98,13 +99,34 @@ final class Grid {
     private void register(ContextAgent c, int[] span) {
         c.setIndexCells(slot, span);
         if (cellCount(span) > MAX_CELLS_PER_CONTEXT) {
-            oversized.add(c);
+            insertInIdOrder(oversized, c);
             return;
         }
         forEachCell(span, key -> {
-            cells.computeIfAbsent(key, x -> new ArrayList<>(4)).add(c);
+            insertInIdOrder(cells.computeIfAbsent(key, x -> new ArrayList<>(4)), c);
             registrations++;
         });
+    }
+
+    /** Inserts {@code c} where the list, in id order, keeps that order: at its end for a new context. */
+    private static void insertInIdOrder(List<ContextAgent> list, ContextAgent c) {
+        int size = list.size();
+        long id = c.id();
+        if (size == 0 || list.get(size - 1).id() < id) {
+            list.add(c);
+            return;
+        }
+        int lo = 0;
+        int hi = size;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (list.get(mid).id() < id) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        list.add(lo, c);
     }
 
     private int[] span(ValidityBox box) {

@@ -37,7 +37,7 @@ final class UnproductiveSituation {
             hi[i] = p[i] + 2 * reach[i];
         }
         nearby.clear();
-        learner.index().query(lo, hi, nearby);
+        learner.index().queryInAnyOrder(lo, hi, nearby);
         double[] maxLength = scales.maxLength();
         ContextAgent chosen = Closest.among(nearby, null, p, scales.span(),
                 c -> c.judgement() != Judgement.BAD

@@ -94,6 +94,9 @@ class ContextIndexTest {
             List<ContextAgent> found = new ArrayList<>();
             index.query(lo, hi, found);
             assertEquals(scan(all, lo, hi), ids(found), "query " + Arrays.toString(lo) + " " + Arrays.toString(hi));
+            List<ContextAgent> anyOrder = new ArrayList<>();
+            index.queryInAnyOrder(lo, hi, anyOrder);
+            assertEquals(scan(all, lo, hi), ids(anyOrder).stream().sorted().toList(), "the same contexts in any order");
         }
     }
 
