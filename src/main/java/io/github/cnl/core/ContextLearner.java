@@ -97,6 +97,8 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
     private final double[] lastPrediction;
     /** Every model update of this learner, with no allocation per row. */
     private final AffineModelUpdate modelUpdate;
+    /** The neighbourhood's cap in count, or null for the paper's radius only. */
+    private final NeighborhoodCap neighborhoodCap;
 
     /**
      * A learner with no context yet.
@@ -123,6 +125,7 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
         this.lo = new double[n];
         this.hi = new double[n];
         this.modelUpdate = new AffineModelUpdate(n, config.updateWeighting());
+        this.neighborhoodCap = config.neighborhoodCapped() ? new NeighborhoodCap(config.neighborhoodCap()) : null;
         index.rebuild(List.of(), scales.maxLength(), scales.span(), scales.min());
     }
 
@@ -442,6 +445,9 @@ public final class ContextLearner extends Amas<ContextLearner, LearningEnvironme
             hi[i] = p[i] + radius[i];
         }
         index.query(lo, hi, neighbours);
+        if (neighborhoodCap != null) {
+            neighborhoodCap.apply(neighbours, p, scales.span());
+        }
         for (ContextAgent c : neighbours) {
             if (c.box().contains(p)) {
                 valid.add(c);
