@@ -6,6 +6,7 @@ import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.PredictionError;
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -142,10 +143,23 @@ final class LearnerJsonDecoder {
                     + ", got \"" + kind + "\"", e);
         }
         long seed = c.longValue("seed");
+        UpdateWeighting updateWeighting = UpdateWeighting.ARTIFICIAL_SITUATIONS;
+        if (c.has("updateWeighting")) {
+            String weighting = c.string("updateWeighting");
+            try {
+                updateWeighting = UpdateWeighting.valueOf(weighting);
+            } catch (IllegalArgumentException e) {
+                throw c.corrupted(c.path("updateWeighting") + " must be one of "
+                        + Arrays.toString(UpdateWeighting.values()) + ", got \"" + weighting + "\"", e);
+            }
+        }
+        int neighborhoodCap = c.has("neighborhoodCap") ? c.intValue("neighborhoodCap")
+                : LearnerConfig.NO_NEIGHBORHOOD_CAP;
         c.requireNoOtherFields();
         try {
             return new LearnerConfig(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, youngSituations, predictionError, seed);
+                    endogenousWeight, learningWeight, youngSituations, predictionError, seed, updateWeighting,
+                    neighborhoodCap);
         } catch (IllegalArgumentException e) {
             throw c.corrupted(c.where() + ": " + e.getMessage(), e);
         }

@@ -8,6 +8,7 @@ import io.github.cnl.core.ContextState;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
+import io.github.cnl.core.model.UpdateWeighting;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -64,6 +65,14 @@ final class LearnerJsonWriter {
         o.put("youngSituations", integer(c.youngSituations()));
         o.put("predictionError", c.predictionError().name());
         o.put("seed", Long.toString(c.seed()));
+        // Written only when not the default, so that a learner of the paper's configuration keeps the
+        // file it had before these options existed.
+        if (c.updateWeighting() != UpdateWeighting.ARTIFICIAL_SITUATIONS) {
+            o.put("updateWeighting", c.updateWeighting().name());
+        }
+        if (c.neighborhoodCapped()) {
+            o.put("neighborhoodCap", integer(c.neighborhoodCap()));
+        }
         return o;
     }
 

@@ -26,7 +26,9 @@
  *     "config" : {                       // every LearnerConfig component, by name
  *       "perceptions" : 3, "outputs" : 2, "errorMargins" : [ 1.0, 0.5 ], "precisionRange" : 0.03,
  *       "neighborhoodMultiplier" : 8.0, "endogenousWeight" : 0.1, "learningWeight" : 0.1,
- *       "youngSituations" : 6, "predictionError" : "ABSOLUTE", "seed" : "42" },
+ *       "youngSituations" : 6, "predictionError" : "ABSOLUTE", "seed" : "42",
+ *       "updateWeighting" : "ROW_WEIGHTS",   // only when not ARTIFICIAL_SITUATIONS (the default)
+ *       "neighborhoodCap" : 20 },            // only when capped (the default is none)
  *     "nextContextId" : 57,              // the id of the next context created
  *     "random" : [ "-3916...", "...", "...", "..." ],   // the 4 state words of SeededRandom
  *     "scales" : {                       // what the learner has seen (docs/SPECIFICATION.md §4)

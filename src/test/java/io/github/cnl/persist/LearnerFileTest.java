@@ -2,6 +2,7 @@ package io.github.cnl.persist;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -10,6 +11,7 @@ import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.PredictionError;
+import io.github.cnl.core.model.UpdateWeighting;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -67,6 +69,36 @@ class LearnerFileTest {
             double[] values = {p[0], p[2]};
             assertEquals(original.exploit(given, values), loaded.exploit(given, values));
         }
+    }
+
+    /** The update's weighting and the neighbourhood cap are kept, and a reloaded learner continues exactly. */
+    @ParameterizedTest(name = "cap {0}")
+    @ValueSource(ints = {0, 3})
+    void saveAndLoad_rowWeightsAndCap_continueExactly(int cap) throws IOException {
+        LearnerConfig config = config(3).toBuilder().updateWeighting(UpdateWeighting.ROW_WEIGHTS).neighborhoodCap(cap)
+                .build();
+        ContextLearner original = new ContextLearner(config);
+        ContextLearner saved = new ContextLearner(config);
+        new Situations(8).teach(original, 300);
+        new Situations(8).teach(saved, 300);
+        Path file = dir.resolve("options.json");
+        ContextLearner loaded = reload(saved, file);
+        assertEquals(config, loaded.config());
+        String text = Files.readString(file);
+        assertTrue(text.contains("\"updateWeighting\" : \"ROW_WEIGHTS\""), "the weighting is written");
+        assertEquals(cap > 0, text.contains("\"neighborhoodCap\""), "a cap is written only when there is one");
+        new Situations(9).teach(original, 300);
+        new Situations(9).teach(loaded, 300);
+        assertEquals(original.snapshot(), loaded.snapshot());
+        assertArrayEquals(original.exportState().randomState(), loaded.exportState().randomState());
+    }
+
+    @Test
+    void write_ofThePapersConfiguration_namesNeitherOption() throws IOException {
+        Path file = dir.resolve("paper.json");
+        LearnerFile.write(new ContextLearner(config(3)).exportState(), file);
+        String text = Files.readString(file);
+        assertFalse(text.contains("updateWeighting") || text.contains("neighborhoodCap"), text);
     }
 
     @Test
