@@ -1,6 +1,9 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.tasks.arm.GoalSampling;
+import java.util.Comparator;
 
 /**
  * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
@@ -68,6 +71,30 @@ public final class ArmAxes {
             BestNeighborhoods::toString)
             .describedAs("Best neighbourhood multiplier per number of joints for learner-kN-best, e.g. 2=4,3=6;"
                     + " arms not listed get 8");
+
+    /** How a model update gives its situations their weight: {@code artificial} (the paper's) or {@code rows}. */
+    public static final Axis<UpdateWeighting> UPDATE_WEIGHTING = Axis.of("update_weighting", UpdateWeighting.class,
+            UpdateWeighting.ARTIFICIAL_SITUATIONS, false, ArmAxes::weighting, ArmAxes::weightingName,
+            Comparator.naturalOrder())
+            .describedAs("Model update: artificial (the paper's artificial situations) or rows (the weight as row"
+                    + " weights, n + 2 artificial situations)");
+    /** The neighbourhood's cap in count, 0 for none (the paper's radius only); not in the seed. */
+    public static final Axis<Integer> NEIGHBORHOOD_CAP = Axis.ints("neighborhood_cap", LearnerConfig.NO_NEIGHBORHOOD_CAP,
+            false, v -> v >= 0, ">= 0").describedAs("Most neighbours of a cycle, the nearest kept, 0 = no cap (the"
+                    + " paper's radius only)");
+
+    private static UpdateWeighting weighting(String text) {
+        return switch (text) {
+            case "artificial" -> UpdateWeighting.ARTIFICIAL_SITUATIONS;
+            case "rows" -> UpdateWeighting.ROW_WEIGHTS;
+            default -> throw new IllegalArgumentException("--update-weighting must be artificial or rows, got '"
+                    + text + "'");
+        };
+    }
+
+    private static String weightingName(UpdateWeighting w) {
+        return w == UpdateWeighting.ROW_WEIGHTS ? "rows" : "artificial";
+    }
 
     private ArmAxes() {
     }

@@ -1,6 +1,8 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
+import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
 import io.github.cnl.tasks.arm.AngleUnit;
@@ -35,8 +37,8 @@ public final class ArmStudies {
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS),
-            SWEEP_METRICS);
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS,
+            ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP), SWEEP_METRICS);
 
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
             List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS), List.of(ArmAxes.ARM_LENGTH,
@@ -89,7 +91,8 @@ public final class ArmStudies {
                 if (jacobian(cell)) {
                     return JacobianSweepExperience.run(cell, seed);
                 }
-                return planar(cell) ? measures(runner.run(parameters(cell, seed))) : measures(experience(cell, seed).run());
+                return planar(cell) && !learnerOptions(cell) ? measures(runner.run(parameters(cell, seed)))
+                        : measures(experience(cell, seed).run());
             }
 
             @Override
@@ -146,7 +149,26 @@ public final class ArmStudies {
         return cell.get(ArmAxes.EXPLOITATION) == Exploitation.JACOBIAN;
     }
 
+    /**
+     * @param cell a cell of the sweep
+     * @return whether it sets a learner option beyond the paper's parameters (the update's weighting,
+     *     the neighbourhood cap): its experience is then {@link #experience} itself
+     */
+    public static boolean learnerOptions(Cell cell) {
+        return cell.get(ArmAxes.UPDATE_WEIGHTING) != UpdateWeighting.ARTIFICIAL_SITUATIONS
+                || cell.get(ArmAxes.NEIGHBORHOOD_CAP) != LearnerConfig.NO_NEIGHBORHOOD_CAP;
+    }
+
+    private static LearnerConfig withOptions(LearnerConfig config, Cell cell) {
+        return learnerOptions(cell) ? config.toBuilder().updateWeighting(cell.get(ArmAxes.UPDATE_WEIGHTING))
+                .neighborhoodCap(cell.get(ArmAxes.NEIGHBORHOOD_CAP)).build() : config;
+    }
+
     private static void checkExploitation(Cell cell) {
+        if (jacobian(cell) && learnerOptions(cell)) {
+            throw new IllegalArgumentException("--update-weighting and --neighborhood-cap are for the paper's"
+                    + " exploitation: --exploitation jacobian learns with the paper's update and neighbourhood");
+        }
         if (jacobian(cell) && !planar(cell)) {
             throw new IllegalArgumentException("--exploitation jacobian is for the planar arm only (--task planar)");
         }
@@ -163,7 +185,8 @@ public final class ArmStudies {
     /**
      * The task-generic experience of a sweep cell: for a planar cell
      * {@link LearningExperience#experience} of its {@link #parameters}; for a spatial cell the
-     * {@link #spatialTask} with the same learner's values, protocol and seed.
+     * {@link #spatialTask} with the same learner's values, protocol and seed; either with the cell's
+     * {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}.
      *
      * @param cell a cell of the sweep
      * @param seed the experience's seed
@@ -174,11 +197,13 @@ public final class ArmStudies {
     public static Experience experience(Cell cell, long seed) {
         ExperienceParameters p = parameters(cell, seed);
         if (planar(cell)) {
-            return LearningExperience.experience(p);
+            Experience e = LearningExperience.experience(p);
+            return learnerOptions(cell) ? new Experience(withOptions(e.learner(), cell), e.task(), e.protocol(),
+                    e.seed()) : e;
         }
         ArmTask task = spatialTask(cell);
-        return new Experience(LearningExperience.learnerConfig(p).toBuilder().perceptions(task.perceptions()).build(),
-                task, p.protocol(), seed);
+        return new Experience(withOptions(LearningExperience.learnerConfig(p).toBuilder()
+                .perceptions(task.perceptions()).build(), cell), task, p.protocol(), seed);
     }
 
     /**

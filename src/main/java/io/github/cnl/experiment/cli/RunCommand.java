@@ -145,7 +145,7 @@ public final class RunCommand implements Callable<Integer>, AxisOptions.Command 
         return new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
-                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR) {
+                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
                     return planar.run(cell, seed);
                 }
                 Experience experience = ArmStudies.experience(cell, seed);

@@ -1,0 +1,73 @@
+package io.github.cnl.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.tasks.arm.LearningExperience;
+import org.junit.jupiter.api.Test;
+
+/** The update's weighting and the neighbourhood cap as settings of a sweep: out of the seed, into the learner. */
+class LearnerOptionAxesTest {
+
+    private static final SeedPlan SEEDS = new SeedPlan(21, 2);
+
+    private static Grid.Builder grid() {
+        return ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 2).value(ArmAxes.NEIGHBORHOOD, 8.0)
+                .value(ArmAxes.TRAIN, 150).value(ArmAxes.EXPLOIT, 20);
+    }
+
+    private static Cell cell(Grid.Builder grid) {
+        return grid.build().cells().get(0);
+    }
+
+    @Test
+    void theDefaults_areThePapersLearnerAndRunAsBefore() {
+        Cell c = cell(grid());
+        assertFalse(ArmStudies.learnerOptions(c));
+        long seed = SEEDS.seed(c, 0);
+        assertEquals(LearningExperience.learnerConfig(ArmStudies.parameters(c, seed)),
+                ArmStudies.experience(c, seed).learner());
+        assertEquals("artificial", grid().build().text(ArmAxes.UPDATE_WEIGHTING));
+    }
+
+    @Test
+    void options_reachTheLearner_butNotTheSeed() {
+        Cell paper = cell(grid());
+        Cell options = cell(grid().value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
+                .value(ArmAxes.NEIGHBORHOOD_CAP, 5));
+        assertTrue(ArmStudies.learnerOptions(options));
+        long seed = SEEDS.seed(options, 1);
+        assertEquals(SEEDS.seed(paper, 1), seed, "a paired comparison: the same postures and goals");
+        var config = ArmStudies.experience(options, seed).learner();
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
+        assertEquals(5, config.neighborhoodCap());
+        Measures m = ArmStudies.sweep(p -> {
+            throw new AssertionError("a cell with learner options runs its own experience");
+        }).function().run(options, seed);
+        assertEquals(ArmStudies.experience(options, seed).run().meanError(), m.get("mean_error"));
+        assertNotEquals(ArmStudies.experience(paper, seed).run().meanError(), m.get("mean_error"));
+    }
+
+    @Test
+    void theWeightingIsWrittenArtificialOrRows() {
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, ArmAxes.UPDATE_WEIGHTING.parse("rows"));
+        assertEquals(UpdateWeighting.ARTIFICIAL_SITUATIONS, ArmAxes.UPDATE_WEIGHTING.parse("artificial"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ArmAxes.UPDATE_WEIGHTING.parse("weights"));
+        assertTrue(e.getMessage().contains("artificial or rows"), e.getMessage());
+    }
+
+    @Test
+    void aNegativeCap_andOptionsWithJacobianExploitation_areRefused() {
+        assertThrows(IllegalArgumentException.class, () -> ArmAxes.NEIGHBORHOOD_CAP.parse("-1"));
+        Cell jacobian = cell(grid().value(ArmAxes.EXPLOITATION, Exploitation.JACOBIAN)
+                .value(ArmAxes.NEIGHBORHOOD_CAP, 4));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ArmStudies.sweep(ExperienceRunner.learning()).function().check(jacobian));
+        assertTrue(e.getMessage().contains("--neighborhood-cap"), e.getMessage());
+    }
+}
