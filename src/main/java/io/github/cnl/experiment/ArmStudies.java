@@ -43,7 +43,8 @@ public final class ArmStudies {
     private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
             List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.COMPARE_ATTEMPTS), List.of(ArmAxes.ARM_LENGTH,
                     ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT,
-                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION),
+                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION,
+                    ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP),
             List.of(Metric.real(ComparisonExperience.MEAN_ERROR), Metric.real(ComparisonExperience.MEDIAN_ERROR),
                     Metric.real(ComparisonExperience.STD_ERROR), Metric.wallTime(ComparisonExperience.TRAIN_S),
                     Metric.wallTime(ComparisonExperience.QUERY_MS)), ArmStudies::attemptsFit);
@@ -159,7 +160,12 @@ public final class ArmStudies {
                 || cell.get(ArmAxes.NEIGHBORHOOD_CAP) != LearnerConfig.NO_NEIGHBORHOOD_CAP;
     }
 
-    private static LearnerConfig withOptions(LearnerConfig config, Cell cell) {
+    /**
+     * @param config a learner's configuration
+     * @param cell a cell of the sweep or of the comparison
+     * @return {@code config} with the cell's {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}
+     */
+    static LearnerConfig withOptions(LearnerConfig config, Cell cell) {
         return learnerOptions(cell) ? config.toBuilder().updateWeighting(cell.get(ArmAxes.UPDATE_WEIGHTING))
                 .neighborhoodCap(cell.get(ArmAxes.NEIGHBORHOOD_CAP)).build() : config;
     }

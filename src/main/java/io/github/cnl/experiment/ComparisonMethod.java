@@ -97,7 +97,7 @@ public enum ComparisonMethod {
     private static InverseModel learner(String name, Cell cell, PlanarArm arm, long seed, double kN) {
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION), kN,
                 cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(seed)));
+                LearnerInverseModel.learnerSeed(seed)), config -> ArmStudies.withOptions(config, cell));
     }
 
     /**

@@ -55,10 +55,10 @@ final class SpatialComparison {
      * @return the learner's configuration (its seed is set by {@link Experience})
      */
     static LearnerConfig learnerConfig(Cell cell, ArmTask task, double neighborhood) {
-        return LearnerConfig.builder().perceptions(task.perceptions()).errorMargin(cell.get(ArmAxes.ERROR_MARGIN))
-                .precisionRange(cell.get(ArmAxes.PRECISION)).neighborhoodMultiplier(neighborhood)
-                .endogenousWeight(cell.get(ArmAxes.ENDOGENOUS_WEIGHT))
-                .learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT).build();
+        return ArmStudies.withOptions(LearnerConfig.builder().perceptions(task.perceptions())
+                .errorMargin(cell.get(ArmAxes.ERROR_MARGIN)).precisionRange(cell.get(ArmAxes.PRECISION))
+                .neighborhoodMultiplier(neighborhood).endogenousWeight(cell.get(ArmAxes.ENDOGENOUS_WEIGHT))
+                .learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT).build(), cell);
     }
 
     private static Measures learner(Cell cell, ArmTask task, long seed, double neighborhood) {

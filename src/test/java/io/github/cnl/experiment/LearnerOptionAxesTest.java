@@ -53,6 +53,18 @@ class LearnerOptionAxesTest {
     }
 
     @Test
+    void aComparisonsLearners_takeTheOptions() {
+        Cell c = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2)
+                .value(ArmAxes.METHOD, ComparisonMethod.LEARNER_WITHOUT_COOPERATION)
+                .value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS).value(ArmAxes.NEIGHBORHOOD_CAP, 7)
+                .build().cells().get(0);
+        var model = (io.github.cnl.tasks.arm.LearnerInverseModel) c.get(ArmAxes.METHOD)
+                .create(c, io.github.cnl.tasks.arm.PlanarArm.equalSegments(2, 50), 3);
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, model.config().updateWeighting());
+        assertEquals(7, model.config().neighborhoodCap());
+    }
+
+    @Test
     void theWeightingIsWrittenArtificialOrRows() {
         assertEquals(UpdateWeighting.ROW_WEIGHTS, ArmAxes.UPDATE_WEIGHTING.parse("rows"));
         assertEquals(UpdateWeighting.ARTIFICIAL_SITUATIONS, ArmAxes.UPDATE_WEIGHTING.parse("artificial"));

@@ -6,6 +6,7 @@ import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerSnapshot;
 import io.github.cnl.core.SeededRandom;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 
 /**
  * The context learner as an inverse model, set up as in the paper's arm study (docs/SPECIFICATION.md §11):
@@ -106,7 +107,21 @@ public final class LearnerInverseModel implements InverseModel {
      * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
      */
     public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters) {
+        this(name, arm, parameters, UnaryOperator.identity());
+    }
+
+    /**
+     * @param name the name to report, not blank
+     * @param arm the arm whose postures the learner will see, with at least 2 joints
+     * @param parameters the learner's parameters
+     * @param options sets the learner's options beyond those parameters (the update's weighting, the
+     *     neighbourhood cap) on the configuration the parameters give
+     * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
+     */
+    public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters,
+            UnaryOperator<LearnerConfig> options) {
         Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(options, "options");
         if (name.isBlank()) {
             throw new IllegalArgumentException("name must not be blank");
         }
@@ -114,7 +129,8 @@ public final class LearnerInverseModel implements InverseModel {
         Objects.requireNonNull(parameters, "parameters");
         this.name = name;
         this.task = new InverseKinematicsTask(arm, AngleUnit.CENTIRADIAN);
-        this.learner = new ContextLearner(parameters.config(task.perceptions()));
+        this.learner = new ContextLearner(Objects.requireNonNull(options.apply(parameters.config(task.perceptions())),
+                "options gave no configuration"));
     }
 
     /**
