@@ -1,5 +1,6 @@
 package io.github.cnl.core;
 
+import io.github.cnl.core.model.AffineModelUpdate;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -96,6 +97,10 @@ public final class ContextLearner {
     private final double[] lastPrediction;
     /** The perceptions of the last exogenous situation learnt, empty before the first. */
     private double[] lastPerceptions = new double[0];
+    /** Every model update of this learner, with no allocation per row. */
+    private final AffineModelUpdate modelUpdate;
+    /** The neighbourhood's cap in count, or null for the paper's radius only. */
+    private final NeighborhoodCap neighborhoodCap;
 
     /**
      * A learner with no context yet.
@@ -121,6 +126,8 @@ public final class ContextLearner {
         this.exploiter = new Exploiter(this, n);
         this.lo = new double[n];
         this.hi = new double[n];
+        this.modelUpdate = new AffineModelUpdate(n, config.updateWeighting());
+        this.neighborhoodCap = config.neighborhoodCapped() ? new NeighborhoodCap(config.neighborhoodCap()) : null;
         index.rebuild(List.of(), scales.maxLength(), scales.span(), scales.min());
     }
 
@@ -497,6 +504,9 @@ public final class ContextLearner {
             hi[i] = p[i] + radius[i];
         }
         index.query(lo, hi, neighbours);
+        if (neighborhoodCap != null) {
+            neighborhoodCap.apply(neighbours, p, scales.span());
+        }
         for (ContextAgent c : neighbours) {
             if (c.box().contains(p)) {
                 valid.add(c);
@@ -602,15 +612,15 @@ public final class ContextLearner {
         oneX[0] = environment().perceptions();
         oneY[0] = environment().oracle();
         ValidityBox box = c.box();
-        counters.failedFits += c.model().update(oneX, oneY, 1, config.learningWeight(), box.startsView(),
-                box.endsView(), environment().random());
+        counters.failedFits += modelUpdate.update(c.model(), oneX, oneY, 1, config.learningWeight(),
+                box.startsView(), box.endsView(), environment().random());
         c.absorbed();
     }
 
     void learnEndogenous(ContextAgent best, double[][] xs, double[][] ys, int count) {
         ValidityBox box = best.box();
-        counters.failedFits += best.model().update(xs, ys, count, config.endogenousWeight(), box.startsView(),
-                box.endsView(), environment().random());
+        counters.failedFits += modelUpdate.update(best.model(), xs, ys, count, config.endogenousWeight(),
+                box.startsView(), box.endsView(), environment().random());
     }
 
     void judged(ContextAgent c, boolean good, double error) {

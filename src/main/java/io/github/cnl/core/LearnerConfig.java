@@ -1,5 +1,6 @@
 package io.github.cnl.core;
 
+import io.github.cnl.core.model.UpdateWeighting;
 import java.util.Arrays;
 import java.util.Objects;
 
@@ -27,6 +28,10 @@ import java.util.Objects;
  * @param perceptionRanges the perception ranges fixed by the user, whose spans replace the spans
  *     seen in every scale (docs/SPECIFICATION.md §4); null, the default, to measure the spans from the
  *     data as the paper does
+ * @param updateWeighting how a model update gives its situations their weight
+ *     ({@link UpdateWeighting#ARTIFICIAL_SITUATIONS}, the paper's form, by default)
+ * @param neighborhoodCap the most neighbours a cycle activates and asks for endogenous situations, the
+ *     nearest to the situation kept; {@value #NO_NEIGHBORHOOD_CAP} for none (the paper: the radius only)
  */
 public record LearnerConfig(
         int perceptions,
@@ -39,7 +44,9 @@ public record LearnerConfig(
         int youngSituations,
         PredictionError predictionError,
         long seed,
-        PerceptionRanges perceptionRanges) {
+        PerceptionRanges perceptionRanges,
+        UpdateWeighting updateWeighting,
+        int neighborhoodCap) {
 
     /** The paper's error margin in the arm study. */
     public static final double DEFAULT_ERROR_MARGIN = 1.0;
@@ -55,6 +62,8 @@ public record LearnerConfig(
      * seconds and then all the memory per cycle for a change of the model below 0.1 %.
      */
     public static final double MIN_WEIGHT = 1e-3;
+    /** The {@link #neighborhoodCap()} that caps nothing: the neighbourhood is the paper's radius only. */
+    public static final int NO_NEIGHBORHOOD_CAP = 0;
 
     /**
      * Validates every parameter; the messages name the parameter and the accepted range.
@@ -73,6 +82,9 @@ public record LearnerConfig(
      * @param seed the only source of randomness
      * @param perceptionRanges the perception ranges fixed by the user, one per perception, or null to
      *     measure the spans from the data (the paper's)
+     * @param updateWeighting how a model update gives its situations their weight
+     * @param neighborhoodCap the most neighbours kept, the nearest, &ge; 1, or {@value #NO_NEIGHBORHOOD_CAP}
+     *     for none
      * @throws IllegalArgumentException naming the first parameter out of its range
      */
     public LearnerConfig {
@@ -108,11 +120,14 @@ public record LearnerConfig(
             throw new IllegalArgumentException("perceptionRanges must hold one range per perception (" + perceptions
                     + "), got " + perceptionRanges.perceptions());
         }
+        Objects.requireNonNull(updateWeighting, "updateWeighting");
+        checkNeighborhoodCap(neighborhoodCap);
     }
 
     /**
-     * A configuration whose spans are measured from the data (no fixed perception ranges), validated
-     * as the canonical constructor does.
+     * A configuration with spans measured from the data (no fixed perception ranges), the paper's
+     * update ({@link UpdateWeighting#ARTIFICIAL_SITUATIONS}) and no neighbourhood cap, validated as the
+     * canonical constructor does.
      *
      * @param perceptions number of perceptions n, at least 1
      * @param outputs number of outputs m, at least 1
@@ -132,7 +147,8 @@ public record LearnerConfig(
             double neighborhoodMultiplier, double endogenousWeight, double learningWeight, int youngSituations,
             PredictionError predictionError, long seed) {
         this(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier, endogenousWeight,
-                learningWeight, youngSituations, predictionError, seed, null);
+                learningWeight, youngSituations, predictionError, seed, null, UpdateWeighting.ARTIFICIAL_SITUATIONS,
+                NO_NEIGHBORHOOD_CAP);
     }
 
     /**
@@ -170,6 +186,18 @@ public record LearnerConfig(
             throw new IllegalArgumentException("learningWeight must be in [" + MIN_WEIGHT + ", 1], got " + w
                     + " (a weight w costs about (1 - w) / w rows per update)");
         }
+    }
+
+    private static void checkNeighborhoodCap(int cap) {
+        if (cap < 0) {
+            throw new IllegalArgumentException("neighborhoodCap must be >= 1, or " + NO_NEIGHBORHOOD_CAP
+                    + " for none, got " + cap);
+        }
+    }
+
+    /** @return whether the neighbourhood is capped in count ({@code neighborhoodCap > 0}) */
+    public boolean neighborhoodCapped() {
+        return neighborhoodCap != NO_NEIGHBORHOOD_CAP;
     }
 
     private static void checkMargin(double margin, String name) {
@@ -223,14 +251,15 @@ public record LearnerConfig(
                 && Double.compare(endogenousWeight, c.endogenousWeight) == 0
                 && Double.compare(learningWeight, c.learningWeight) == 0
                 && youngSituations == c.youngSituations && predictionError == c.predictionError && seed == c.seed
-                && Objects.equals(perceptionRanges, c.perceptionRanges);
+                && Objects.equals(perceptionRanges, c.perceptionRanges)
+                && updateWeighting == c.updateWeighting && neighborhoodCap == c.neighborhoodCap;
     }
 
     @Override
     public int hashCode() {
         return Objects.hash(perceptions, outputs, Arrays.hashCode(errorMargins), precisionRange,
                 neighborhoodMultiplier, endogenousWeight, learningWeight, youngSituations, predictionError, seed,
-                perceptionRanges);
+                perceptionRanges, updateWeighting, neighborhoodCap);
     }
 
     @Override
@@ -239,7 +268,8 @@ public record LearnerConfig(
                 + Arrays.toString(errorMargins) + ", precisionRange=" + precisionRange + ", neighborhoodMultiplier="
                 + neighborhoodMultiplier + ", endogenousWeight=" + endogenousWeight + ", learningWeight="
                 + learningWeight + ", youngSituations=" + youngSituations + ", predictionError=" + predictionError
-                + ", seed=" + seed + (perceptionRanges == null ? "" : ", perceptionRanges=" + perceptionRanges) + "]";
+                + ", seed=" + seed + (perceptionRanges == null ? "" : ", perceptionRanges=" + perceptionRanges)
+                + ", updateWeighting=" + updateWeighting + ", neighborhoodCap=" + neighborhoodCap + "]";
     }
 
     /** @return a builder with the paper's defaults and no number of perceptions yet */
@@ -265,6 +295,8 @@ public record LearnerConfig(
         b.predictionError = predictionError;
         b.seed = seed;
         b.perceptionRanges = perceptionRanges;
+        b.updateWeighting = updateWeighting;
+        b.neighborhoodCap = neighborhoodCap;
         return b;
     }
 
@@ -277,7 +309,8 @@ public record LearnerConfig(
      * Builds a {@link LearnerConfig}. Each setter checks its argument at once and throws
      * {@link IllegalArgumentException} naming it; {@link #build()} requires the number of
      * perceptions. Defaults: one output, ε = 1 for every output, ρ = 0.03, k_N = 0, w_endo = 0.1, w_exo = 0.1,
-     * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0.
+     * youngSituations = n + 3, {@link PredictionError#ABSOLUTE}, seed 0,
+     * {@link UpdateWeighting#ARTIFICIAL_SITUATIONS}, no neighbourhood cap.
      */
     public static final class Builder {
         private int perceptions = -1;
@@ -292,6 +325,8 @@ public record LearnerConfig(
         private PredictionError predictionError = PredictionError.ABSOLUTE;
         private long seed;
         private PerceptionRanges perceptionRanges;
+        private UpdateWeighting updateWeighting = UpdateWeighting.ARTIFICIAL_SITUATIONS;
+        private int neighborhoodCap = NO_NEIGHBORHOOD_CAP;
 
         private Builder() {
         }
@@ -445,6 +480,26 @@ public record LearnerConfig(
         }
 
         /**
+         * @param weighting how a model update gives its situations their weight
+         * @return this builder
+         */
+        public Builder updateWeighting(UpdateWeighting weighting) {
+            this.updateWeighting = Objects.requireNonNull(weighting, "updateWeighting");
+            return this;
+        }
+
+        /**
+         * @param cap the most neighbours a cycle keeps, the nearest to the situation, &ge; 1, or
+         *     {@value LearnerConfig#NO_NEIGHBORHOOD_CAP} for none (the paper's radius only)
+         * @return this builder
+         */
+        public Builder neighborhoodCap(int cap) {
+            checkNeighborhoodCap(cap);
+            this.neighborhoodCap = cap;
+            return this;
+        }
+
+        /**
          * @return the configuration
          * @throws IllegalStateException if the number of perceptions was not set, or
          *     {@link #errorMargins(double...)} gave another number of margins than of outputs, or
@@ -470,7 +525,8 @@ public record LearnerConfig(
             }
             int young = youngSituations >= 0 ? youngSituations : perceptions + 3;
             return new LearnerConfig(perceptions, outputs, margins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, young, predictionError, seed, perceptionRanges);
+                    endogenousWeight, learningWeight, young, predictionError, seed, perceptionRanges, updateWeighting,
+                    neighborhoodCap);
         }
     }
 }

@@ -101,7 +101,7 @@ public enum ComparisonMethod {
                 : AnswerRule.PAPER;
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION), kN,
                 cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(seed)), rule);
+                LearnerInverseModel.learnerSeed(seed)), rule, config -> ArmStudies.withOptions(config, cell));
     }
 
     /**

@@ -42,7 +42,8 @@ final class OriginalSweepExperience {
         PlanarArm arm = data.arm();
         LearnerInverseModel model = new LearnerInverseModel("learner", arm, new LearnerInverseModel.Parameters(
                 cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
-                cell.get(ArmAxes.ENDOGENOUS_WEIGHT), LearnerInverseModel.learnerSeed(seed)), rule);
+                cell.get(ArmAxes.ENDOGENOUS_WEIGHT), LearnerInverseModel.learnerSeed(seed)), rule,
+                config -> ArmStudies.withOptions(config, cell));
         long t0 = System.nanoTime();
         model.train(data.training());
         long t1 = System.nanoTime();
