@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.TreeSet;
 
 /**
  * The paper's Figures 5 to 9 (docs/SPECIFICATION.md §12) drawn from any sweep's {@code episodes.csv}: the
@@ -18,7 +19,10 @@ import java.util.Optional;
  *       precision range (1 % and 3 %); drawn only for a sweep with at least two arm sizes;</li>
  *   <li>{@code fig6-error-vs-neighborhood-2-3-6.png}, {@code fig7-error-vs-neighborhood-10-20-30.png}:
  *       at &rho; = 3 %, mean error against the cell's mean neighbourhood size, one series per
- *       number of joints, points in the order of k_N;</li>
+ *       number of joints, points in the order of k_N; Fig. 6 draws the arms of at most 6 joints,
+ *       Fig. 7 the larger ones, and the file names say which (the paper's grid gives these names,
+ *       a sweep of 4, 6 and 10 joints {@code fig6-error-vs-neighborhood-4-6.png} and
+ *       {@code fig7-error-vs-neighborhood-10.png});</li>
  *   <li>{@code fig8-error-vs-endogenous-2-3-6.png}, {@code fig9-error-vs-endogenous-10-20-30.png}:
  *       the same against the mean number of endogenous learning situations kept.</li>
  * </ul>
@@ -29,6 +33,9 @@ import java.util.Optional;
 public final class PaperFigures {
 
     private static final System.Logger LOG = System.getLogger(PaperFigures.class.getName());
+
+    /** The largest arm drawn with the small arms (Figs. 6 and 8), as the paper draws 2, 3 and 6 joints. */
+    static final int SMALL_ARM = 6;
 
     /** One figure of the paper: its file name and how to draw it. */
     record Spec(String fileName, String cells, SweepFigure figure) {
@@ -55,7 +62,7 @@ public final class PaperFigures {
         Objects.requireNonNull(outDir, "outDir");
         CsvTable episodes = CsvTable.read(sweepDir.resolve("episodes.csv"));
         List<Path> written = new ArrayList<>();
-        for (Spec spec : specs()) {
+        for (Spec spec : specs(episodes)) {
             Optional<Path> png = spec.figure().write(episodes, outDir.resolve(spec.fileName()));
             if (png.isPresent()) {
                 written.add(png.get());
@@ -67,8 +74,36 @@ public final class PaperFigures {
         return List.copyOf(written);
     }
 
-    /** @return the five figures, in order */
+    /** @return the five figures of the paper's grid (arms of 2, 3 and 6 joints, and of 10, 20 and 30), in order */
     static List<Spec> specs() {
+        return specs(new double[] {2, 3, 6}, new double[] {10, 20, 30});
+    }
+
+    /**
+     * The figures of a sweep: Figs. 6 and 8 draw its arms of at most {@value #SMALL_ARM} joints, Figs. 7
+     * and 9 the larger ones, as the paper splits 2, 3, 6 from 10, 20, 30; each file is named by the
+     * arm sizes it draws, so a sweep of 4, 6 and 10 joints writes {@code fig6-error-vs-neighborhood-4-6.png}
+     * and {@code fig7-error-vs-neighborhood-10.png}.
+     *
+     * @param episodes a sweep's rows
+     * @return its five figures, in order
+     */
+    static List<Spec> specs(CsvTable episodes) {
+        TreeSet<Double> joints = new TreeSet<>();
+        if (episodes.has("joints") && episodes.has("precision")) {
+            for (int row = 0; row < episodes.size(); row++) {
+                if (episodes.number(row, "precision") == 0.03) {
+                    joints.add(episodes.number(row, "joints"));
+                }
+            }
+        }
+        double[] small = joints.headSet((double) SMALL_ARM, true).stream().mapToDouble(Double::doubleValue).toArray();
+        double[] large = joints.tailSet((double) SMALL_ARM, false).stream().mapToDouble(Double::doubleValue).toArray();
+        return specs(small.length == 0 ? new double[] {2, 3, 6} : small,
+                large.length == 0 ? new double[] {10, 20, 30} : large);
+    }
+
+    private static List<Spec> specs(double[] small, double[] large) {
         return List.of(
                 new Spec("fig5-error-vs-joints.png", "k_N = 0 and precision 0.01 or 0.03 at two or more arm sizes",
                         SweepFigure.builder("joints", "precision")
@@ -78,10 +113,18 @@ public final class PaperFigures {
                                 .dodge(0.3)
                                 .title("Goal error against arm size, without cooperation (k_N = 0)")
                                 .build()),
-                neighbourhood("fig6-error-vs-neighborhood-2-3-6.png", 2, 3, 6),
-                neighbourhood("fig7-error-vs-neighborhood-10-20-30.png", 10, 20, 30),
-                endogenous("fig8-error-vs-endogenous-2-3-6.png", 2, 3, 6),
-                endogenous("fig9-error-vs-endogenous-10-20-30.png", 10, 20, 30));
+                neighbourhood("fig6-error-vs-neighborhood-" + names(small) + ".png", small),
+                neighbourhood("fig7-error-vs-neighborhood-" + names(large) + ".png", large),
+                endogenous("fig8-error-vs-endogenous-" + names(small) + ".png", small),
+                endogenous("fig9-error-vs-endogenous-" + names(large) + ".png", large));
+    }
+
+    private static String names(double... joints) {
+        StringBuilder s = new StringBuilder();
+        for (double j : joints) {
+            s.append(s.length() == 0 ? "" : "-").append(Columns.number(j));
+        }
+        return s.toString();
     }
 
     private static Spec neighbourhood(String file, double... joints) {

@@ -45,9 +45,9 @@ class PaperFiguresTest {
         SyntheticEpisodes.write(dir.resolve("episodes.csv"), new int[] {3}, new double[] {0.03}, new int[] {0, 8}, 2,
                 false);
         List<Path> written = PaperFigures.writeAll(dir, dir.resolve("out"));
-        assertEquals(List.of("fig6-error-vs-neighborhood-2-3-6.png", "fig8-error-vs-endogenous-2-3-6.png"),
+        assertEquals(List.of("fig6-error-vs-neighborhood-3.png", "fig8-error-vs-endogenous-3.png"),
                 names(written), "Fig. 5 of one arm size would be a single point");
-        for (PaperFigures.Spec spec : PaperFigures.specs()) {
+        for (PaperFigures.Spec spec : PaperFigures.specs(CsvTable.read(dir.resolve("episodes.csv")))) {
             if (spec.fileName().startsWith("fig6")) {
                 assertEquals("Goal error against neighbourhood size, 3 joints", spec.figure()
                         .chart(CsvTable.read(dir.resolve("episodes.csv"))).orElseThrow().getTitle().getText());
@@ -67,9 +67,20 @@ class PaperFiguresTest {
         SyntheticEpisodes.write(dir.resolve("episodes.csv"), new int[] {2, 3}, new double[] {0.03},
                 new int[] {0, 4}, 2, false);
         List<Path> written = PaperFigures.writeAll(dir, dir.resolve("out"));
-        assertEquals(List.of("fig5-error-vs-joints.png", "fig6-error-vs-neighborhood-2-3-6.png",
-                "fig8-error-vs-endogenous-2-3-6.png"), names(written));
-        assertTrue(Files.notExists(dir.resolve("out/fig7-error-vs-neighborhood-10-20-30.png")));
+        assertEquals(List.of("fig5-error-vs-joints.png", "fig6-error-vs-neighborhood-2-3.png",
+                "fig8-error-vs-endogenous-2-3.png"), names(written));
+        try (Stream<Path> files = Files.list(dir.resolve("out"))) {
+            assertTrue(files.noneMatch(f -> f.getFileName().toString().startsWith("fig7")), "no arm of more than 6 joints");
+        }
+    }
+
+    @Test
+    void writeAll_otherArmSizes_namesEachFigureByTheArmsItDraws() throws IOException {
+        SyntheticEpisodes.write(dir.resolve("episodes.csv"), new int[] {4, 6, 10}, new double[] {0.03},
+                new int[] {0, 8}, 2, false);
+        assertEquals(List.of("fig5-error-vs-joints.png", "fig6-error-vs-neighborhood-4-6.png", "fig7-error-vs-neighborhood-10.png",
+                "fig8-error-vs-endogenous-4-6.png", "fig9-error-vs-endogenous-10.png"),
+                names(PaperFigures.writeAll(dir, dir.resolve("out"))));
     }
 
     @Test
