@@ -1,0 +1,456 @@
+package io.github.cnl.bench;
+
+import io.github.cnl.core.ContextLearner;
+import io.github.cnl.core.ContextSnapshot;
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerListener;
+import io.github.cnl.core.SeededRandom;
+import io.github.cnl.experiment.cli.CnlCommand;
+import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.InverseKinematicsTask;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.SpatialArm;
+import io.github.cnl.tasks.reach.FitSettings;
+import io.github.cnl.tasks.reach.ReachSettings;
+import io.github.cnl.tasks.reach.Reacher;
+import io.github.cnl.tasks.table.CsvTables;
+import io.github.cnl.tasks.table.InvalidTableException;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringReader;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.function.Consumer;
+import picocli.CommandLine;
+
+/**
+ * The enumerated kinds of bad call a user can make on the public API and the command line, each
+ * with the exception it must raise and a word its message must hold (the argument's name).
+ */
+final class BadInputCatalogue {
+
+    private BadInputCatalogue() {
+    }
+
+    /** A bad call on the fixture. */
+    @FunctionalInterface
+    interface Call {
+        void run(Fixture f) throws Exception;
+    }
+
+    /**
+     * One kind of bad call.
+     *
+     * @param group what it attacks
+     * @param name what it does
+     * @param names a word the message must hold
+     * @param expected the exception it must throw
+     * @param call the call
+     * @param legitimate the part of the call that commits (null: none), replayed on a copy to get the
+     *     state expected afterwards
+     */
+    record Case(String group, String name, String names, Class<? extends Throwable> expected, Call call,
+            Consumer<ContextLearner> legitimate) {
+    }
+
+    /** A command line refused with exit code 2 and one line on stderr (the message). */
+    static final class CliRefusal extends Exception {
+        private static final long serialVersionUID = 1L;
+
+        CliRefusal(String line) {
+            super(line);
+        }
+    }
+
+    /**
+     * The learners attacked: {@code trained} (3 perceptions, 1 output, k_N 4, 200 situations),
+     * {@code multi} (2 perceptions, 2 outputs, 200 situations), {@code empty} (nothing learnt), a good
+     * saved file and scratch paths.
+     */
+    record Fixture(ContextLearner trained, ContextLearner multi, ContextLearner empty, SeededRandom stream,
+            Path dir, Path goodFile, Path outDir) {
+
+        static Fixture create(Path dir, long seed) throws IOException {
+            SeededRandom stream = new SeededRandom(seed);
+            ContextLearner trained = new ContextLearner(LearnerConfig.builder().perceptions(3).errorMargin(0.05)
+                    .neighborhoodMultiplier(4).seed(seed + 1).build());
+            ContextLearner multi = new ContextLearner(LearnerConfig.builder().perceptions(2).outputs(2)
+                    .errorMargins(0.05, 0.1).seed(seed + 2).build());
+            ContextLearner empty = new ContextLearner(LearnerConfig.builder().perceptions(3).seed(seed + 3).build());
+            Fixture f = new Fixture(trained, multi, empty, stream, dir, dir.resolve("good.json"), dir.resolve("out"));
+            for (int k = 0; k < 200; k++) {
+                f.learnOne();
+                double x = stream.nextDouble();
+                double y = stream.nextDouble();
+                multi.learn(new double[] {x, y}, new double[] {x + y, x * y});
+            }
+            LearnerFile.save(trained, f.goodFile);
+            return f;
+        }
+
+        /** One situation of the smooth function on {@code trained}. */
+        void learnOne() {
+            double[] p = point(stream);
+            trained.learn(p, smooth(p));
+        }
+
+        static double[] point(SeededRandom r) {
+            return new double[] {r.nextDouble(), r.nextDouble(), r.nextDouble()};
+        }
+
+        static double smooth(double[] p) {
+            return Math.sin(3 * p[0]) + p[1] * p[2];
+        }
+    }
+
+    private static final double[] P = {0.5, 0.5, 0.5};
+
+    /** @return every kind, in a fixed order */
+    static List<Case> cases() {
+        List<Case> c = new ArrayList<>();
+        config(c);
+        learn(c);
+        exploit(c);
+        snapshot(c);
+        listeners(c);
+        files(c);
+        csv(c);
+        arm(c);
+        reach(c);
+        cli(c);
+        return c;
+    }
+
+    private static void add(List<Case> c, String group, String name, String names, Class<? extends Throwable> e,
+            Call call) {
+        c.add(new Case(group, name, names, e, call, null));
+    }
+
+    private static final Class<IllegalArgumentException> IAE = IllegalArgumentException.class;
+    private static final Class<IllegalStateException> ISE = IllegalStateException.class;
+    private static final Class<NullPointerException> NPE = NullPointerException.class;
+
+    private static LearnerConfig.Builder b() {
+        return LearnerConfig.builder().perceptions(3);
+    }
+
+    private static void config(List<Case> c) {
+        String g = "config";
+        add(c, g, "perceptions(0)", "perceptions", IAE, f -> b().perceptions(0));
+        add(c, g, "perceptions(-1)", "perceptions", IAE, f -> b().perceptions(-1));
+        add(c, g, "outputs(0)", "outputs", IAE, f -> b().outputs(0));
+        add(c, g, "build() without perceptions", "perceptions", ISE, f -> LearnerConfig.builder().build());
+        for (double v : new double[] {Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, -1, 0}) {
+            add(c, g, "errorMargin(" + v + ")", "errorMargin", IAE, f -> b().errorMargin(v));
+        }
+        add(c, g, "errorMargins() none", "errorMargins", IAE, f -> b().errorMargins());
+        add(c, g, "errorMargins(null)", "errorMargins", NPE, f -> b().errorMargins((double[]) null));
+        add(c, g, "errorMargins(0.1, NaN)", "errorMargins[1]", IAE, f -> b().errorMargins(0.1, Double.NaN));
+        add(c, g, "errorMargins of length 2 for 1 output", "errorMargins", ISE,
+                f -> b().errorMargins(0.1, 0.2).build());
+        add(c, g, "errorMargins of length 1 for 3 outputs", "errorMargins", ISE,
+                f -> b().outputs(3).errorMargins(0.1).build());
+        for (double v : new double[] {Double.NaN, Double.POSITIVE_INFINITY, -0.1, 0, 1.5}) {
+            add(c, g, "precisionRange(" + v + ")", "precisionRange", IAE, f -> b().precisionRange(v));
+        }
+        for (double v : new double[] {Double.NaN, Double.POSITIVE_INFINITY, -1}) {
+            add(c, g, "neighborhoodMultiplier(" + v + ")", "neighborhoodMultiplier", IAE,
+                    f -> b().neighborhoodMultiplier(v));
+        }
+        for (double v : new double[] {Double.NaN, Double.NEGATIVE_INFINITY, -0.1, 0, 1e-8, 1, 2}) {
+            add(c, g, "endogenousWeight(" + v + ")", "endogenousWeight", IAE, f -> b().endogenousWeight(v));
+        }
+        for (double v : new double[] {Double.NaN, Double.POSITIVE_INFINITY, 0, 1e-7, 1.5}) {
+            add(c, g, "learningWeight(" + v + ")", "learningWeight", IAE, f -> b().learningWeight(v));
+        }
+        add(c, g, "youngSituations(-1)", "youngSituations", IAE, f -> b().youngSituations(-1));
+        add(c, g, "predictionError(null)", "predictionError", NPE, f -> b().predictionError(null));
+        add(c, g, "perceptionRanges lengths 2 and 1", "perceptionRanges", IAE,
+                f -> b().perceptionRanges(new double[] {0, 0}, new double[] {1}));
+        add(c, g, "perceptionRanges empty", "perceptionRanges", IAE,
+                f -> b().perceptionRanges(new double[0], new double[0]));
+        add(c, g, "perceptionRanges min = max", "perceptionRanges", IAE,
+                f -> b().perceptionRanges(new double[] {0, 1, 0}, new double[] {1, 1, 1}));
+        add(c, g, "perceptionRanges NaN", "perceptionRanges", IAE,
+                f -> b().perceptionRanges(new double[] {0, Double.NaN, 0}, new double[] {1, 1, 1}));
+        add(c, g, "perceptionRanges infinite", "perceptionRanges", IAE,
+                f -> b().perceptionRanges(new double[] {0, 0, 0}, new double[] {1, Double.POSITIVE_INFINITY, 1}));
+        add(c, g, "perceptionRanges 2 for 3 perceptions", "perceptionRanges", ISE,
+                f -> b().perceptionRanges(new double[] {0, 0}, new double[] {1, 1}).build());
+        add(c, g, "config.errorMargin(5)", "output", IAE, f -> f.trained().config().errorMargin(5));
+        add(c, g, "new ContextLearner(null)", "config", NPE, f -> new ContextLearner(null));
+        add(c, g, "fromState(null)", "state", NPE, f -> ContextLearner.fromState(null));
+    }
+
+    private static void learn(List<Case> c) {
+        String g = "learn";
+        add(c, g, "learn(P of 2)", "perceptions", IAE, f -> f.trained().learn(new double[] {0.1, 0.2}, 1));
+        add(c, g, "learn(P of 4)", "perceptions", IAE, f -> f.trained().learn(new double[] {0.1, 0.2, 0.3, 0.4}, 1));
+        add(c, g, "learn(P of 0)", "perceptions", IAE, f -> f.trained().learn(new double[0], 1));
+        add(c, g, "learn(null, 1)", "perceptions", IAE, f -> f.trained().learn(null, 1));
+        add(c, g, "learn(P with NaN)", "perception 1", IAE, f -> f.trained().learn(new double[] {0.1, Double.NaN, 0.3}, 1));
+        add(c, g, "learn(P with +Inf)", "perception 2", IAE,
+                f -> f.trained().learn(new double[] {0.1, 0.2, Double.POSITIVE_INFINITY}, 1));
+        add(c, g, "learn(P with -Inf)", "perception 0", IAE,
+                f -> f.trained().learn(new double[] {Double.NEGATIVE_INFINITY, 0.2, 0.3}, 1));
+        add(c, g, "learn(P with 1e101 > MAX_MAGNITUDE)", "perception 0", IAE,
+                f -> f.trained().learn(new double[] {1e101, 0.2, 0.3}, 1));
+        add(c, g, "learn(P with -Double.MAX_VALUE)", "perception 1", IAE,
+                f -> f.trained().learn(new double[] {0.1, -Double.MAX_VALUE, 0.3}, 1));
+        add(c, g, "learn(P, NaN)", "oracle", IAE, f -> f.trained().learn(P, Double.NaN));
+        add(c, g, "learn(P, +Inf)", "oracle", IAE, f -> f.trained().learn(P, Double.POSITIVE_INFINITY));
+        add(c, g, "learn(P, 1e101)", "oracle", IAE, f -> f.trained().learn(P, 1e101));
+        add(c, g, "learn(P, oracle of 2)", "oracle", IAE, f -> f.trained().learn(P, new double[] {1, 2}));
+        add(c, g, "learn(P, oracle of 0)", "oracle", IAE, f -> f.trained().learn(P, new double[0]));
+        add(c, g, "learn(P, null oracle)", "oracle", IAE, f -> f.trained().learn(P, (double[]) null));
+        add(c, g, "learn(P, {NaN})", "oracle", IAE, f -> f.trained().learn(P, new double[] {Double.NaN}));
+        add(c, g, "2 outputs: learn(P, one value)", "outputs", ISE, f -> f.multi().learn(new double[] {0.1, 0.2}, 1));
+        add(c, g, "2 outputs: learn(P, {1, NaN})", "oracle 1", IAE,
+                f -> f.multi().learn(new double[] {0.1, 0.2}, new double[] {1, Double.NaN}));
+        add(c, g, "2 outputs: learn(P, {1, -1e200})", "oracle 1", IAE,
+                f -> f.multi().learn(new double[] {0.1, 0.2}, new double[] {1, -1e200}));
+    }
+
+    private static void exploit(List<Case> c) {
+        String g = "exploit";
+        add(c, g, "predict(P of 2)", "perceptions", IAE, f -> f.trained().predict(new double[] {0.1, 0.2}));
+        add(c, g, "predict(P of 4)", "perceptions", IAE, f -> f.trained().predict(new double[] {0.1, 0.2, 0.3, 0.4}));
+        add(c, g, "predict(null)", "perceptions", IAE, f -> f.trained().predict(null));
+        add(c, g, "predict(P with NaN)", "perception 0", IAE, f -> f.trained().predict(new double[] {Double.NaN, 0, 0}));
+        add(c, g, "predict before anything learnt", "learnt", ISE, f -> f.empty().predict(P));
+        add(c, g, "2 outputs: predict(P)", "predictAll", ISE, f -> f.multi().predict(new double[] {0.1, 0.2}));
+        add(c, g, "predictAll(P of 1)", "perceptions", IAE, f -> f.multi().predictAll(new double[] {0.1}));
+        add(c, g, "predictAll(P with Inf)", "perception 1", IAE,
+                f -> f.multi().predictAll(new double[] {0.1, Double.POSITIVE_INFINITY}));
+        add(c, g, "predictAll before anything learnt", "learnt", ISE, f -> f.empty().predictAll(P));
+        add(c, g, "exploitFull(P of 2)", "perceptions", IAE, f -> f.trained().exploitFull(new double[] {0.1, 0.2}));
+        add(c, g, "exploit index 3 of 3", "givenIndices", IAE,
+                f -> f.trained().exploit(new int[] {3}, new double[] {0.1}));
+        add(c, g, "exploit index -1", "givenIndices", IAE,
+                f -> f.trained().exploit(new int[] {-1}, new double[] {0.1}));
+        add(c, g, "exploit repeated indices", "givenIndices", IAE,
+                f -> f.trained().exploit(new int[] {0, 0}, new double[] {0.1, 0.2}));
+        add(c, g, "exploit lengths 2 and 1", "givenValues", IAE,
+                f -> f.trained().exploit(new int[] {0, 1}, new double[] {0.1}));
+        add(c, g, "exploit no index", "givenIndices", IAE, f -> f.trained().exploit(new int[0], new double[0]));
+        add(c, g, "exploit NaN value", "NaN", IAE, f -> f.trained().exploit(new int[] {1}, new double[] {Double.NaN}));
+        add(c, g, "exploit null indices", "givenIndices", IAE, f -> f.trained().exploit(null, new double[] {0.1}));
+        add(c, g, "exploit before anything learnt", "learnt", ISE,
+                f -> f.empty().exploit(new int[] {0}, new double[] {0.1}));
+        add(c, g, "exploitAsOriginal index 5", "givenIndices", IAE,
+                f -> f.trained().exploitAsOriginal(new int[] {5}, new double[] {0.1}));
+        add(c, g, "exploitAsOriginal repeated indices", "givenIndices", IAE,
+                f -> f.trained().exploitAsOriginal(new int[] {1, 1}, new double[] {0.1, 0.2}));
+        add(c, g, "exploitAsOriginal Inf value", "finite", IAE,
+                f -> f.trained().exploitAsOriginal(new int[] {0}, new double[] {Double.NEGATIVE_INFINITY}));
+        add(c, g, "exploitAsOriginal before anything learnt", "learnt", ISE,
+                f -> f.empty().exploitAsOriginal(new int[] {0}, new double[] {0.1}));
+    }
+
+    private static ContextSnapshot first(Fixture f) {
+        return f.trained().snapshot().contexts().get(0);
+    }
+
+    private static void snapshot(List<Case> c) {
+        String g = "snapshot";
+        add(c, g, "ContextSnapshot.predict(P of 2)", "perceptions", IAE, f -> first(f).predict(new double[] {0.1, 0.2}));
+        add(c, g, "ContextSnapshot.predict(P of 4)", "perceptions", IAE,
+                f -> first(f).predict(new double[] {0.1, 0.2, 0.3, 0.4}));
+        add(c, g, "ContextSnapshot.predict(output 1 of 1)", "output", IAE, f -> first(f).predict(1, P));
+        add(c, g, "ContextSnapshot.start(3)", "index", IAE, f -> first(f).start(3));
+        add(c, g, "ContextSnapshot.coefficients(-1)", "output", IAE, f -> first(f).coefficients(-1));
+    }
+
+    private static void listeners(List<Case> c) {
+        String g = "listener";
+        double[] p = {0.31, 0.62, 0.93};
+        double o = Fixture.smooth(p);
+        c.add(new Case(g, "learn from onCycleEnd", "listener", ISE, f -> withListener(f, new LearnerListener() {
+            @Override
+            public void onCycleEnd(long cycle) {
+                f.trained().learn(P, 1);
+            }
+        }, p, o), copy -> copy.learn(p, o)));
+        c.add(new Case(g, "learn from onJudged", "listener", ISE, f -> withListener(f, new LearnerListener() {
+            @Override
+            public void onJudged(long contextId, boolean good, double error) {
+                f.trained().learn(P, 1);
+            }
+        }, p, o), copy -> copy.learn(p, o)));
+        c.add(new Case(g, "listener throwing from onCycleEnd", "boom", IllegalStateException.class,
+                f -> withListener(f, new LearnerListener() {
+                    @Override
+                    public void onCycleEnd(long cycle) {
+                        throw new IllegalStateException("boom from a listener");
+                    }
+                }, p, o), copy -> copy.learn(p, o)));
+        add(c, g, "addListener(null)", "listener", NPE, f -> f.trained().addListener(null));
+    }
+
+    private static void withListener(Fixture f, LearnerListener l, double[] p, double o) {
+        f.trained().addListener(l);
+        try {
+            f.trained().learn(p, o);
+        } finally {
+            f.trained().removeListener(l);
+        }
+    }
+
+    private static void files(List<Case> c) {
+        String g = "file";
+        Class<IOException> io = IOException.class;
+        add(c, g, "load a missing path", "missing.json", io, f -> LearnerFile.load(f.dir().resolve("missing.json")));
+        add(c, g, "load a directory", "dirfile", io, f -> {
+            Files.createDirectories(f.dir().resolve("dirfile"));
+            LearnerFile.load(f.dir().resolve("dirfile"));
+        });
+        add(c, g, "load an empty file", "empty.json", io, f -> LearnerFile.load(write(f, "empty.json", "")));
+        add(c, g, "load text that is not JSON", "text.json", io,
+                f -> LearnerFile.load(write(f, "text.json", "hello, world\n")));
+        add(c, g, "load JSON of another format", "format", io,
+                f -> LearnerFile.load(write(f, "other.json", "{\"format\": \"something-else\", \"version\": 2}\n")));
+        add(c, g, "load JSON of a future version", "version", io,
+                f -> LearnerFile.load(write(f, "future.json", Files.readString(f.goodFile())
+                        .replaceFirst("\"version\"\\s*:\\s*2", "\"version\": 9"))));
+        add(c, g, "load half of a file", "half.json", io, f -> {
+            byte[] all = Files.readAllBytes(f.goodFile());
+            Path half = f.dir().resolve("half.json");
+            Files.write(half, Arrays.copyOf(all, all.length / 2));
+            LearnerFile.load(half);
+        });
+        add(c, g, "read(file, 5) of a 3-perception file", "perceptions", io, f -> LearnerFile.read(f.goodFile(), 5));
+        add(c, g, "read(file, 0)", "expectedPerceptions", IAE, f -> LearnerFile.read(f.goodFile(), 0));
+        add(c, g, "save into a file's child", "good.json", io,
+                f -> LearnerFile.save(f.trained(), f.goodFile().resolve("child.json")));
+        add(c, g, "save(null, path)", "learner", NPE, f -> LearnerFile.save(null, f.dir().resolve("x.json")));
+    }
+
+    private static Path write(Fixture f, String name, String text) throws IOException {
+        Path file = f.dir().resolve(name);
+        Files.writeString(file, text, StandardCharsets.UTF_8);
+        return file;
+    }
+
+    private static void csv(List<Case> c) {
+        String g = "csv";
+        Class<InvalidTableException> bad = InvalidTableException.class;
+        add(c, g, "empty CSV", "empty", bad, f -> table(""));
+        add(c, g, "header only", "no row", bad, f -> table("x,y\n"));
+        add(c, g, "a row of 3 cells for 2 columns", "line 3", bad, f -> table("x,y\n1,2\n1,2,3\n"));
+        add(c, g, "a cell that is not a number", "abc", bad, f -> table("x,y\n1,abc\n"));
+        add(c, g, "a NaN cell", "NaN", bad, f -> table("x,y\n1,NaN\n"));
+        add(c, g, "an infinite cell", "Infinity", bad, f -> table("x,y\n1,Infinity\n"));
+        add(c, g, "an empty cell", "y", bad, f -> table("x,y\n1,\n"));
+        add(c, g, "a repeated column name", "x", bad, f -> table("x,x\n1,2\n"));
+        add(c, g, "a blank column name", "column", bad, f -> table("x,\n1,2\n"));
+        add(c, g, "read a missing CSV path", "nothere.csv", IOException.class,
+                f -> CsvTables.read(f.dir().resolve("nothere.csv")));
+    }
+
+    private static void table(String text) throws IOException {
+        CsvTables.read(new StringReader(text), "bad.csv");
+    }
+
+    private static void arm(List<Case> c) {
+        String g = "arm";
+        add(c, g, "PlanarArm.equalSegments(0, 50)", "joints", IAE, f -> PlanarArm.equalSegments(0, 50));
+        add(c, g, "PlanarArm.equalSegments(3, 0)", "totalLength", IAE, f -> PlanarArm.equalSegments(3, 0));
+        add(c, g, "PlanarArm.equalSegments(3, NaN)", "totalLength", IAE, f -> PlanarArm.equalSegments(3, Double.NaN));
+        add(c, g, "new PlanarArm({1, -1})", "segmentLengths[1]", IAE, f -> new PlanarArm(new double[] {1, -1}));
+        add(c, g, "new PlanarArm({1, 0})", "segmentLengths[1]", IAE, f -> new PlanarArm(new double[] {1, 0}));
+        add(c, g, "new PlanarArm({})", "segmentLengths", IAE, f -> new PlanarArm(new double[0]));
+        add(c, g, "InverseKinematicsTask of 1 joint", "joints", IAE,
+                f -> new InverseKinematicsTask(PlanarArm.equalSegments(1, 50)));
+        add(c, g, "ArmTask.planar(1)", "joints", IAE, f -> ArmTask.planar(1));
+        add(c, g, "ArmTask.planar(0)", "joints", IAE, f -> ArmTask.planar(0));
+        add(c, g, "new SpatialArm(0, 50)", "joints", IAE, f -> new SpatialArm(0, 50));
+        add(c, g, "new SpatialArm(3, -1)", "totalLength", IAE, f -> new SpatialArm(3, -1));
+        add(c, g, "PlanarArm.endEffector(angles of 2 for 3 joints)", "angles", IAE,
+                f -> PlanarArm.equalSegments(3, 50).endEffector(new double[] {0, 0}));
+    }
+
+    private static void reach(List<Case> c) {
+        String g = "reach";
+        add(c, g, "ReachSettings damping(-1)", "damping", IAE, f -> ReachSettings.builder().damping(-1));
+        add(c, g, "ReachSettings damping(NaN)", "damping", IAE, f -> ReachSettings.builder().damping(Double.NaN));
+        add(c, g, "ReachSettings candidates(0)", "candidates", IAE, f -> ReachSettings.builder().candidates(0));
+        add(c, g, "ReachSettings errorScale(0)", "errorScale", IAE, f -> ReachSettings.builder().errorScale(0));
+        add(c, g, "ReachSettings errorScale(NaN)", "errorScale", IAE,
+                f -> ReachSettings.builder().errorScale(Double.NaN));
+        add(c, g, "ReachSettings attempts(0)", "attempts", IAE, f -> ReachSettings.builder().attempts(0));
+        add(c, g, "ReachSettings tolerance(-1)", "tolerance", IAE, f -> ReachSettings.builder().tolerance(-1));
+        add(c, g, "ReachSettings tolerance(Inf)", "tolerance", IAE,
+                f -> ReachSettings.builder().tolerance(Double.POSITIVE_INFINITY));
+        add(c, g, "FitSettings neighbours 1", "neighbours", IAE, f -> new FitSettings(1, 0.5, 1e-3));
+        add(c, g, "FitSettings bandwidth 0", "bandwidth", IAE, f -> new FitSettings(16, 0, 1e-3));
+        add(c, g, "FitSettings ridge NaN", "ridge", IAE, f -> new FitSettings(16, 0.5, Double.NaN));
+        add(c, g, "Reacher.builder(0, 2)", "joints", IAE, f -> Reacher.builder(0, 2));
+        add(c, g, "Reacher.builder(3, 0)", "taskDimension", IAE, f -> Reacher.builder(3, 0));
+        add(c, g, "Reacher.learn(posture of 2 for 3 joints)", "posture", IAE,
+                f -> Reacher.builder(3, 2).build().learn(new double[] {0, 0}, new double[] {1, 1}));
+        add(c, g, "Reacher.learn(position with NaN)", "position", IAE,
+                f -> Reacher.builder(3, 2).build().learn(new double[] {0, 0, 0}, new double[] {1, Double.NaN}));
+    }
+
+    private static void cli(List<Case> c) {
+        String g = "cli";
+        String tiny = " --joints 2 --train 20 --exploit 5 --episodes 1 -q";
+        cliCase(c, "sweep --bogus", "--bogus", "sweep --out OUT --bogus" + tiny);
+        cliCase(c, "sweep --joints 0", "joints", "sweep --out OUT --train 20 --joints 0");
+        cliCase(c, "sweep --joints 2,x", "joints", "sweep --out OUT --train 20 --joints 2,x");
+        cliCase(c, "sweep --precision 2", "precision", "sweep --out OUT --precision 2" + tiny);
+        cliCase(c, "sweep --neighborhood -1", "neighborhood", "sweep --out OUT --neighborhood -1" + tiny);
+        cliCase(c, "sweep --episodes 0", "episodes", "sweep --out OUT --joints 2 --train 20 --episodes 0");
+        cliCase(c, "sweep --threads 0", "threads", "sweep --out OUT --threads 0" + tiny);
+        cliCase(c, "sweep --shard 3/2", "shard", "sweep --out OUT --shard 3/2" + tiny);
+        cliCase(c, "sweep --shard half", "shard", "sweep --out OUT --shard half" + tiny);
+        cliCase(c, "sweep --train 0", "train", "sweep --out OUT --joints 2 --exploit 5 --episodes 1 --train 0");
+        cliCase(c, "sweep --endogenous-weight 1", "endogenous", "sweep --out OUT --endogenous-weight 1" + tiny);
+        cliCase(c, "sweep --attempts 0", "attempts", "sweep --out OUT --attempts 0" + tiny);
+        cliCase(c, "sweep --exploitation newton", "exploitation", "sweep --out OUT --exploitation newton" + tiny);
+        cliCase(c, "sweep --out into a file", "not a directory", "sweep --out FILE" + tiny);
+        cliCase(c, "sweep --out under /proc", "/proc/x", "sweep --out /proc/x" + tiny);
+        cliCase(c, "run --attempts 0", "attempts", "run --attempts 0" + tiny);
+        cliCase(c, "run --exploitation newton", "exploitation", "run --exploitation newton" + tiny);
+        cliCase(c, "run --joints 1", "joints", "run --joints 1 --train 20 --exploit 5 --episodes 1");
+        cliCase(c, "compare --methods newton", "newton", "compare --out OUT --methods newton" + tiny);
+        cliCase(c, "compare --out into a file", "not a directory", "compare --out FILE" + tiny);
+        cliCase(c, "compare --attempts 0 with closed-loop only", "attempts",
+                "compare --out OUT --methods closed-loop --attempts 0" + tiny);
+        cliCase(c, "merge of a missing shard", "nowhere", "merge --out OUT nowhere");
+        cliCase(c, "figures with no --in", "--in", "figures");
+        cliCase(c, "predict --model missing.json", "missing.json", "predict --model MISSING --goal 1,1");
+        cliCase(c, "an unknown command", "nosuchcommand", "nosuchcommand");
+        cliCase(c, "demo --threads 0", "threads", "demo --out OUT --threads 0 -q");
+    }
+
+    private static void cliCase(List<Case> c, String name, String names, String args) {
+        add(c, "cli", name, names, CliRefusal.class, f -> cnl(f, args));
+    }
+
+    /** Runs the command line in-process; throws {@link CliRefusal} if it exits 2 with one line on stderr. */
+    private static void cnl(Fixture f, String args) throws Exception {
+        Path file = f.dir().resolve("FILE");
+        Files.writeString(file, "x");
+        String[] words = args.replace("OUT", f.outDir().toString()).replace("FILE", file.toString())
+                .replace("MISSING", f.dir().resolve("missing.json").toString()).split(" ");
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        CommandLine cl = CnlCommand.commandLine();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(err, true));
+        int code = cl.execute(words);
+        List<String> lines = err.toString().lines().toList();
+        if (code == CnlCommand.USAGE && lines.size() == 1 && out.toString().isEmpty()) {
+            throw new CliRefusal(lines.get(0));
+        }
+        throw new IllegalStateException("exit " + code + ", " + lines.size() + " stderr lines: "
+                + String.join(" | ", lines));
+    }
+}
