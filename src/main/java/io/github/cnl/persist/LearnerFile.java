@@ -6,6 +6,7 @@ import io.github.cnl.core.LearnerState;
 import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
@@ -324,7 +325,7 @@ public final class LearnerFile {
 
     private static Contents decode(Path file, int expectedPerceptions) throws IOException {
         JacksonCheck.require();
-        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+        try (InputStream in = open(file)) {
             return decode(in, file.toString(), expectedPerceptions);
         } catch (NoClassDefFoundError e) {
             throw JacksonCheck.missing(e);
@@ -350,8 +351,19 @@ public final class LearnerFile {
      * @throws IOException if it cannot be read, is not JSON or its root is not an object
      */
     static JsonObject readRoot(Path file, String kind) throws IOException {
-        try (InputStream in = new BufferedInputStream(Files.newInputStream(file))) {
+        try (InputStream in = open(file)) {
             return JsonObject.root(JsonInput.parse(in, file.toString()), file.toString(), kind);
         }
+    }
+
+    /**
+     * Opens a file to read it whole; a directory is refused at once with its path (reading one
+     * would fail with the system's bare "Is a directory").
+     */
+    private static InputStream open(Path file) throws IOException {
+        if (Files.isDirectory(file)) {
+            throw new FileSystemException(file.toString(), null, "is a directory, not a file");
+        }
+        return new BufferedInputStream(Files.newInputStream(file));
     }
 }

@@ -161,6 +161,16 @@ class LearnerFileTest {
     }
 
     @Test
+    void read_directory_throwsNamingThePath() throws IOException {
+        Path folder = Files.createDirectories(dir.resolve("folder.json"));
+        for (org.junit.jupiter.api.function.Executable read : List.<org.junit.jupiter.api.function.Executable>of(
+                () -> LearnerFile.read(folder), () -> LearnerFile.load(folder), () -> LearnerFile.readContents(folder))) {
+            IOException e = assertThrows(IOException.class, read);
+            assertEquals(folder + ": is a directory, not a file", e.getMessage());
+        }
+    }
+
+    @Test
     void read_expectedPerceptionsBelowOne_throws() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> LearnerFile.read(dir.resolve("x.json"), 0));
