@@ -4,6 +4,7 @@ import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -33,10 +34,13 @@ public final class CsvTables {
      * @param file a CSV file, in UTF-8
      * @return its table, whose source is the file's path
      * @throws InvalidTableException if the file is empty or malformed
-     * @throws IOException if the file cannot be read
+     * @throws IOException if the file cannot be read or is a directory
      */
     public static DataTable read(Path file) throws IOException {
         Objects.requireNonNull(file, "file");
+        if (Files.isDirectory(file)) {
+            throw new FileSystemException(file.toString(), null, "is a directory, not a file");
+        }
         try (BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             return read(in, file.toString());
         }

@@ -27,6 +27,13 @@ class CsvTablesTest {
     }
 
     @Test
+    void aDirectory_isRefusedNamingItsPath() throws IOException {
+        Path folder = Files.createDirectories(dir.resolve("folder.csv"));
+        IOException e = assertThrows(IOException.class, () -> CsvTables.read(folder));
+        assertEquals(folder + ": is a directory, not a file", e.getMessage());
+    }
+
+    @Test
     void readsHeaderAndRows_trimmingSpacesAndQuotes() throws IOException {
         DataTable t = read("\uFEFFa, \"b c\" ,c\r\n1, -2.5 ,3e2\r\n\r\n.5,+4,\"-0.25E-1\"\n");
         assertEquals(List.of("a", "b c", "c"), t.columns());
