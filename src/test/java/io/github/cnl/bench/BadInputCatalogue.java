@@ -351,6 +351,10 @@ final class BadInputCatalogue {
         add(c, g, "a blank column name", "column", bad, f -> table("x,\n1,2\n"));
         add(c, g, "read a missing CSV path", "nothere.csv", IOException.class,
                 f -> CsvTables.read(f.dir().resolve("nothere.csv")));
+        add(c, g, "read a directory as CSV", "csvdir", IOException.class, f -> {
+            Files.createDirectories(f.dir().resolve("csvdir"));
+            CsvTables.read(f.dir().resolve("csvdir"));
+        });
     }
 
     private static void table(String text) throws IOException {
@@ -426,6 +430,7 @@ final class BadInputCatalogue {
         cliCase(c, "merge of a missing shard", "nowhere", "merge --out OUT nowhere");
         cliCase(c, "figures with no --in", "--in", "figures");
         cliCase(c, "predict --model missing.json", "missing.json", "predict --model MISSING --goal 1,1");
+        cliCase(c, "predict --model a directory", "modeldir", "predict --model MODELDIR --goal 1,1");
         cliCase(c, "an unknown command", "nosuchcommand", "nosuchcommand");
         cliCase(c, "demo --threads 0", "threads", "demo --out OUT --threads 0 -q");
     }
@@ -439,7 +444,8 @@ final class BadInputCatalogue {
         Path file = f.dir().resolve("FILE");
         Files.writeString(file, "x");
         String[] words = args.replace("OUT", f.outDir().toString()).replace("FILE", file.toString())
-                .replace("MISSING", f.dir().resolve("missing.json").toString()).split(" ");
+                .replace("MISSING", f.dir().resolve("missing.json").toString())
+                .replace("MODELDIR", Files.createDirectories(f.dir().resolve("modeldir")).toString()).split(" ");
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         CommandLine cl = CnlCommand.commandLine();
