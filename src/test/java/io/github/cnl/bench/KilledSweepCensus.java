@@ -18,12 +18,16 @@ import java.util.function.Consumer;
  * with SIGKILL ({@link Process#destroyForcibly()}) at seeded random times and resumed each time
  * into the same output directory until it completes; its rows file is then compared with that of
  * an unkilled run, the wall-time columns (names ending in {@code _s} or {@code _ms}) left out. Rows
- * are matched by their identity (every column up to {@code seed}).
+ * are matched by their identity (every column up to {@code seed}). At the middle kill the harness
+ * also appends half a row without its newline, as a write cut off by the kill would leave it, so
+ * that the resume's repair of a torn last row is exercised (and counted from what it says) even if
+ * no kill happens to tear one. "mid-work" counts the kills later than a bare JVM's start-up time.
  */
 final class KilledSweepCensus {
 
     /** What one killed-and-resumed run gave. */
-    record Result(String label, int kills, int killedAfterStart, int resumes, int tornRepaired, int referenceRows,
+    record Result(String label, int kills, int killedAfterStart, int resumes, int tornInjected, int tornRepaired,
+            int referenceRows,
             int rows, int lost, int duplicated, int different, int extra, int exitCode, double referenceSeconds,
             List<String> notes) {
     }
@@ -68,6 +72,7 @@ final class KilledSweepCensus {
         int afterStart = 0;
         int resumes = 0;
         int torn = 0;
+        int injected = 0;
         int exit = -1;
         List<String> notes = new ArrayList<>();
         while (true) {
@@ -81,6 +86,9 @@ final class KilledSweepCensus {
                 }
                 p.destroyForcibly().waitFor();
                 done++;
+                if (done == kills / 2 && tearLastRow(killed.resolve(rowsFile))) {
+                    injected++;
+                }
                 if (delay > startup) {
                     afterStart++;
                 }
@@ -130,8 +138,28 @@ final class KilledSweepCensus {
                 lost++;
             }
         }
-        return new Result(label, done, afterStart, resumes, torn, refRows.size(), killedRows.size(), lost, duplicated,
+        return new Result(label, done, afterStart, resumes, injected, torn, refRows.size(), killedRows.size(), lost, duplicated,
                 different, extra, exit, total, notes);
+    }
+
+    /**
+     * Appends the first half of the last row, without its newline, as a write cut off by a kill
+     * would leave it.
+     *
+     * @return whether the file had a row to tear
+     */
+    private static boolean tearLastRow(Path file) throws IOException {
+        if (!Files.exists(file)) {
+            return false;
+        }
+        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        if (lines.size() < 2) {
+            return false;
+        }
+        String last = lines.get(lines.size() - 1);
+        Files.writeString(file, last.substring(0, last.length() / 2), StandardCharsets.UTF_8,
+                java.nio.file.StandardOpenOption.APPEND);
+        return true;
     }
 
     private Process start(List<String> args, Path out, Path err) throws IOException {
@@ -189,11 +217,11 @@ final class KilledSweepCensus {
 
     /** Prints the section's table. */
     static void print(List<Result> results, Consumer<String> out) {
-        out.accept(String.format(Locale.ROOT, "  %-8s %5s %9s %11s %8s %6s %5s %5s %5s %5s %5s %4s", "run", "kills",
-                "mid-work", "torn fixed", "ref rows", "rows", "lost", "dup", "diff", "extra", "exit", "ref s"));
+        out.accept(String.format(Locale.ROOT, "  %-8s %5s %9s %16s %8s %6s %5s %5s %5s %5s %5s %4s", "run", "kills",
+                "mid-work", "torn made/fixed", "ref rows", "rows", "lost", "dup", "diff", "extra", "exit", "ref s"));
         for (Result r : results) {
-            out.accept(String.format(Locale.ROOT, "  %-8s %5d %9d %11d %8d %6d %5d %5d %5d %5d %5d %4.0f", r.label(),
-                    r.kills(), r.killedAfterStart(), r.tornRepaired(), r.referenceRows(), r.rows(), r.lost(),
+            out.accept(String.format(Locale.ROOT, "  %-8s %5d %9d %16s %8d %6d %5d %5d %5d %5d %5d %4.0f", r.label(),
+                    r.kills(), r.killedAfterStart(), r.tornInjected() + "/" + r.tornRepaired(), r.referenceRows(), r.rows(), r.lost(),
                     r.duplicated(), r.different(), r.extra(), r.exitCode(), r.referenceSeconds()));
             for (String n : r.notes()) {
                 out.accept("    resume said: " + n);
