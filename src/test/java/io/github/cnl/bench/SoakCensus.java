@@ -10,7 +10,7 @@ import java.util.function.Consumer;
  * Section 4 of the {@link TrustCensus}: a long run of one learner (3 perceptions, k_N 8, ε 0.05) on
  * two streams, a smooth function of uniform perceptions, and contradictory data (one perception
  * vector repeated, its oracle drawn uniformly over 10 ε so that consecutive values differ by more
- * than ε most of the time). Reports the contexts at the end, the heap the learner holds after
+ * than ε most of the time; and the same over 100 fixed vectors taken in turn). Reports the contexts at the end, the heap the learner holds after
  * garbage collection per context, and the time of 1000 cycles at the start and at the end.
  */
 final class SoakCensus {
@@ -50,6 +50,22 @@ final class SoakCensus {
             p[0] = 0.25;
             p[1] = 0.5;
             p[2] = 0.75;
+            o[0] = 10 * EPSILON * r.nextDouble();
+        });
+    }
+
+    /** 100 fixed perception vectors in turn, each one's oracles spread over 10 ε. */
+    static Result contradictoryPoints(long cycles, long seed) {
+        double[][] points = new double[100][3];
+        SeededRandom where = new SeededRandom(seed + 7);
+        for (double[] point : points) {
+            for (int i = 0; i < 3; i++) {
+                point[i] = where.nextDouble();
+            }
+        }
+        long[] k = {0};
+        return soak("contradict-100", cycles, seed, (r, p, o) -> {
+            System.arraycopy(points[(int) (k[0]++ % points.length)], 0, p, 0, 3);
             o[0] = 10 * EPSILON * r.nextDouble();
         });
     }

@@ -90,7 +90,8 @@ public final class TrustCensus {
             }
             if (sections.contains("soak")) {
                 System.out.println("4. soak (3 perceptions, k_N 8, epsilon 0.05, " + soak + " cycles)");
-                SoakCensus.print(List.of(SoakCensus.smooth(soak, seed), SoakCensus.contradictory(soak, seed)),
+                SoakCensus.print(List.of(SoakCensus.smooth(soak, seed), SoakCensus.contradictory(soak, seed),
+                        SoakCensus.contradictoryPoints(soak, seed)),
                         System.out::println);
             }
         } finally {
