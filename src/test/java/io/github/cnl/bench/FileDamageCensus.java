@@ -51,7 +51,7 @@ final class FileDamageCensus {
         this.sample = sample;
     }
 
-    /** @return the tallies by kind of damage, and the file's size in the key "file" of none */
+    /** @return the tallies by kind of damage, in the order tried */
     Map<String, Tally> run(long seed) throws IOException {
         ContextLearner learner = new ContextLearner(LearnerConfig.builder().perceptions(3).errorMargin(0.05)
                 .neighborhoodMultiplier(4).seed(seed).build());

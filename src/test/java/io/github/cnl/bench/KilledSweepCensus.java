@@ -15,19 +15,22 @@ import java.util.function.Consumer;
 
 /**
  * Section 3 of the {@link TrustCensus}: the packaged command line run as a child process, killed
- * with SIGKILL ({@link Process#destroyForcibly()}) at seeded random times and resumed each time
- * into the same output directory until it completes; its rows file is then compared with that of
+ * with SIGKILL ({@link Process#destroyForcibly()}) and resumed each time into the same output
+ * directory until it completes: each run is killed once its rows file has grown by a row, after a
+ * seeded random delay of up to the unkilled run's time per row (so every kill falls in the middle
+ * of the work, and the run progresses); its rows file is then compared with that of
  * an unkilled run, the wall-time columns (names ending in {@code _s} or {@code _ms}) left out. Rows
- * are matched by their identity (every column up to {@code seed}). At the middle kill the harness
+ * are matched by their identity (every column up to {@code seed}). At the first kill from the middle on that finds a row, the harness
  * also appends half a row without its newline, as a write cut off by the kill would leave it, so
  * that the resume's repair of a torn last row is exercised (and counted from what it says) even if
- * no kill happens to tear one. "mid-work" counts the kills later than a bare JVM's start-up time.
+ * no kill happens to tear one. "rows by last kill" counts the rows the file held after the last
+ * kill (the final, unkilled resume writes the rest).
  */
 final class KilledSweepCensus {
 
     /** What one killed-and-resumed run gave. */
-    record Result(String label, int kills, int killedAfterStart, int resumes, int tornInjected, int tornRepaired,
-            int referenceRows,
+    record Result(String label, int kills, int resumes, int tornInjected, int tornRepaired,
+            int rowsUnderKills, int referenceRows,
             int rows, int lost, int duplicated, int different, int extra, int exitCode, double referenceSeconds,
             List<String> notes) {
     }
@@ -66,32 +69,35 @@ final class KilledSweepCensus {
                     + Files.readString(dir.resolve(label + "-reference.err")));
         }
         double startup = startupSeconds();
-        double work = Math.max(0.5, total - startup);
+        int referenceLines = lineCount(reference.resolve(rowsFile));
+        double rowSeconds = Math.max(0.05, (total - startup) / Math.max(1, referenceLines - 1));
         SeededRandom random = new SeededRandom(seed);
         int done = 0;
-        int afterStart = 0;
         int resumes = 0;
         int torn = 0;
         int injected = 0;
+        int rowsUnderKills = 0;
         int exit = -1;
         List<String> notes = new ArrayList<>();
         while (true) {
             Path err = dir.resolve(label + "-killed-" + resumes + ".err");
             Process p = start(args, killed, err);
             if (done < kills) {
-                double delay = startup * 0.8 + random.nextDouble() * 1.6 * work / kills;
+                int before = Math.max(0, rowsUnderKills);
+                while (p.isAlive() && lineCount(killed.resolve(rowsFile)) - 1 <= before) {
+                    Thread.sleep(5);
+                }
+                double delay = random.nextDouble() * rowSeconds;
                 if (p.waitFor((long) (delay * 1000), TimeUnit.MILLISECONDS)) {
                     exit = p.exitValue();
                     break;
                 }
                 p.destroyForcibly().waitFor();
                 done++;
-                if (done == kills / 2 && tearLastRow(killed.resolve(rowsFile))) {
+                if (injected == 0 && done >= kills / 2 && tearLastRow(killed.resolve(rowsFile))) {
                     injected++;
                 }
-                if (delay > startup) {
-                    afterStart++;
-                }
+                rowsUnderKills = lineCount(killed.resolve(rowsFile)) - 1;
             } else {
                 exit = p.waitFor();
             }
@@ -138,8 +144,13 @@ final class KilledSweepCensus {
                 lost++;
             }
         }
-        return new Result(label, done, afterStart, resumes, injected, torn, refRows.size(), killedRows.size(), lost, duplicated,
+        return new Result(label, done, resumes, injected, torn, Math.max(0, rowsUnderKills),
+                refRows.size(), killedRows.size(), lost, duplicated,
                 different, extra, exit, total, notes);
+    }
+
+    private static int lineCount(Path file) throws IOException {
+        return Files.exists(file) ? Files.readAllLines(file, StandardCharsets.UTF_8).size() : 0;
     }
 
     /**
@@ -217,11 +228,12 @@ final class KilledSweepCensus {
 
     /** Prints the section's table. */
     static void print(List<Result> results, Consumer<String> out) {
-        out.accept(String.format(Locale.ROOT, "  %-8s %5s %9s %16s %8s %6s %5s %5s %5s %5s %5s %4s", "run", "kills",
-                "mid-work", "torn made/fixed", "ref rows", "rows", "lost", "dup", "diff", "extra", "exit", "ref s"));
+        out.accept(String.format(Locale.ROOT, "  %-8s %5s %16s %18s %8s %6s %5s %5s %5s %5s %5s %4s", "run", "kills",
+                "torn made/fixed", "rows by last kill", "ref rows", "rows", "lost", "dup", "diff", "extra", "exit", "ref s"));
         for (Result r : results) {
-            out.accept(String.format(Locale.ROOT, "  %-8s %5d %9d %16s %8d %6d %5d %5d %5d %5d %5d %4.0f", r.label(),
-                    r.kills(), r.killedAfterStart(), r.tornInjected() + "/" + r.tornRepaired(), r.referenceRows(), r.rows(), r.lost(),
+            out.accept(String.format(Locale.ROOT, "  %-8s %5d %16s %18d %8d %6d %5d %5d %5d %5d %5d %4.0f", r.label(),
+                    r.kills(), r.tornInjected() + "/" + r.tornRepaired(),
+                    r.rowsUnderKills(), r.referenceRows(), r.rows(), r.lost(),
                     r.duplicated(), r.different(), r.extra(), r.exitCode(), r.referenceSeconds()));
             for (String n : r.notes()) {
                 out.accept("    resume said: " + n);

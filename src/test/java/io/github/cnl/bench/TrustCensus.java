@@ -81,7 +81,7 @@ public final class TrustCensus {
                 KilledSweepCensus census = new KilledSweepCensus(jar, dir);
                 List<KilledSweepCensus.Result> results = new ArrayList<>();
                 results.add(census.run("sweep", List.of("sweep", "--joints", "2,3", "--neighborhood", "0,4",
-                        "--episodes", "6", "--exploit", "50", "--threads", "2", "--seed", Long.toString(seed), "-q"),
+                        "--episodes", "10", "--exploit", "50", "--threads", "2", "--seed", Long.toString(seed), "-q"),
                         "episodes.csv", kills, seed));
                 results.add(census.run("compare", List.of("compare", "--joints", "2,3", "--train", "1000", "--exploit",
                         "50", "--episodes", "3", "--threads", "2", "--seed", Long.toString(seed), "-q"),
