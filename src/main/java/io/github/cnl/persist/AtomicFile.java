@@ -10,6 +10,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
@@ -73,6 +74,13 @@ public final class AtomicFile {
         Path dir = absolute.getParent();
         if (dir == null || absolute.getFileName() == null) {
             throw new IOException(target + " is not a file path");
+        }
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new IOException(target + " cannot be written: " + dir + " is a file, not a folder");
+        }
+        if (!Files.exists(dir)) {
+            throw new NoSuchFileException(target.toString(), null, "cannot be written: its folder " + dir
+                    + " does not exist");
         }
         String name = absolute.getFileName().toString();
         removeStaleTemporaries(dir, name);

@@ -9,6 +9,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
 import java.time.Duration;
@@ -34,6 +35,21 @@ class AtomicFileTest {
         AtomicFile.write(target, out -> out.write("hello".getBytes(StandardCharsets.UTF_8)));
         assertEquals("hello", Files.readString(target));
         assertEquals(List.of(target), files());
+    }
+
+    @Test
+    void write_intoAFileOrAMissingFolder_namesTheTargetAndWhy_andCreatesNothing() throws IOException {
+        Path file = dir.resolve("good.json");
+        Files.writeString(file, "kept");
+        IOException e = assertThrows(IOException.class, () -> AtomicFile.writeString(file.resolve("child.json"), "x"));
+        assertEquals(file.resolve("child.json").toAbsolutePath() + " cannot be written: " + file.toAbsolutePath()
+                + " is a file, not a folder", e.getMessage());
+        Path missing = dir.resolve("no/such/folder/a.json");
+        e = assertThrows(IOException.class, () -> AtomicFile.writeString(missing, "x"));
+        assertTrue(e instanceof NoSuchFileException, e.toString());
+        assertTrue(e.getMessage().startsWith(missing + ": cannot be written: its folder "), e.getMessage());
+        assertEquals(List.of(file), files());
+        assertEquals("kept", Files.readString(file));
     }
 
     @Test
