@@ -23,7 +23,8 @@ import java.util.Map;
  *       a learning cycle (the valid contexts, the extension candidates) in many dimensions.</li>
  * </ul>
  * Each query goes to the grid that estimates it cheaper, among those whose perceptions the query
- * bounds. The learner rebuilds the index when a span doubles (the full uselessness pass) and when
+ * bounds, or scans the list of every context in id order when that is cheaper still (a wide
+ * neighbourhood over few contexts, or a query that bounds no indexed perception). The learner rebuilds the index when a span doubles (the full uselessness pass) and when
  * the population doubles, so the choices follow the data. The index changes costs, never results:
  * {@link #query} answers in id order, the order of the population whatever the index's history (a
  * restored learner continues exactly); {@link #queryInAnyOrder} answers in the index's order, for
@@ -34,6 +35,8 @@ final class ContextIndex {
     private static final int WIDE_DIMS = 2;
     /** A perception goes into the wide grid if its contexts are at most this many times as crowded as the least. */
     private static final double ACCEPTABLE_CROWDING = 2;
+    /** The cost of testing one context in a scan, in the units of {@link Grid#cost}. */
+    private static final double SCAN_COST = 1;
 
     private final int n;
     private Grid[] grids = new Grid[0];
@@ -41,10 +44,13 @@ final class ContextIndex {
     private int stamp;
     private int populationAtRebuild;
     private final IdOrder idOrder = new IdOrder();
+    /** Every registered context, in id order: a query that would visit most of them scans this table. */
+    private final BoxTable registered;
 
     ContextIndex(int n) {
         this.n = n;
         this.span = new double[n];
+        this.registered = new BoxTable(n);
         Arrays.fill(span, 1);
     }
 
@@ -79,7 +85,20 @@ final class ContextIndex {
         for (Grid g : grids) {
             g.addAll(contexts);
         }
+        registered.clear();
+        for (ContextAgent c : contexts) {
+            registered.add(c);
+        }
         populationAtRebuild = contexts.size();
+    }
+
+    private static boolean inIdOrder(List<ContextAgent> list, int from, int to) {
+        for (int k = from + 1; k < to; k++) {
+            if (list.get(k - 1).id() > list.get(k).id()) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** @return the most cells holding a context in one grid: how well the contexts are spread */
@@ -155,12 +174,14 @@ final class ContextIndex {
         for (Grid g : grids) {
             g.add(c);
         }
+        registered.add(c);
     }
 
     void remove(ContextAgent c) {
         for (Grid g : grids) {
             g.remove(c);
         }
+        registered.remove(c);
     }
 
     /** Re-registers {@code c} where its box now overlaps other cells. */
@@ -168,23 +189,27 @@ final class ContextIndex {
         for (Grid g : grids) {
             g.moved(c);
         }
+        registered.moved(c);
     }
 
     /**
      * Appends to {@code out}, sorted by id, every context whose box intersects {@code [lo, hi]} on
-     * every perception (use infinities for unconstrained perceptions). The grids' cells list their
-     * contexts in id order, so an answer from one cell is sorted already; one gathered from several
-     * is sorted only if it is not.
+     * every perception (use infinities for unconstrained perceptions). A query the grids would answer
+     * by visiting about as many registrations as there are contexts scans the contexts in id order
+     * instead; the grids' cells list their contexts in id order, so an answer from one cell is sorted
+     * already, and one gathered from several is sorted only if it is not.
      */
     void query(double[] lo, double[] hi, List<ContextAgent> out) {
+        Grid best = cheapest(lo, hi);
+        if (best == null) {
+            scan(lo, hi, out);
+            return;
+        }
         int start = out.size();
-        queryInAnyOrder(lo, hi, out);
+        best.collect(lo, hi, ++stamp, out);
         int end = out.size();
-        for (int k = start + 1; k < end; k++) {
-            if (out.get(k - 1).id() > out.get(k).id()) {
-                idOrder.sort(out, start, end);
-                return;
-            }
+        if (!inIdOrder(out, start, end)) {
+            idOrder.sort(out, start, end);
         }
     }
 
@@ -194,15 +219,30 @@ final class ContextIndex {
      * {@link #query}, for a caller whose use of them does not depend on their order.
      */
     void queryInAnyOrder(double[] lo, double[] hi, List<ContextAgent> out) {
-        Grid best = grids[0];
-        double bestCost = best.cost(lo, hi, span);
-        for (int g = 1; g < grids.length; g++) {
-            double cost = grids[g].cost(lo, hi, span);
+        Grid best = cheapest(lo, hi);
+        if (best == null) {
+            scan(lo, hi, out);
+        } else {
+            best.collect(lo, hi, ++stamp, out);
+        }
+    }
+
+    /** @return the grid that estimates the query cheapest, or null if scanning every context is cheaper */
+    private Grid cheapest(double[] lo, double[] hi) {
+        Grid best = null;
+        double bestCost = SCAN_COST * registered.size();
+        for (Grid g : grids) {
+            double cost = g.cost(lo, hi, span);
             if (cost < bestCost) {
-                best = grids[g];
+                best = g;
                 bestCost = cost;
             }
         }
-        best.collect(lo, hi, ++stamp, out);
+        return best;
+    }
+
+    /** Appends, in id order, every registered context not destroyed whose box intersects [lo, hi]. */
+    private void scan(double[] lo, double[] hi, List<ContextAgent> out) {
+        registered.collect(lo, hi, out);
     }
 }
