@@ -247,12 +247,12 @@ public final class AffineModelUpdate {
             if (!Double.isFinite(label)) {
                 return false;
             }
-            regression.addRow(drawn, at, label);
+            regression.addCheckedRow(drawn, at, label, 1.0);
         }
         for (int s = 0; s < count; s++) {
             double y = ys == null ? values[s] : ys[s][output];
             for (int r = 0; r < repetitions; r++) {
-                regression.addRow(xs[s], 0, y, realWeight);
+                regression.addCheckedRow(xs[s], 0, y, realWeight);
             }
         }
         return regression.fit(coefficients);

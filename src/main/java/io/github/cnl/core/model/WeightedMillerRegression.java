@@ -32,6 +32,8 @@ public final class WeightedMillerRegression {
 
     /** The relative precision of the guarded addition and of the tolerances: 2^-53. */
     static final double EPSILON = 0x1.0p-53;
+    /** The least {@code |b|} whose product by {@link #EPSILON} is a normal double: 2^-969. */
+    private static final double MIN_EXACT_DIVISOR = 0x1.0p-969;
 
     private final int dimension;
     private final int columns;
@@ -150,6 +152,17 @@ public final class WeightedMillerRegression {
     }
 
     /**
+     * {@link #addRow(double[], int, double, double)} for a caller that has checked the row already:
+     * {@code x} holds n finite regressors from {@code offset}, {@code y} is finite and {@code weight}
+     * finite and &gt; 0. The same arithmetic, without the checks (a model update checks each
+     * situation once, not once per repetition and per output).
+     */
+    void addCheckedRow(double[] x, int offset, double y, double weight) {
+        includeRow(x, offset, weight, y);
+        rows++;
+    }
+
+    /**
      * The least-squares coefficients, when the fit succeeds.
      *
      * <p>Like Commons Math's {@code regress()}, this ends with the singularity check, which rewrites
@@ -228,7 +241,7 @@ public final class WeightedMillerRegression {
         }
         double dp = guardedAdd(d0, weight);
         double w = weight;
-        if (Math.abs(weight / d0) > EPSILON) {
+        if (ratioAboveEpsilon(weight, d0)) {
             w = (d0 * weight) / dp;
         }
         d[0] = dp;
@@ -266,7 +279,7 @@ public final class WeightedMillerRegression {
             double negXi = -xi;
             if (di != 0.0) {
                 double dpi = guardedAdd(di, wxi * xi);
-                if (Math.abs(wxi * xi / di) > EPSILON) {
+                if (ratioAboveEpsilon(wxi * xi, di)) {
                     w = (di * w) / dpi;
                 }
                 d[i] = dpi;
@@ -293,6 +306,22 @@ public final class WeightedMillerRegression {
                 rhs[i] = yi / xi;
             }
         }
+    }
+
+    /**
+     * {@code Math.abs(a / b) > EPSILON}, the same answer for every pair of doubles, without the
+     * division when {@code |b| >= 2^-969}: then {@code t = |b| 2^-53} is exact and normal, and the
+     * rounded quotient exceeds 2^-53 exactly when {@code |a| > t} (a quotient above 2^-53 by less than
+     * half its ulp would need {@code |a|} strictly between {@code t} and the next double, where no
+     * double lies; one at most 2^-53 rounds to at most 2^-53). Infinities and NaN answer as the
+     * division does. The row updates are bound by their divisions; this spares one per column.
+     */
+    static boolean ratioAboveEpsilon(double a, double b) {
+        double absB = Math.abs(b);
+        if (absB >= MIN_EXACT_DIVISOR) {
+            return Math.abs(a) > absB * EPSILON;
+        }
+        return Math.abs(a / b) > EPSILON;
     }
 
     /**
