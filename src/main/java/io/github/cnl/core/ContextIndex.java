@@ -23,9 +23,10 @@ import java.util.Map;
  *       a learning cycle (the valid contexts, the extension candidates) in many dimensions.</li>
  * </ul>
  * Each query goes to the grid that estimates it cheaper, among those whose perceptions the query
- * bounds, or scans the list of every context in id order when that is cheaper still (a wide
- * neighbourhood over few contexts, or a query that bounds no indexed perception). The learner rebuilds the index when a span doubles (the full uselessness pass) and when
- * the population doubles, so the choices follow the data. The index changes costs, never results:
+ * bounds, or scans the table of every box in id order ({@link BoxTable}) when that is cheaper
+ * still (a wide neighbourhood over few contexts, or a query that bounds no indexed perception). The
+ * learner rebuilds the index when a span doubles (the full uselessness pass) and when the population
+ * doubles, so the choices follow the data. The index changes costs, never results:
  * {@link #query} answers in id order, the order of the population whatever the index's history (a
  * restored learner continues exactly); {@link #queryInAnyOrder} answers in the index's order, for
  * callers whose choice does not depend on it (a minimum with ties broken by id).
