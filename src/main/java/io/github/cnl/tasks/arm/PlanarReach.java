@@ -9,7 +9,7 @@ import java.util.random.RandomGenerator;
  * @param zone the disk or annulus the end effector reaches
  * @param sampling how goals are drawn in it
  */
-public record PlanarReach(ReachableZone zone, GoalSampling sampling) implements ReachableRegion {
+record PlanarReach(ReachableZone zone, GoalSampling sampling) implements ReachableRegion {
 
     /**
      * Requires both components.
