@@ -152,11 +152,7 @@ final class AttemptsFigure {
             NumberAxis yAxis = scale.axis();
             yAxis.setLowerMargin(0.06);
             yAxis.setUpperMargin(0.06);
-            XYErrorRenderer renderer = new XYErrorRenderer();
-            renderer.setDrawXError(false);
-            renderer.setDefaultShapesVisible(true);
-            renderer.setCapLength(6);
-            renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
+            XYErrorRenderer renderer = ChartStyle.errorBars(6);
             for (int s = 0; s < data.getSeriesCount(); s++) {
                 renderer.setSeriesPaint(s, ChartStyle.color(jointsOf.get(s)));
                 renderer.setSeriesShape(s, ChartStyle.shape(methodOf.get(s)));

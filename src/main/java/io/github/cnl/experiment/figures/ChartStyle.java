@@ -9,9 +9,11 @@ import java.awt.geom.Ellipse2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
 import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.block.BlockBorder;
 import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
 import org.jfree.chart.title.LegendTitle;
 import org.jfree.chart.title.TextTitle;
 import org.jfree.chart.ui.RectangleInsets;
@@ -107,6 +109,35 @@ final class ChartStyle {
         }
         plot(chart.getXYPlot());
         return chart;
+    }
+
+    /**
+     * @param capLength the length of an error bar's caps, in pixels
+     * @return the figures' renderer of means with vertical error bars: lines and markers shown, no
+     *     horizontal bars; each figure sets its series' colours and shapes
+     */
+    static XYErrorRenderer errorBars(double capLength) {
+        XYErrorRenderer renderer = new XYErrorRenderer();
+        renderer.setDrawXError(false);
+        renderer.setDefaultLinesVisible(true);
+        renderer.setDefaultShapesVisible(true);
+        renderer.setCapLength(capLength);
+        renderer.setErrorStroke(new BasicStroke(1.2f));
+        return renderer;
+    }
+
+    /**
+     * Gives the axes the same margin at both ends, and no range that sticks to zero.
+     *
+     * @param margin the margin, a fraction of the axis's range
+     * @param axes the axes (modified)
+     */
+    static void margins(double margin, NumberAxis... axes) {
+        for (NumberAxis axis : axes) {
+            axis.setAutoRangeStickyZero(false);
+            axis.setLowerMargin(margin);
+            axis.setUpperMargin(margin);
+        }
     }
 
     /**

@@ -210,17 +210,8 @@ public final class ComparisonFigure {
             NumberAxis yAxis = new NumberAxis(Columns.axisLabel("mean_error"));
             xAxis.setAutoRangeIncludesZero(false);
             yAxis.setAutoRangeIncludesZero(true);
-            for (NumberAxis axis : List.of(xAxis, yAxis)) {
-                axis.setAutoRangeStickyZero(false);
-                axis.setLowerMargin(AXIS_MARGIN);
-                axis.setUpperMargin(AXIS_MARGIN);
-            }
-            XYErrorRenderer renderer = new XYErrorRenderer();
-            renderer.setDrawXError(false);
-            renderer.setDefaultLinesVisible(true);
-            renderer.setDefaultShapesVisible(true);
-            renderer.setCapLength(8);
-            renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
+            ChartStyle.margins(AXIS_MARGIN, xAxis, yAxis);
+            XYErrorRenderer renderer = ChartStyle.errorBars(8);
             for (int i = 0; i < data.getSeriesCount(); i++) {
                 renderer.setSeriesPaint(i, ChartStyle.color(i));
                 renderer.setSeriesShape(i, ChartStyle.shape(i));

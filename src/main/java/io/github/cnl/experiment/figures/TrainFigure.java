@@ -136,12 +136,7 @@ final class TrainFigure {
                         trains);
                 xAxis.setAutoRange(false);
                 xAxis.setRange(low - margin, high + margin);
-                XYErrorRenderer renderer = new XYErrorRenderer();
-                renderer.setDrawXError(false);
-                renderer.setDefaultLinesVisible(true);
-                renderer.setDefaultShapesVisible(true);
-                renderer.setCapLength(6);
-                renderer.setErrorStroke(new java.awt.BasicStroke(1.2f));
+                XYErrorRenderer renderer = ChartStyle.errorBars(6);
                 for (int s = 0; s < panels.get(p).getSeriesCount(); s++) {
                     int colour = colours.get(p).get(s);
                     renderer.setSeriesPaint(s, ChartStyle.color(colour));
