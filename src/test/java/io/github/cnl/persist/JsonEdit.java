@@ -49,33 +49,7 @@ final class JsonEdit {
     /** Writes the tree as it is, its checksum (if any) left as it was. */
     static void saveUnsealed(Object root, Path file) throws IOException {
         try (OutputStream out = Files.newOutputStream(file); JsonGenerator g = JsonOutput.open(out)) {
-            write(g, root);
-        }
-    }
-
-    @SuppressWarnings("unchecked")
-    private static void write(JsonGenerator g, Object v) throws IOException {
-        if (v instanceof Map<?, ?> m) {
-            g.writeStartObject();
-            for (Map.Entry<String, Object> e : ((Map<String, Object>) m).entrySet()) {
-                g.writeFieldName(e.getKey());
-                write(g, e.getValue());
-            }
-            g.writeEndObject();
-        } else if (v instanceof List<?> l) {
-            g.writeStartArray();
-            for (Object item : l) {
-                write(g, item);
-            }
-            g.writeEndArray();
-        } else if (v instanceof String s) {
-            g.writeString(s);
-        } else if (v instanceof JsonNumber n) {
-            g.writeNumber(n.text());
-        } else if (v instanceof Boolean b) {
-            g.writeBoolean(b);
-        } else {
-            g.writeNull();
+            JsonOutput.writeTree(g, root);
         }
     }
 }
