@@ -106,16 +106,16 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
         <includes>
-          <include>io/github/cnl/experiment/cli/version.properties</include>
-          <include>io/github/cnl/experiment/figures/jfreechart.properties</include>
+          <include>io/github/cnl/experiment/version.properties</include>
+          <include>io/github/cnl/experiment/jfreechart.properties</include>
         </includes>
       </resource>
       <resource>
         <directory>src/main/resources</directory>
         <filtering>false</filtering>
         <excludes>
-          <exclude>io/github/cnl/experiment/cli/version.properties</exclude>
-          <exclude>io/github/cnl/experiment/figures/jfreechart.properties</exclude>
+          <exclude>io/github/cnl/experiment/version.properties</exclude>
+          <exclude>io/github/cnl/experiment/jfreechart.properties</exclude>
         </excludes>
       </resource>
     </resources>
@@ -208,7 +208,7 @@
               <createDependencyReducedPom>false</createDependencyReducedPom>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
-                  <mainClass>io.github.cnl.experiment.cli.CnlCommand</mainClass>
+                  <mainClass>io.github.cnl.experiment.CnlCommand</mainClass>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>

@@ -58,13 +58,11 @@ class ArchitectureTest {
                 .layer("learner").definedBy("io.github.cnl.core..")
                 .layer("files").definedBy("io.github.cnl.persist..")
                 .layer("tasks").definedBy("io.github.cnl.tasks..")
-                .layer("experiments").definedBy("io.github.cnl.experiment", "io.github.cnl.experiment.figures..")
-                .layer("command line").definedBy("io.github.cnl.experiment.cli..")
-                .whereLayer("command line").mayNotBeAccessedByAnyLayer()
-                .whereLayer("experiments").mayOnlyBeAccessedByLayers("command line")
-                .whereLayer("tasks").mayOnlyBeAccessedByLayers("experiments", "command line")
-                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "experiments", "command line")
-                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "experiments", "command line")
+                .layer("experiments and command line").definedBy("io.github.cnl.experiment..")
+                .whereLayer("experiments and command line").mayNotBeAccessedByAnyLayer()
+                .whereLayer("tasks").mayOnlyBeAccessedByLayers("experiments and command line")
+                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "experiments and command line")
+                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "experiments and command line")
                 .whereLayer("kernel").mayOnlyBeAccessedByLayers("learner")
                 .check(CLASSES);
     }

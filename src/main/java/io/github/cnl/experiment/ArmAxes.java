@@ -12,7 +12,7 @@ import java.util.Comparator;
  * them is a paired comparison. The {@link #TASK} enters the seed too, but only when it is not its
  * default (planar), so the planar study keeps its seeds.
  */
-public final class ArmAxes {
+final class ArmAxes {
 
     /** The arm learnt: planar (default) or spatial; enters the seed when spatial. */
     public static final Axis<ArmTaskKind> TASK = Axis.enums("task", ArmTaskKind.class, ArmTaskKind.PLANAR, true)

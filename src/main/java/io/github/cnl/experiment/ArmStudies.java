@@ -21,7 +21,7 @@ import java.util.function.Function;
  * {@code summary.csv}) and the comparison of inverse models ({@code compare.csv}), both run by the
  * one engine ({@link Sweep}, {@link Merge}).
  */
-public final class ArmStudies {
+final class ArmStudies {
 
     /** The sweep study's name in plan files. */
     public static final String SWEEP = "sweep";

@@ -5,7 +5,7 @@ package io.github.cnl.experiment;
  * arm of {@link io.github.cnl.tasks.arm.SpatialArm} (yaw, pitch, yaw, ... joints, goals uniform in
  * its reachable volume).
  */
-public enum ArmTaskKind {
+enum ArmTaskKind {
     /** The planar arm of equal segments (paper §4), goals in its reachable disk. */
     PLANAR,
     /** The spatial arm of equal segments, at least 3 joints, goals uniform in its reachable volume. */

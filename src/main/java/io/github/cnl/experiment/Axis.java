@@ -22,7 +22,7 @@ import java.util.function.Predicate;
  *
  * @param <T> the type of its values
  */
-public final class Axis<T> {
+final class Axis<T> {
 
     private final String name;
     private final Class<T> type;

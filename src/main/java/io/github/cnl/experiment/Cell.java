@@ -13,7 +13,7 @@ import java.util.TreeMap;
  * then settings. Cells order by their column values, axis by axis in column order, which is the
  * order of the rows in files.
  */
-public final class Cell implements Comparable<Cell> {
+final class Cell implements Comparable<Cell> {
 
     private final Schema schema;
     private final List<Object> values;

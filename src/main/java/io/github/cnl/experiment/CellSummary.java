@@ -15,7 +15,7 @@ import java.util.TreeMap;
  * @param episodes how many experiences were averaged
  * @param metrics one entry per metric of the cell's schema, in its order
  */
-public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
+record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
 
     /**
      * Validates and copies.

@@ -25,7 +25,7 @@ import java.util.Objects;
  * @param training the training postures and their end points
  * @param goals the goals, at least one (an unmodifiable copy)
  */
-public record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals) {
+record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals) {
 
     /** The metric of the mean goal error, a fraction of the reachable diameter. */
     public static final String MEAN_ERROR = "mean_error";

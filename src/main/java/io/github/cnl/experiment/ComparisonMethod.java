@@ -15,7 +15,7 @@ import java.util.List;
  * experience share its seed (the method does not enter it), so they see the same postures and goals.
  * A new method is one more constant here.
  */
-public enum ComparisonMethod {
+enum ComparisonMethod {
     /** The posture of the nearest training end point: data only. */
     NEAREST_NEIGHBOUR(NearestNeighborInverseModel.NAME) {
         @Override

@@ -26,7 +26,7 @@ import java.util.concurrent.ConcurrentHashMap;
  * That set mirrors the operating system's own lock table for this process; it is the only
  * process-wide state of the engine.
  */
-public final class DirectoryLock implements Closeable {
+final class DirectoryLock implements Closeable {
 
     /** The lock file's name. */
     public static final String NAME = ".cnl-lock";

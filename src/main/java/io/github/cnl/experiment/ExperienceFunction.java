@@ -7,7 +7,7 @@ package io.github.cnl.experiment;
  * same values, wall times aside.
  */
 @FunctionalInterface
-public interface ExperienceFunction {
+interface ExperienceFunction {
 
     /**
      * @param cell the parameter values, by axis

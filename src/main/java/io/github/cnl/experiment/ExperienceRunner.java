@@ -9,7 +9,7 @@ import io.github.cnl.tasks.arm.LearningExperience;
  * from several threads at once, so it must keep no shared state.
  */
 @FunctionalInterface
-public interface ExperienceRunner {
+interface ExperienceRunner {
 
     /**
      * Runs one experience.

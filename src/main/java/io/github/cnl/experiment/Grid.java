@@ -13,7 +13,7 @@ import java.util.TreeSet;
  * takes its default as its only value. Lists are kept sorted in file order and without repeats, so
  * that two grids of the same values are equal whatever the order they were given in.
  */
-public final class Grid {
+final class Grid {
 
     /** The most cells a grid may hold: a guard against mistyped lists. */
     public static final int MAX_CELLS = 1_000_000;

@@ -11,7 +11,7 @@ import java.util.Objects;
  *
  * @param values the values by metric name (an unmodifiable copy)
  */
-public record Measures(Map<String, Double> values) {
+record Measures(Map<String, Double> values) {
 
     /**
      * Copies the values.

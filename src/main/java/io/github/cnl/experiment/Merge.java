@@ -22,7 +22,7 @@ import java.util.function.Function;
  * they are refused. What the output directory already holds counts as the first input, so shards
  * can be merged in as they arrive.
  */
-public final class Merge implements Closeable {
+final class Merge implements Closeable {
 
     /**
      * What a merge did.

@@ -16,7 +16,7 @@ import java.util.List;
  * unusable output is refused with one sentence saying why before anything runs. If the work is then
  * refused for another reason, {@link #discardIfCreated()} removes the directories it created.
  */
-public final class OutputDirectory {
+final class OutputDirectory {
 
     private final Path dir;
     private final List<Path> created;

@@ -16,7 +16,7 @@ import java.util.Set;
  * @param seeds the base seed and the episodes per cell
  * @param shard the part to run, {@link ShardSpec#WHOLE} for all
  */
-public record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
+record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
 
     /** The record key of the study's name. */
     public static final String STUDY = "study";

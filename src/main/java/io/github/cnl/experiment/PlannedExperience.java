@@ -8,7 +8,7 @@ import java.util.Objects;
  * @param key its cell and episode
  * @param seed its seed, derived by a {@link SeedPlan}
  */
-public record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
+record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
 
     /**
      * Checks that the key is there.

@@ -14,7 +14,7 @@ import java.util.function.LongSupplier;
  * {@code sweep: 35/100 experiences (35%), 0.83/s, 0:42 spent, ~1:18 left}. Or nothing. Estimates
  * assume the experiences left take, on average, as long as those done.
  */
-public final class Progress {
+final class Progress {
 
     /** Seconds between two lines off a terminal. */
     public static final int LINE_SECONDS = 5;

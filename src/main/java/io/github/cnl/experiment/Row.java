@@ -13,7 +13,7 @@ import java.util.Objects;
  * @param seed the experience's seed
  * @param values one value per metric of the schema, in its order
  */
-public record Row(Cell cell, int episode, long seed, List<Double> values) {
+record Row(Cell cell, int episode, long seed, List<Double> values) {
 
     /**
      * Validates the row.

@@ -21,7 +21,7 @@ import java.util.function.Predicate;
  * @param admits which cells of a grid's product are cells of the study (a method that does not
  *     execute has no row per attempt, say)
  */
-public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
+record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
         List<Metric> metrics, Predicate<Cell> admits) {
 
     /** Admits every cell of a grid's product. */

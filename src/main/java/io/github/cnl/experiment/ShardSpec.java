@@ -12,7 +12,7 @@ import java.util.List;
  * @param index the part, from 1 to count
  * @param count the number of parts, at least 1
  */
-public record ShardSpec(int index, int count) {
+record ShardSpec(int index, int count) {
 
     /** The whole sweep: part 1 of 1. */
     public static final ShardSpec WHOLE = new ShardSpec(1, 1);

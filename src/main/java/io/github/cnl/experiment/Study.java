@@ -14,7 +14,7 @@ import java.util.Objects;
  * @param function runs one experience
  * @param outputs the files written from all rows, beside the rows file
  */
-public record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outputs) {
+record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outputs) {
 
     /**
      * Copies the outputs.

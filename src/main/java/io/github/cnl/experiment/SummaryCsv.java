@@ -11,7 +11,7 @@ import java.util.List;
  * {@code <metric>_std} for every metric; one line per cell, sorted by cell. It summarises every row
  * of the rows file beside it.
  */
-public final class SummaryCsv implements ResultWriter {
+final class SummaryCsv implements ResultWriter {
 
     /** The file's name in an output directory. */
     public static final String FILE_NAME = "summary.csv";

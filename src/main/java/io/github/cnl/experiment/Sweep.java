@@ -26,7 +26,7 @@ import java.util.TreeMap;
  * left by a killed run, is dropped and its experience runs again, and said so; a damaged row
  * anywhere else is refused with its line number.
  */
-public final class Sweep implements Closeable {
+final class Sweep implements Closeable {
 
     /**
      * What a finished run did.

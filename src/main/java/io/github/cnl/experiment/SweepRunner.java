@@ -17,7 +17,7 @@ import java.util.concurrent.atomic.AtomicInteger;
  * always from the calling thread, in the order they finish. If an experience fails, the others are cancelled
  * and an {@link ExperienceFailure} is thrown; the rows handed over until then stay handed over.
  */
-public final class SweepRunner {
+final class SweepRunner {
 
     /** Receives finished rows, from one thread at a time. */
     @FunctionalInterface

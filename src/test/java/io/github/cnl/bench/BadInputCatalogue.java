@@ -5,7 +5,7 @@ import io.github.cnl.core.ContextSnapshot;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerListener;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.experiment.cli.CnlCommand;
+import io.github.cnl.experiment.CnlCommand;
 import io.github.cnl.persist.LearnerFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.InverseKinematicsTask;

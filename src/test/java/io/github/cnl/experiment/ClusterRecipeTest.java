@@ -28,7 +28,7 @@ class ClusterRecipeTest {
 
     private String cnl() {
         return Path.of(System.getProperty("java.home"), "bin", "java") + " -cp " + System.getProperty("java.class.path")
-                + " io.github.cnl.experiment.cli.CnlCommand";
+                + " io.github.cnl.experiment.CnlCommand";
     }
 
     private String run(Map<String, String> env, String... command) throws IOException, InterruptedException {

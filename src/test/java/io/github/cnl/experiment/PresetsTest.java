@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.ExperienceResult;
-import io.github.cnl.experiment.cli.CnlCommand;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;

@@ -1,11 +1,11 @@
 package io.github.cnl.tasks.arm;
 
-import io.github.cnl.experiment.ComparisonExperience;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.SeededRandom;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -43,10 +43,11 @@ class DampedLeastSquaresInverseModelTest {
     @Test
     void solve_threeJoints_errorIsPracticallyZeroOnEveryGoal() {
         PlanarArm arm = PlanarArm.equalSegments(3, 50);
-        ComparisonExperience experience = ComparisonExperience.create(arm, 21, 1000, 200, GoalSampling.AREA);
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
-        dls.train(experience.training());
-        for (Point2 goal : experience.goals()) {
+        dls.train(TrainingSet.forExperience(arm, 1000, 21));
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(21, LearningExperience.GOAL_STREAM));
+        for (int i = 0; i < 200; i++) {
+            Point2 goal = arm.reachableZone().sample(GoalSampling.AREA, goals);
             double e = GoalError.normalized(goal, arm.endEffector(dls.solve(goal)), arm.reachableZone());
             assertTrue(e <= 1e-9, goal + ": E_T = " + e);
         }

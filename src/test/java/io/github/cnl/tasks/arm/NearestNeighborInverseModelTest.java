@@ -1,6 +1,5 @@
 package io.github.cnl.tasks.arm;
 
-import io.github.cnl.experiment.ComparisonExperience;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -77,8 +76,15 @@ class NearestNeighborInverseModelTest {
         double bound = radius * Math.sqrt(Math.PI / (2 * n * alpha)) / (2 * radius);
         assertTrue(alpha > 0.5 && bound < 0.05, "alpha = " + alpha + ", bound = " + bound);
 
-        ComparisonExperience experience = ComparisonExperience.create(arm, 11, n, 200, GoalSampling.AREA);
-        double meanError = experience.evaluate(new NearestNeighborInverseModel()).get("mean_error");
+        NearestNeighborInverseModel nn = new NearestNeighborInverseModel();
+        nn.train(TrainingSet.forExperience(arm, n, 11));
+        ReachableZone zone = arm.reachableZone();
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(11, LearningExperience.GOAL_STREAM));
+        double meanError = 0;
+        for (int i = 0; i < 200; i++) {
+            Point2 goal = zone.sample(GoalSampling.AREA, goals);
+            meanError += GoalError.normalized(goal, arm.endEffector(nn.solve(goal)), zone) / 200;
+        }
         assertTrue(meanError <= bound, "mean E_T = " + meanError + ", bound = " + bound);
         assertTrue(meanError > 0, "the goals are not training end points");
     }

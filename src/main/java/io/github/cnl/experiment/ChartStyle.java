@@ -1,0 +1,172 @@
+package io.github.cnl.experiment;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Paint;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Rectangle2D;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.ValueAxis;
+import org.jfree.chart.block.BlockBorder;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.chart.title.LegendTitle;
+import org.jfree.chart.title.TextTitle;
+import org.jfree.chart.ui.RectangleInsets;
+
+/** The common look of the figures: white background, large sans-serif fonts, a colour-blind-safe palette. */
+final class ChartStyle {
+
+    /** Title font. */
+    static final Font TITLE = new Font(Font.SANS_SERIF, Font.BOLD, 20);
+    /** Subtitle font. */
+    static final Font SUBTITLE = new Font(Font.SANS_SERIF, Font.PLAIN, 14);
+    /** Axis label font. */
+    static final Font AXIS_LABEL = new Font(Font.SANS_SERIF, Font.PLAIN, 16);
+    /** Tick label and legend font. */
+    static final Font TICK = new Font(Font.SANS_SERIF, Font.PLAIN, 14);
+    /** Light grey of the grid lines. */
+    static final Color GRID = new Color(0xDD, 0xDD, 0xDD);
+
+    /** Okabe and Ito's palette, without its yellow, which is hard to see on white. */
+    private static final Color[] PALETTE = {
+        new Color(0x00, 0x72, 0xB2), new Color(0xD5, 0x5E, 0x00), new Color(0x00, 0x9E, 0x73),
+        new Color(0xCC, 0x79, 0xA7), new Color(0xE6, 0x9F, 0x00), new Color(0x56, 0xB4, 0xE9),
+        Color.BLACK,
+    };
+
+    private ChartStyle() {
+    }
+
+    /**
+     * @param series a series index, at least 0
+     * @return its colour, cycling through the palette
+     */
+    static Paint color(int series) {
+        return PALETTE[series % PALETTE.length];
+    }
+
+    /**
+     * @param series a series index, at least 0
+     * @return its marker shape (circle, square, triangle, diamond, inverted triangle), cycling
+     */
+    static Shape shape(int series) {
+        double s = 9;
+        double h = s / 2;
+        return switch (series % 5) {
+            case 0 -> new Ellipse2D.Double(-h, -h, s, s);
+            case 1 -> new Rectangle2D.Double(-h + 0.5, -h + 0.5, s - 1, s - 1);
+            case 2 -> polygon(0, -h - 1, h + 1, h, -h - 1, h);
+            case 3 -> polygon(0, -h - 1, h + 1, 0, 0, h + 1, -h - 1, 0);
+            default -> polygon(0, h + 1, h + 1, -h, -h - 1, -h);
+        };
+    }
+
+    private static Shape polygon(double... xy) {
+        Path2D.Double p = new Path2D.Double();
+        p.moveTo(xy[0], xy[1]);
+        for (int i = 2; i < xy.length; i += 2) {
+            p.lineTo(xy[i], xy[i + 1]);
+        }
+        p.closePath();
+        return p;
+    }
+
+    /** @return the stroke of series lines */
+    static BasicStroke line() {
+        return new BasicStroke(2f);
+    }
+
+    /**
+     * Applies the look to a chart with an XY plot.
+     *
+     * @param chart the chart (modified)
+     * @param subtitle a line under the title, or null for none
+     * @return {@code chart}
+     */
+    static JFreeChart apply(JFreeChart chart, String subtitle) {
+        chart.setBackgroundPaint(Color.WHITE);
+        chart.setAntiAlias(true);
+        chart.setTextAntiAlias(true);
+        chart.setPadding(new RectangleInsets(8, 8, 8, 16));
+        if (chart.getTitle() != null) {
+            chart.getTitle().setFont(TITLE);
+        }
+        if (subtitle != null && !subtitle.isBlank()) {
+            TextTitle sub = new TextTitle(subtitle, SUBTITLE);
+            sub.setPaint(Color.DARK_GRAY);
+            chart.addSubtitle(0, sub);
+        }
+        LegendTitle legend = chart.getLegend();
+        if (legend != null) {
+            legend.setItemFont(TICK);
+            legend.setBackgroundPaint(Color.WHITE);
+            legend.setFrame(BlockBorder.NONE);
+        }
+        plot(chart.getXYPlot());
+        return chart;
+    }
+
+    /**
+     * @param capLength the length of an error bar's caps, in pixels
+     * @return the figures' renderer of means with vertical error bars: lines and markers shown, no
+     *     horizontal bars; each figure sets its series' colours and shapes
+     */
+    static XYErrorRenderer errorBars(double capLength) {
+        XYErrorRenderer renderer = new XYErrorRenderer();
+        renderer.setDrawXError(false);
+        renderer.setDefaultLinesVisible(true);
+        renderer.setDefaultShapesVisible(true);
+        renderer.setCapLength(capLength);
+        renderer.setErrorStroke(new BasicStroke(1.2f));
+        return renderer;
+    }
+
+    /**
+     * Gives the axes the same margin at both ends, and no range that sticks to zero.
+     *
+     * @param margin the margin, a fraction of the axis's range
+     * @param axes the axes (modified)
+     */
+    static void margins(double margin, NumberAxis... axes) {
+        for (NumberAxis axis : axes) {
+            axis.setAutoRangeStickyZero(false);
+            axis.setLowerMargin(margin);
+            axis.setUpperMargin(margin);
+        }
+    }
+
+    /**
+     * Applies the look to one XY plot (a whole chart's, or a panel of a combined plot): background,
+     * grid and axes; an axis the plot does not have is left alone.
+     *
+     * @param plot the plot (modified)
+     */
+    static void plot(XYPlot plot) {
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setOutlinePaint(Color.GRAY);
+        plot.setDomainGridlinePaint(GRID);
+        plot.setRangeGridlinePaint(GRID);
+        plot.setDomainGridlineStroke(new BasicStroke(1f));
+        plot.setRangeGridlineStroke(new BasicStroke(1f));
+        plot.setAxisOffset(RectangleInsets.ZERO_INSETS);
+        axis(plot.getDomainAxis());
+        axis(plot.getRangeAxis());
+    }
+
+    private static void axis(ValueAxis axis) {
+        if (axis == null) {
+            return;
+        }
+        axis.setLabelFont(AXIS_LABEL);
+        axis.setTickLabelFont(TICK);
+        axis.setLabelPaint(Color.BLACK);
+        axis.setTickLabelPaint(Color.BLACK);
+        axis.setAxisLinePaint(Color.GRAY);
+        axis.setTickMarkPaint(Color.GRAY);
+    }
+}

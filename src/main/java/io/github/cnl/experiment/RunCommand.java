@@ -1,0 +1,155 @@
+package io.github.cnl.experiment;
+
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.ExperienceRun;
+import io.github.cnl.tasks.arm.LearningExperience;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code cnl run}: the experiences of one configuration, printed as a table. */
+@Command(name = "run", header = "Run the experiences of one configuration and print a table.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Runs --episodes learning experiences of one configuration and prints one line per "
+                + "experience and their mean and standard deviation. Errors are in percent of the reachable "
+                + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
+final class RunCommand implements Callable<Integer>, AxisOptions.Command {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Experiences (default: ${DEFAULT-VALUE}).")
+    int episodes = 15;
+
+    @Option(names = "--seed", paramLabel = "SEED", description = "Base seed (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--save-model", paramLabel = "DIR",
+            description = "Save each experience's learnt arm model into DIR as model-<joints>j-e<episode>.json "
+                    + "(one file: the learner and its arm), for 'cnl predict --model'.")
+    Path saveModel;
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+
+    /** @param runner runs one experience */
+    public RunCommand(ExperienceRunner runner) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+    }
+
+    @Override
+    public Schema schema() {
+        return ArmStudies.sweepSchema();
+    }
+
+    @Override
+    public Grid.Builder defaults() {
+        return ArmStudies.sweepGrid();
+    }
+
+    @Override
+    public boolean single() {
+        return true;
+    }
+
+    /** Runs the experiences; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        List<PlannedExperience> planned;
+        try {
+            planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
+                    ShardSpec.WHOLE).experiences();
+            ArmStudies.sweep(runner).function().check(planned.get(0).cell());
+            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) != Exploitation.PAPER) {
+                throw new IllegalArgumentException("--save-model saves the paper's learner: it takes"
+                        + " --exploitation paper only");
+            }
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        Cli.checkThreads(spec, execution.threads);
+        ExperienceFunction function = ArmStudies.sweep(runner).function();
+        if (saveModel != null) {
+            try {
+                OutputDirectory.prepare(saveModel);
+            } catch (IllegalArgumentException e) {
+                throw Cli.usage(spec, "--save-model: " + e.getMessage());
+            }
+            function = savingModels(planned);
+        }
+        List<Row> rows = new ArrayList<>();
+        new SweepRunner(function, execution.threads).run(planned, rows::add,
+                Cli.progress(spec, execution.quiet));
+        rows.sort(Comparator.comparing(Row::key));
+        PrintWriter out = spec.commandLine().getOut();
+        out.println(planned.get(0).cell());
+        out.print(ResultTable.episodes(rows));
+        if (saveModel != null) {
+            out.println("models:   " + saveModel + " (" + planned.size() + " models)");
+        }
+        out.flush();
+        return 0;
+    }
+
+    /**
+     * The sweep's experiences that also save each learner with its arm task, named by its episode: a
+     * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
+     * on the trace of its experience (the same outcome as its run, wall times aside).
+     */
+    private ExperienceFunction savingModels(List<PlannedExperience> planned) {
+        Map<Long, Integer> episodeOfSeed = new HashMap<>();
+        for (PlannedExperience e : planned) {
+            episodeOfSeed.put(e.seed(), e.episode());
+        }
+        ExperienceFunction planar = ArmStudies.sweep(p -> {
+            ExperienceRun run = LearningExperience.runDetailed(p);
+            save(new ArmModel(run.learner(), p.task()), episodeOfSeed.get(p.seed()));
+            return run.result();
+        }).function();
+        return new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
+                    return planar.run(cell, seed);
+                }
+                Experience experience = ArmStudies.experience(cell, seed);
+                ExperienceTrace trace = experience.trace();
+                save(new ArmModel(trace.learner().learner(), (ArmTask) experience.task()), episodeOfSeed.get(seed));
+                return ArmStudies.measures(trace.outcome());
+            }
+
+            @Override
+            public void check(Cell cell) {
+                planar.check(cell);
+            }
+        };
+    }
+
+    private void save(ArmModel model, int episode) {
+        Path file = saveModel.resolve("model-" + model.joints() + "j-e" + episode + ".json");
+        try {
+            ArmModelFile.write(file, model);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
+        }
+    }
+}
