@@ -272,7 +272,7 @@ final class ArmFigure {
     }
 
     /** Builds an {@link ArmFigure}; every method checks its arguments at once and copies arrays. */
-    public static final class Builder {
+    static final class Builder {
 
         private final double reachRadius;
         private final List<double[]> endPoints = new ArrayList<>();

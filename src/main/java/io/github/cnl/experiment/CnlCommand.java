@@ -86,7 +86,7 @@ public final class CnlCommand implements Callable<Integer> {
      * @param figures draws the figures, if available
      * @return the configured command line
      */
-    public static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures) {
+    static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures) {
         Objects.requireNonNull(runner, "runner");
         CommandLine cl = new CommandLine(new CnlCommand());
         for (Object sub : subcommands(runner, figures)) {

@@ -114,7 +114,7 @@ final class Grid {
     }
 
     /** Builds a {@link Grid}; every setter checks its values at once. */
-    public static final class Builder {
+    static final class Builder {
         private final Schema schema;
         private final Map<Axis<?>, List<Object>> values = new LinkedHashMap<>();
 

@@ -41,7 +41,7 @@ record Measures(Map<String, Double> values) {
     }
 
     /** Collects metric values; a name may be given once. */
-    public static final class Builder {
+    static final class Builder {
         private final Map<String, Double> values = new LinkedHashMap<>();
 
         private Builder() {

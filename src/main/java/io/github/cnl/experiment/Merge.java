@@ -35,7 +35,7 @@ final class Merge implements Closeable {
      * @param outputs the other files written
      * @param all the rows written, sorted
      */
-    public record Outcome(List<Path> inputs, int rows, int duplicates, int planned, Path rowsFile,
+    record Outcome(List<Path> inputs, int rows, int duplicates, int planned, Path rowsFile,
             List<Path> outputs, List<Row> all) {
 
         /**

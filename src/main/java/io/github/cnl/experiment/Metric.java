@@ -14,7 +14,7 @@ import java.util.Objects;
 record Metric(String name, Kind kind, boolean wallTime) {
 
     /** How a metric's values are written. */
-    public enum Kind {
+    enum Kind {
         /** A whole number, written as a {@code long}. */
         COUNT,
         /** A real number, written by {@link Double#toString(double)}. */

@@ -99,7 +99,7 @@ record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
      * @param mine this plan's text
      * @param theirs the other plan's text
      */
-    public record Difference(String key, String mine, String theirs) {
+    record Difference(String key, String mine, String theirs) {
 
         /**
          * @param schema the plans' schema, to name an axis by its option

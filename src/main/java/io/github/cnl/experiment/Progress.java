@@ -23,7 +23,7 @@ final class Progress {
     private static final long REDRAW_NANOS = 200_000_000L;
 
     /** How progress is shown. */
-    public enum Style {
+    enum Style {
         /** Nothing. */
         NONE,
         /** A bar redrawn in place, for a terminal. */

@@ -39,7 +39,7 @@ final class RowsCsv {
      *        the header is complete
      * @param tornLine the line number (from 1) of an unterminated last line, 0 if there is none
      */
-    public record Contents(List<Row> rows, long completeLength, int tornLine) {
+    record Contents(List<Row> rows, long completeLength, int tornLine) {
 
         /**
          * Copies the rows.
@@ -176,7 +176,7 @@ final class RowsCsv {
     }
 
     /** Appends rows to an open file, one whole line per write; safe to call from several threads. */
-    public static final class Appender implements Closeable {
+    static final class Appender implements Closeable {
         private final FileChannel channel;
 
         private Appender(FileChannel channel) {

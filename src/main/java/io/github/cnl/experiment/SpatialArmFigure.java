@@ -425,7 +425,7 @@ final class SpatialArmFigure {
     }
 
     /** Builds a {@link SpatialArmFigure}; every method checks its arguments at once and copies arrays. */
-    public static final class Builder {
+    static final class Builder {
 
         private final double reachRadius;
         private final List<double[]> outline = new ArrayList<>();

@@ -38,7 +38,7 @@ final class Sweep implements Closeable {
      * @param outputs the other files written
      * @param rows every row of the rows file, sorted
      */
-    public record Outcome(int requested, int reused, int ran, Path rowsFile, List<Path> outputs, List<Row> rows) {
+    record Outcome(int requested, int reused, int ran, Path rowsFile, List<Path> outputs, List<Row> rows) {
 
         /**
          * Copies the lists.

@@ -361,7 +361,7 @@ final class SweepFigure {
     }
 
     /** Builds a {@link SweepFigure}; every setter checks its argument at once. */
-    public static final class Builder {
+    static final class Builder {
 
         private final String x;
         private final String series;

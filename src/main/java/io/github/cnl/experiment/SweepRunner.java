@@ -21,7 +21,7 @@ final class SweepRunner {
 
     /** Receives finished rows, from one thread at a time. */
     @FunctionalInterface
-    public interface RowSink {
+    interface RowSink {
         /**
          * @param row a finished experience
          * @throws IOException if the row cannot be stored

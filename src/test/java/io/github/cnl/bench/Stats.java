@@ -3,12 +3,12 @@ package io.github.cnl.bench;
 import java.util.Locale;
 
 /** Mean and standard error of a few values, formatted in percent. */
-final class Stats {
+public final class Stats {
 
     private Stats() {
     }
 
-    static double mean(double[] v) {
+    public static double mean(double[] v) {
         double s = 0;
         for (double x : v) {
             s += x;
@@ -16,7 +16,7 @@ final class Stats {
         return s / v.length;
     }
 
-    static double standardError(double[] v) {
+    public static double standardError(double[] v) {
         if (v.length < 2) {
             return 0;
         }
@@ -29,11 +29,11 @@ final class Stats {
     }
 
     /** @return "mean ± se" of fractions, in percent with three decimals */
-    static String percent(double[] v) {
+    public static String percent(double[] v) {
         return String.format(Locale.ROOT, "%.3f ± %.3f", 100 * mean(v), 100 * standardError(v));
     }
 
-    static int[] ints(String list) {
+    public static int[] ints(String list) {
         String[] parts = list.split(",");
         int[] v = new int[parts.length];
         for (int i = 0; i < parts.length; i++) {
@@ -42,7 +42,7 @@ final class Stats {
         return v;
     }
 
-    static double[] doubles(String list) {
+    public static double[] doubles(String list) {
         String[] parts = list.split(",");
         double[] v = new double[parts.length];
         for (int i = 0; i < parts.length; i++) {

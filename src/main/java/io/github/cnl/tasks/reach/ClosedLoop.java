@@ -50,7 +50,7 @@ public final class ClosedLoop {
      * @throws IllegalArgumentException if the store is among the learners, or the zone's dimension
      *     is not the task's
      */
-    public ClosedLoop(JacobianExploitation exploitation, World world, ReachableSet reachable,
+    ClosedLoop(JacobianExploitation exploitation, World world, ReachableSet reachable,
             List<? extends ObservationLearner> learners) {
         this.exploitation = Objects.requireNonNull(exploitation, "exploitation");
         this.world = Objects.requireNonNull(world, "world");

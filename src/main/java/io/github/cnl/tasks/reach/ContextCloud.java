@@ -12,7 +12,7 @@ import java.util.Objects;
  * on every coordinate (each row's norm at most {@link #SLOPE_THRESHOLD}) is constant; one situation
  * per context, without cooperation, gives only constant contexts. Immutable.
  */
-public final class ContextCloud {
+final class ContextCloud {
 
     /** The norm of a row of slopes, length units per radian, at or below which that model counts as constant. */
     public static final double SLOPE_THRESHOLD = 1e-9;

@@ -12,10 +12,10 @@ import java.util.Objects;
  * rows of a local Jacobian), {@link Pooling} says how those enter. Its support is the distance to
  * the farthest context used. Not thread-safe.
  */
-public final class ContextJacobian implements JacobianProvider {
+final class ContextJacobian implements JacobianProvider {
 
     /** What the neighbouring contexts contribute to the fit. */
-    public enum Pooling {
+    enum Pooling {
         /** Their centres and their models' values there: a weighted affine fit through those points. */
         CENTRES,
         /**

@@ -165,7 +165,7 @@ public final class ForwardModel implements ObservationLearner {
      *
      * @return an immutable view of the contexts: centres, values and local Jacobians
      */
-    public ContextCloud contexts() {
+    ContextCloud contexts() {
         return mirror.copy();
     }
 

@@ -5,7 +5,7 @@ package io.github.cnl.tasks.reach;
  * effector was seen at. The training data and, in the closed loop, every executed posture are
  * given to each learner once, as one exogenous situation.
  */
-public interface ObservationLearner {
+interface ObservationLearner {
 
     /**
      * Learns one observed situation.

@@ -13,7 +13,7 @@ package io.github.cnl.tasks.reach;
  * @param shrink the factor α in [0, 1] the damped step was multiplied by
  * @param expectedError the landing error expected under the Jacobian's uncertainty, length units
  */
-public record Plan(int anchor, double[] anchorPosture, double[] anchorPosition, LocalJacobian jacobian,
+record Plan(int anchor, double[] anchorPosture, double[] anchorPosition, LocalJacobian jacobian,
         double[] posture, double[] predicted, double shrink, double expectedError) {
 
     /**

@@ -63,7 +63,7 @@ public final class Reacher implements ObservationLearner {
     }
 
     /** @return the stored situations */
-    public SampleStore store() {
+    SampleStore store() {
         return store;
     }
 

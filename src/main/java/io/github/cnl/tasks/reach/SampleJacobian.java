@@ -9,7 +9,7 @@ import java.util.Objects;
  * distance to the farthest situation used. It sees every situation the store learns, as it comes.
  * Not thread-safe.
  */
-public final class SampleJacobian implements JacobianProvider {
+final class SampleJacobian implements JacobianProvider {
 
     private final SampleStore samples;
     private final FitSettings settings;

@@ -8,7 +8,7 @@ import java.util.Arrays;
  * loop). Positions are data, not a model's output: an anchor taken from here is exact. Searches
  * are linear scans, with ties going to the earlier situation. Not thread-safe.
  */
-public final class SampleStore implements ObservationLearner {
+final class SampleStore implements ObservationLearner {
 
     private static final int INITIAL_CAPACITY = 64;
 

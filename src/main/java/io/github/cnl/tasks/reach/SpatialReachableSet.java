@@ -16,7 +16,7 @@ import java.util.Objects;
  * on that circle, or the arc's end on the axis, (0, ±√(R² − l²)), when that projection falls beyond
  * the axis). Immutable.
  */
-public final class SpatialReachableSet implements ReachableSet {
+final class SpatialReachableSet implements ReachableSet {
 
     private final SpatialReach reach;
     private final double segment;

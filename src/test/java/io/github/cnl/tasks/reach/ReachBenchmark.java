@@ -1,19 +1,7 @@
-package io.github.cnl.bench;
+package io.github.cnl.tasks.reach;
 
+import io.github.cnl.bench.Stats;
 import io.github.cnl.tasks.arm.Point2;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ContextJacobian;
-import io.github.cnl.tasks.reach.FitSettings;
-import io.github.cnl.tasks.reach.ForwardModel;
-import io.github.cnl.tasks.reach.InverseLearner;
-import io.github.cnl.tasks.reach.JacobianExploitation;
-import io.github.cnl.tasks.reach.JacobianProvider;
-import io.github.cnl.tasks.reach.LocalJacobian;
-import io.github.cnl.tasks.reach.ObservationLearner;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.ReachableShell;
-import io.github.cnl.tasks.reach.SampleJacobian;
-import io.github.cnl.tasks.reach.SampleStore;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.List;
@@ -33,7 +21,7 @@ import java.util.Locale;
  * <p>With {@code -Dreach.provider=samples} the Jacobians come from the stored samples instead and no
  * forward model is learnt: what the loop itself costs beside the learners.
  *
- * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.bench.ReachBenchmark
+ * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.tasks.reach.ReachBenchmark
  * -Dexec.classpathScope=test}; options: {@code -Dreach.joints=30 -Dreach.goals=1000 -Dreach.attempts=3
  * -Dreach.seed=0 -Dreach.provider=contexts}.
  */

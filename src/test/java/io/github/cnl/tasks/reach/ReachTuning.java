@@ -1,19 +1,8 @@
-package io.github.cnl.bench;
+package io.github.cnl.tasks.reach;
 
+import io.github.cnl.bench.Stats;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.Point2;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ContextCloud;
-import io.github.cnl.tasks.reach.ContextJacobian;
-import io.github.cnl.tasks.reach.FitSettings;
-import io.github.cnl.tasks.reach.ForwardModel;
-import io.github.cnl.tasks.reach.JacobianExploitation;
-import io.github.cnl.tasks.reach.JacobianProvider;
-import io.github.cnl.tasks.reach.ReachResult;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.ReachableShell;
-import io.github.cnl.tasks.reach.SampleJacobian;
-import io.github.cnl.tasks.reach.SampleStore;
 import java.util.List;
 import java.util.Locale;
 
@@ -26,7 +15,7 @@ import java.util.Locale;
  * it prints instead, per arm and k_N, the fraction of the forward model's contexts whose model is
  * not constant after the training.
  *
- * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.bench.ReachTuning
+ * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.tasks.reach.ReachTuning
  * -Dexec.classpathScope=test}; options (lists are comma-separated): {@code -Dtune.joints=2,3,6,10,20,30
  * -Dtune.experiences=3 -Dtune.seed=1000 -Dtune.goals=200 -Dtune.damping=3 -Dtune.candidates=3
  * -Dtune.errorScale=2.5 -Dtune.neighbours=16 -Dtune.provider=samples|contexts -Dtune.kn=0

@@ -1,4 +1,4 @@
-package io.github.cnl.bench;
+package io.github.cnl.tasks.reach;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.arm.GoalError;
@@ -9,10 +9,6 @@ import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.ReachableZone;
 import io.github.cnl.tasks.arm.TrainingSet;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ReachResult;
-import io.github.cnl.tasks.reach.Reacher;
-import io.github.cnl.tasks.reach.ReachableShell;
 import java.util.ArrayList;
 import java.util.List;
 

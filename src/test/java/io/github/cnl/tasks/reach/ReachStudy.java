@@ -1,10 +1,8 @@
-package io.github.cnl.bench;
+package io.github.cnl.tasks.reach;
 
+import io.github.cnl.bench.Stats;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.NearestNeighborInverseModel;
-import io.github.cnl.tasks.reach.ForwardModel;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.Reacher;
 import java.util.Locale;
 
 /**
@@ -16,7 +14,7 @@ import java.util.Locale;
  * the forward model and from the stored samples, and the closed loop (contexts, both learners
  * learning every execution) after 1, 2, 3 and 5 attempts of a 5-attempt loop.
  *
- * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.bench.ReachStudy
+ * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.tasks.reach.ReachStudy
  * -Dexec.classpathScope=test}; options as system properties: {@code -Dreach.joints=2,3,6,10,20,30
  * -Dreach.experiences=5 -Dreach.seed=0 -Dreach.train=1000 -Dreach.goals=200}.
  */
