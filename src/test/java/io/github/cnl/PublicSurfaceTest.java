@@ -7,36 +7,73 @@ import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.domain.JavaModifier;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Set;
 import java.util.TreeSet;
 import org.junit.jupiter.api.Test;
 
 /**
- * The public types of the kernel, the learner, its models and its files, named one by one: a type
- * becomes public only by a decision recorded here (README, "Stable API", says which of them a user
- * calls). The agents, the learner's environment and the multi-output model are package-private.
+ * The public types of cnl, named one by one: a type becomes public only by a decision recorded here.
+ * The stable API is what a user calls (README, "Stable API"); the few other public types are public
+ * only because another package of cnl uses them, and each says so in its javadoc. The learner's AMAS
+ * and agents, the reaching package's fitting machinery and the whole experiment engine behind the
+ * command line are package-private.
  */
 class PublicSurfaceTest {
 
     private static final List<String> PACKAGES = List.of("io.github.cnl.amas", "io.github.cnl.core",
-            "io.github.cnl.core.model", "io.github.cnl.persist");
+            "io.github.cnl.core.model", "io.github.cnl.persist", "io.github.cnl.tasks", "io.github.cnl.tasks.arm",
+            "io.github.cnl.tasks.reach", "io.github.cnl.tasks.table", "io.github.cnl.tasks.catalog",
+            "io.github.cnl.experiment");
 
-    /** The stable API of these packages (README, "Stable API"). */
+    /** The stable API (README, "Stable API"). */
     private static final Set<String> STABLE = Set.of(
+            // the learner
             "core.ContextLearner", "core.LearnerConfig", "core.LearnerConfig$Builder", "core.PerceptionRanges",
             "core.PredictionError", "core.Exploitation", "core.LearnerSnapshot", "core.ContextSnapshot",
-            "core.LearnerStatistics", "core.LearnerListener", "core.SeededRandom",
+            "core.LearnerStatistics", "core.LearnerListener", "core.SeededRandom", "core.model.UpdateWeighting",
+            // its files
             "persist.LearnerFile", "persist.LearnerFile$Contents", "persist.LearnerFile$Table",
-            "persist.InvalidLearnerFileException", "persist.InvalidLearnerFileException$Reason");
+            "persist.InvalidLearnerFileException", "persist.InvalidLearnerFileException$Reason",
+            // the task seam
+            "tasks.LearningTask", "tasks.Query", "tasks.Answer", "tasks.VectorSource", "tasks.TaskDescription",
+            "tasks.DescriptionReader", "tasks.TaskFactory", "tasks.Protocol", "tasks.Protocol$Builder",
+            "tasks.Experience", "tasks.ExperienceOutcome", "tasks.ExperienceTrace", "tasks.SampleSummary",
+            "tasks.TaskLearner", "tasks.catalog.TaskCatalog",
+            // the arms, their goals, error and inverse models
+            "tasks.arm.ArmKinematics", "tasks.arm.PlanarArm", "tasks.arm.SpatialArm", "tasks.arm.Point2",
+            "tasks.arm.AngleUnit", "tasks.arm.ArmTask", "tasks.arm.InverseKinematicsTask", "tasks.arm.Exploration",
+            "tasks.arm.ReachableRegion", "tasks.arm.ReachableZone", "tasks.arm.SpatialReach",
+            "tasks.arm.GoalSampling", "tasks.arm.GoalError", "tasks.arm.ArmModel", "tasks.arm.ArmModelFile",
+            "tasks.arm.TrainingSet", "tasks.arm.InverseModel", "tasks.arm.LearnerInverseModel",
+            "tasks.arm.LearnerInverseModel$Parameters", "tasks.arm.AnswerRule",
+            "tasks.arm.NearestNeighborInverseModel", "tasks.arm.DampedLeastSquaresInverseModel",
+            "tasks.arm.DampedLeastSquaresInverseModel$Solution",
+            // reaching through learnt Jacobians, closed loop
+            "tasks.reach.Reacher", "tasks.reach.Reacher$Builder", "tasks.reach.Reacher$JacobianSource",
+            "tasks.reach.ReachSettings", "tasks.reach.ReachSettings$Builder", "tasks.reach.FitSettings",
+            "tasks.reach.ForwardModel", "tasks.reach.ForwardModel$Settings", "tasks.reach.InverseLearner",
+            "tasks.reach.JacobianProvider", "tasks.reach.LocalJacobian", "tasks.reach.ExactJacobian",
+            "tasks.reach.JacobianExploitation", "tasks.reach.ClosedLoop", "tasks.reach.ReachResult",
+            "tasks.reach.World", "tasks.reach.ReachableSet", "tasks.reach.ReachableShell",
+            // a user's own table
+            "tasks.table.DataTable", "tasks.table.CsvTables", "tasks.table.InvalidTableException",
+            "tasks.table.TableColumns", "tasks.table.TableTask", "tasks.table.RowOrder", "tasks.table.TableScore",
+            // the command line
+            "experiment.CnlCommand");
 
     /** Public because another package of cnl uses them; marked "not part of the stable API". */
     private static final Set<String> INTERNAL = Set.of(
             "amas.Agent", "amas.Amas", "amas.Environment", "amas.ExecutionPolicy", "amas.AgentFailureException",
             "core.ContextState", "core.LearnerState",
             "core.model.LocalModel", "core.model.MillerLocalModel", "core.model.AffineModelUpdate",
-            "core.model.UpdateWeighting", "core.model.WeightedMillerRegression",
-            "persist.AtomicFile", "persist.AtomicFile$Content", "persist.LegacyArmSidecar");
+            "core.model.WeightedMillerRegression",
+            "persist.AtomicFile", "persist.AtomicFile$Content", "persist.LegacyArmSidecar",
+            "tasks.arm.Angles", "tasks.arm.ExperienceParameters", "tasks.arm.ExperienceParameters$Builder",
+            "tasks.arm.ExperienceResult", "tasks.arm.ExperienceRun", "tasks.arm.LearningExperience");
 
     @Test
     void publicTypes_areExactlyTheStableAndTheMarkedInternalOnes() {
@@ -51,6 +88,21 @@ class PublicSurfaceTest {
         Set<String> expected = new TreeSet<>(STABLE);
         expected.addAll(INTERNAL);
         assertEquals(expected, actual);
+    }
+
+    @Test
+    void internalTypes_sayInTheirJavadocThatTheyAreNotStableAPI() throws IOException {
+        Set<String> unmarked = new TreeSet<>();
+        for (String type : INTERNAL) {
+            if (type.contains("$")) {
+                continue;
+            }
+            Path source = Path.of("src/main/java/io/github/cnl", type.replace('.', '/') + ".java");
+            if (!Files.readString(source).contains("<b>Not part of the stable API</b>")) {
+                unmarked.add(type);
+            }
+        }
+        assertEquals(Set.of(), unmarked);
     }
 
     /** Public, and so are all its enclosing classes. */

@@ -16,6 +16,9 @@ import java.util.random.RandomGenerator;
  * arithmetic, output by output for a model of several outputs. One instance serves every update of
  * models of its dimension and allocates nothing once its buffer of artificial vectors has grown to the
  * largest update; it is not thread-safe (a learner owns one).
+ *
+ * <p><b>Not part of the stable API</b>: public only because the learner ({@code
+ * io.github.cnl.core}) builds on it; it may change in any release (README, "Stable API").
  */
 public final class AffineModelUpdate {
 

@@ -7,6 +7,9 @@ import java.util.random.RandomGenerator;
  * per output {@code k} of the same perception vector, learnt from situations given a weight
  * (docs/SPECIFICATION.md §7). Implementations never throw from {@link #update}: an output whose fit fails
  * keeps its previous function, and the update says how many did.
+ *
+ * <p><b>Not part of the stable API</b>: public only because the learner ({@code
+ * io.github.cnl.core}) builds on it; it may change in any release (README, "Stable API").
  */
 public interface LocalModel {
 

@@ -24,6 +24,9 @@ import java.util.Objects;
  * (a column that is a linear combination of the previous ones, the intercept included) has a NaN
  * estimate in {@link #estimates}; {@link #fit} then reports failure and leaves its target unchanged,
  * which is what {@link MillerLocalModel} does when Commons Math's estimates are not all finite.
+ *
+ * <p><b>Not part of the stable API</b>: public only for the learner's local models; it may change
+ * in any release (README, "Stable API").
  */
 public final class WeightedMillerRegression {
 

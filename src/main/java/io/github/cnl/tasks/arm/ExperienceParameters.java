@@ -9,6 +9,10 @@ import java.util.Objects;
  * learner's parameters, the protocol and the seed. Immutable, validated by {@link #builder()} and
  * by the canonical constructor alike.
  *
+ * <p><b>Not part of the stable API</b>: public only for the command line ({@code
+ * io.github.cnl.experiment}), which runs the paper's experiences; its options are the stable
+ * interface; it may change in any release (README, "Stable API").
+ *
  * @param joints the number of joints n of an arm of equal segments, at least 2
  * @param armLength the stretched length L of the arm, finite and &gt; 0
  * @param precisionRange the learner's ρ, in (0, 1]

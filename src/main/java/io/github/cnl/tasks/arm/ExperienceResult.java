@@ -7,6 +7,10 @@ import java.util.Objects;
  * goals, as a fraction of the reachable diameter, the learner's state and counters at the end of
  * the training, and the wall time of each phase.
  *
+ * <p><b>Not part of the stable API</b>: public only for the command line ({@code
+ * io.github.cnl.experiment}), which runs the paper's experiences; its CSV columns are the stable
+ * interface; it may change in any release (README, "Stable API").
+ *
  * @param parameters the parameters of the experience
  * @param meanError the mean of E<sub>T</sub> over the goals
  * @param medianError the median of E<sub>T</sub> over the goals

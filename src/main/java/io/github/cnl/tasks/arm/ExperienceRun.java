@@ -13,6 +13,10 @@ import java.util.Objects;
  *
  * <p>The learner is the live object the experience trained; exploiting it does not change it.
  *
+ * <p><b>Not part of the stable API</b>: public only for the command line ({@code
+ * io.github.cnl.experiment}), which draws the paper's experiences; it may change in any release
+ * (README, "Stable API").
+ *
  * @param result the measures of the experience
  * @param learner the trained learner
  * @param arm the arm of the experience

@@ -21,6 +21,11 @@ import java.util.Objects;
  * the learner's seed {@code derive(s, 3)}, so the same parameters give the same result, wall times
  * aside. Angles are given to the learner in {@link AngleUnit#CENTIRADIAN}, the unit of the paper's
  * error margin.
+ *
+ * <p><b>Not part of the stable API</b>: public only for the command line ({@code
+ * io.github.cnl.experiment}), which runs the paper's experiences; the task-generic {@code
+ * io.github.cnl.tasks.Protocol} is the stable way to run one; it may change in any release (README,
+ * "Stable API").
  */
 public final class LearningExperience {
 
