@@ -72,8 +72,7 @@ class PublicSurfaceTest {
             "core.model.LocalModel", "core.model.MillerLocalModel", "core.model.AffineModelUpdate",
             "core.model.WeightedMillerRegression",
             "persist.AtomicFile", "persist.AtomicFile$Content", "persist.LegacyArmSidecar",
-            "tasks.arm.Angles", "tasks.arm.ExperienceParameters", "tasks.arm.ExperienceParameters$Builder",
-            "tasks.arm.ExperienceResult", "tasks.arm.ExperienceRun", "tasks.arm.LearningExperience");
+            "tasks.arm.Angles");
 
     @Test
     void publicTypes_areExactlyTheStableAndTheMarkedInternalOnes() {

@@ -1,12 +1,9 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceRun;
-import io.github.cnl.tasks.arm.LearningExperience;
-import io.github.cnl.tasks.arm.PlanarArm;
-import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.core.ContextSnapshot;
 import io.github.cnl.core.LearnerSnapshot;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -1,10 +1,10 @@
 package io.github.cnl.experiment;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.InverseModel;
-import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.ReachableZone;
@@ -73,7 +73,7 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
             throw new IllegalArgumentException("goalCount must be >= 1, got " + goalCount);
         }
         TrainingSet training = TrainingSet.forExperience(arm, trainingSize, seed);
-        SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, LearningExperience.GOAL_STREAM));
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM));
         ReachableZone zone = arm.reachableZone();
         List<Point2> goals = new ArrayList<>(goalCount);
         for (int i = 0; i < goalCount; i++) {

@@ -1,6 +1,5 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;

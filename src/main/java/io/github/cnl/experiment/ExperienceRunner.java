@@ -1,8 +1,5 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceResult;
-import io.github.cnl.tasks.arm.LearningExperience;
 
 /**
  * Runs one learning experience of the arm study, the experience of {@link ArmStudies#sweep}; called

@@ -1,12 +1,10 @@
 package io.github.cnl.experiment;
 
-import io.github.cnl.tasks.arm.ArmModel;
-import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
-import io.github.cnl.tasks.arm.ExperienceRun;
-import io.github.cnl.tasks.arm.LearningExperience;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;

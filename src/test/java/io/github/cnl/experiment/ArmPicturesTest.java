@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;

@@ -4,9 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceResult;
-import io.github.cnl.tasks.arm.LearningExperience;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;

@@ -3,7 +3,6 @@ package io.github.cnl.experiment;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.LearningExperience;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;

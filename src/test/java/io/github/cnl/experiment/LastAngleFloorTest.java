@@ -3,9 +3,6 @@ package io.github.cnl.experiment;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceRun;
-import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import java.util.Arrays;

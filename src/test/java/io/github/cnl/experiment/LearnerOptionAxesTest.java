@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.model.UpdateWeighting;
-import io.github.cnl.tasks.arm.LearningExperience;
 import org.junit.jupiter.api.Test;
 
 /** The update's weighting and the neighbourhood cap as settings of a sweep: out of the seed, into the learner. */

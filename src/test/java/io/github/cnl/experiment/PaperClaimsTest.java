@@ -3,10 +3,7 @@ package io.github.cnl.experiment;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceResult;
 import io.github.cnl.tasks.arm.GoalSampling;
-import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.tasks.arm.NearestNeighborInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import java.util.ArrayList;

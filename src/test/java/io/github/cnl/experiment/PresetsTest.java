@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceResult;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;

@@ -4,8 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import java.io.PrintWriter;

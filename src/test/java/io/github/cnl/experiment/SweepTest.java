@@ -5,9 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
-import io.github.cnl.tasks.arm.ExperienceResult;
-import io.github.cnl.tasks.arm.LearningExperience;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;

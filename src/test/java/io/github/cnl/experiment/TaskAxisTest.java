@@ -54,7 +54,7 @@ class TaskAxisTest {
         Cell c = cell(ArmTaskKind.PLANAR, 3);
         long seed = SEEDS.seed(c, 0);
         Measures m = ArmStudies.sweep(ExperienceRunner.learning()).function().run(c, seed);
-        assertEquals(io.github.cnl.tasks.arm.LearningExperience.run(ArmStudies.parameters(c, seed)).meanError(),
+        assertEquals(LearningExperience.run(ArmStudies.parameters(c, seed)).meanError(),
                 m.get("mean_error"));
     }
 

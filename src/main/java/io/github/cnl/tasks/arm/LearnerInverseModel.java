@@ -5,6 +5,7 @@ import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerSnapshot;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
 import java.util.Objects;
 import java.util.function.UnaryOperator;
 
@@ -15,16 +16,16 @@ import java.util.function.UnaryOperator;
  * only.
  *
  * <p>Given the same training postures in the same order and the same {@link Parameters}, it builds
- * exactly the learner of {@link LearningExperience}: {@link Parameters#of(ExperienceParameters)}
- * takes the learner's seed as {@code SeededRandom.derive(experienceSeed, 3)}, the stream
- * {@code LearningExperience} gives its learner (exploration uses stream 1, goals stream 2).
- * Training again continues the same learner with more situations.
+ * exactly the learner of the paper's experience as the command line runs it ({@code cnl run}), whose
+ * learner's seed is {@link #learnerSeed(long)}: {@code SeededRandom.derive(experienceSeed,
+ * Experience.LEARNER_STREAM)} (exploration uses {@link Experience#EXPLORATION_STREAM}, goals
+ * {@link Experience#GOAL_STREAM}). Training again continues the same learner with more situations.
  */
 public final class LearnerInverseModel implements InverseModel {
 
     /**
      * The learner's parameters that a comparison chooses; the others keep {@link LearnerConfig}'s
-     * defaults, as in {@link LearningExperience}.
+     * defaults, as in the paper's experience.
      *
      * @param precisionRange ρ in (0, 1]
      * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
@@ -52,19 +53,6 @@ public final class LearnerInverseModel implements InverseModel {
         }
 
         /**
-         * The parameters {@link LearningExperience} gives its learner.
-         *
-         * @param p an experience's parameters
-         * @return its precision, neighbourhood, margin and endogenous weight, and the seed
-         *     {@code SeededRandom.derive(p.seed(), 3)}
-         */
-        public static Parameters of(ExperienceParameters p) {
-            Objects.requireNonNull(p, "p");
-            return new Parameters(p.precisionRange(), p.neighborhoodMultiplier(), p.errorMargin(),
-                    p.endogenousWeight(), learnerSeed(p.seed()));
-        }
-
-        /**
          * @param kN another neighbourhood multiplier, finite and &ge; 0
          * @return these parameters with {@code kN}
          */
@@ -82,7 +70,7 @@ public final class LearnerInverseModel implements InverseModel {
         }
 
         /**
-         * The configuration {@link LearningExperience#learnerConfig} builds from the same values.
+         * The configuration the paper's experience builds from the same values.
          *
          * @param perceptions the task's number of perceptions
          * @return the learner's configuration
@@ -150,10 +138,10 @@ public final class LearnerInverseModel implements InverseModel {
 
     /**
      * @param experienceSeed an experience's seed
-     * @return the seed {@link LearningExperience} gives the learner: {@code derive(experienceSeed, 3)}
+     * @return the seed the paper's experience gives the learner: {@code derive(experienceSeed, 3)}
      */
     public static long learnerSeed(long experienceSeed) {
-        return SeededRandom.derive(experienceSeed, LearningExperience.LEARNER_STREAM);
+        return SeededRandom.derive(experienceSeed, Experience.LEARNER_STREAM);
     }
 
     @Override

@@ -1,6 +1,7 @@
 package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -84,7 +85,8 @@ public final class TrainingSet {
     /**
      * The training postures of the learning experience with seed {@code experienceSeed}: the
      * first {@code size} postures of {@code new Exploration(arm.joints(), new SeededRandom(
-     * SeededRandom.derive(experienceSeed, 1)))}, the stream {@link LearningExperience} learns from.
+     * SeededRandom.derive(experienceSeed, Experience.EXPLORATION_STREAM)))}, the stream the paper's
+     * experience (the command line's {@code run}) learns from.
      *
      * @param arm the arm
      * @param size the number of postures, at least 1
@@ -94,7 +96,7 @@ public final class TrainingSet {
      */
     public static TrainingSet forExperience(PlanarArm arm, int size, long experienceSeed) {
         Objects.requireNonNull(arm, "arm");
-        SeededRandom rng = new SeededRandom(SeededRandom.derive(experienceSeed, LearningExperience.EXPLORATION_STREAM));
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(experienceSeed, Experience.EXPLORATION_STREAM));
         return explore(arm, new Exploration(arm.joints(), rng), size);
     }
 

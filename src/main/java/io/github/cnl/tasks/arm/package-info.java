@@ -6,9 +6,12 @@
  * ({@link io.github.cnl.tasks.arm.ReachableZone}, {@link io.github.cnl.tasks.arm.SpatialReach}); the
  * random exploration of postures ({@link io.github.cnl.tasks.arm.Exploration}); both arms as a
  * learning task ({@link io.github.cnl.tasks.arm.ArmTask}); the goal error E<sub>T</sub>
- * ({@link io.github.cnl.tasks.arm.GoalError}); and the planar study's experience in its own terms
- * ({@link io.github.cnl.tasks.arm.LearningExperience}, over the task-generic
- * {@link io.github.cnl.tasks.Experience}).
+ * ({@link io.github.cnl.tasks.arm.GoalError}); and the inverse models of a comparison: the learner
+ * set up as in the paper ({@link io.github.cnl.tasks.arm.LearnerInverseModel}), nearest neighbour and
+ * damped least squares, trained on a {@link io.github.cnl.tasks.arm.TrainingSet}. The paper's
+ * experience itself (1000 learning and 200 exploitation cycles, its CSV columns) is the command
+ * line's ({@code cnl run}, {@code cnl sweep}); the task-generic {@link io.github.cnl.tasks.Protocol}
+ * runs the same protocol on any task.
  *
  * <p>Angles are in radians everywhere in this package except in the learner's perceptions and
  * outputs, whose unit the task declares ({@link io.github.cnl.tasks.arm.AngleUnit}).

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -45,7 +46,7 @@ class DampedLeastSquaresInverseModelTest {
         PlanarArm arm = PlanarArm.equalSegments(3, 50);
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
         dls.train(TrainingSet.forExperience(arm, 1000, 21));
-        SeededRandom goals = new SeededRandom(SeededRandom.derive(21, LearningExperience.GOAL_STREAM));
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(21, Experience.GOAL_STREAM));
         for (int i = 0; i < 200; i++) {
             Point2 goal = arm.reachableZone().sample(GoalSampling.AREA, goals);
             double e = GoalError.normalized(goal, arm.endEffector(dls.solve(goal)), arm.reachableZone());

@@ -10,40 +10,14 @@ import org.junit.jupiter.api.Test;
 
 class LearnerInverseModelTest {
 
-    private static ExperienceParameters experience(int joints, double kN, long seed) {
-        return ExperienceParameters.builder().joints(joints).neighborhoodMultiplier(kN).trainingCycles(200)
-                .exploitationCycles(30).seed(seed).build();
-    }
-
     @Test
-    void trainedOnTheExperiencesPostures_isTheLearnerOfLearningExperience() {
-        ExperienceParameters p = experience(3, 8, 5);
-        ExperienceRun run = LearningExperience.runDetailed(p);
-        PlanarArm arm = run.arm();
-        LearnerInverseModel model = new LearnerInverseModel("learner", arm, LearnerInverseModel.Parameters.of(p));
-        assertEquals(LearningExperience.learnerConfig(p), model.config());
-
-        TrainingSet data = TrainingSet.forExperience(arm, p.trainingCycles(), p.seed());
-        assertEquals(run.trainingEndPoints(), data.endPoints());
-        model.train(data);
-        assertEquals(run.learner().snapshot(), model.snapshot());
-        for (int i = 0; i < run.goals().size(); i++) {
-            assertArrayEquals(run.reachedPostures().get(i), model.solve(run.goals().get(i)), "goal " + i);
-        }
-    }
-
-    @Test
-    void parametersOf_deriveTheLearnerSeedFromStreamThree() {
-        ExperienceParameters p = experience(3, 2, 123);
-        LearnerInverseModel.Parameters q = LearnerInverseModel.Parameters.of(p);
+    void learnerSeed_derivesFromTheLearnerStreamOfTheExperience() {
+        LearnerInverseModel.Parameters q = new LearnerInverseModel.Parameters(0.03, 2, 1, 0.1,
+                LearnerInverseModel.learnerSeed(123));
         assertEquals(SeededRandom.derive(123, 3), q.seed());
-        assertEquals(LearnerInverseModel.learnerSeed(123), q.seed());
-        assertEquals(p.precisionRange(), q.precisionRange());
-        assertEquals(2, q.neighborhoodMultiplier());
-        assertEquals(p.errorMargin(), q.errorMargin());
-        assertEquals(p.endogenousWeight(), q.endogenousWeight());
         assertEquals(6.0, q.withNeighborhoodMultiplier(6).neighborhoodMultiplier());
         assertEquals(7L, q.withSeed(7).seed());
+        assertEquals(0.03, q.withSeed(7).precisionRange());
     }
 
     @Test

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.Experience;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -79,7 +80,7 @@ class NearestNeighborInverseModelTest {
         NearestNeighborInverseModel nn = new NearestNeighborInverseModel();
         nn.train(TrainingSet.forExperience(arm, n, 11));
         ReachableZone zone = arm.reachableZone();
-        SeededRandom goals = new SeededRandom(SeededRandom.derive(11, LearningExperience.GOAL_STREAM));
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(11, Experience.GOAL_STREAM));
         double meanError = 0;
         for (int i = 0; i < 200; i++) {
             Point2 goal = zone.sample(GoalSampling.AREA, goals);

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
-import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
@@ -15,14 +14,15 @@ class InverseLearnerTest {
 
     @Test
     void inThePlane_isThePapersInverseModel() {
-        ExperienceParameters p = ExperienceParameters.builder().joints(3).neighborhoodMultiplier(6).seed(51).build();
-        LearnerInverseModel.Parameters parameters = LearnerInverseModel.Parameters.of(p);
+        long seed = 51;
+        LearnerInverseModel.Parameters parameters = new LearnerInverseModel.Parameters(0.03, 6, 1, 0.1,
+                LearnerInverseModel.learnerSeed(seed));
         PlanarArm arm = PlanarArm.equalSegments(3);
         LearnerInverseModel paper = new LearnerInverseModel("learner", arm, parameters);
         InverseLearner mine = new InverseLearner(3, 2, parameters);
         assertEquals(paper.config(), mine.config());
-        paper.train(TrainingSet.forExperience(arm, 300, p.seed()));
-        Arms.train(mine, arm, 300, p.seed());
+        paper.train(TrainingSet.forExperience(arm, 300, seed));
+        Arms.train(mine, arm, 300, seed);
         for (double[] g : Arms.goals(arm, 30, 1, 52)) {
             assertArrayEquals(paper.solve(new Point2(g[0], g[1])), mine.solve(g));
         }

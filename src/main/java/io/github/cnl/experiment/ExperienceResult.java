@@ -1,4 +1,4 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import java.util.Objects;
 
@@ -6,10 +6,6 @@ import java.util.Objects;
  * What one learning experience measured (docs/SPECIFICATION.md §11): the goal error E<sub>T</sub> over the
  * goals, as a fraction of the reachable diameter, the learner's state and counters at the end of
  * the training, and the wall time of each phase.
- *
- * <p><b>Not part of the stable API</b>: public only for the command line ({@code
- * io.github.cnl.experiment}), which runs the paper's experiences; its CSV columns are the stable
- * interface; it may change in any release (README, "Stable API").
  *
  * @param parameters the parameters of the experience
  * @param meanError the mean of E<sub>T</sub> over the goals
@@ -29,7 +25,7 @@ import java.util.Objects;
  * @param learningSeconds wall time of the training phase, in seconds
  * @param exploitationSeconds wall time of the exploitation phase, in seconds
  */
-public record ExperienceResult(
+record ExperienceResult(
         ExperienceParameters parameters,
         double meanError,
         double medianError,

@@ -1,5 +1,6 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -7,6 +8,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.SampleSummary;
+import io.github.cnl.tasks.arm.Exploration;
+import io.github.cnl.tasks.arm.GoalError;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.LearnerInverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.ReachableZone;
+import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -111,5 +120,25 @@ class LearningExperienceTest {
         double randomBaseline = sum / pairs;
         assertTrue(r.meanError() < randomBaseline / 10,
                 "learnt mean error " + r.meanError() + " vs random postures " + randomBaseline);
+    }
+
+    @Test
+    void learnerInverseModel_trainedOnTheExperiencesPostures_isTheExperiencesLearner() {
+        ExperienceParameters p = ExperienceParameters.builder().joints(3).neighborhoodMultiplier(8).trainingCycles(200)
+                .exploitationCycles(30).seed(5).build();
+        ExperienceRun run = LearningExperience.runDetailed(p);
+        PlanarArm arm = run.arm();
+        LearnerInverseModel model = new LearnerInverseModel("learner", arm, new LearnerInverseModel.Parameters(
+                p.precisionRange(), p.neighborhoodMultiplier(), p.errorMargin(), p.endogenousWeight(),
+                LearnerInverseModel.learnerSeed(p.seed())));
+        assertEquals(LearningExperience.learnerConfig(p), model.config());
+
+        TrainingSet data = TrainingSet.forExperience(arm, p.trainingCycles(), p.seed());
+        assertEquals(run.trainingEndPoints(), data.endPoints());
+        model.train(data);
+        assertEquals(run.learner().snapshot(), model.snapshot());
+        for (int i = 0; i < run.goals().size(); i++) {
+            assertArrayEquals(run.reachedPostures().get(i), model.solve(run.goals().get(i)), "goal " + i);
+        }
     }
 }

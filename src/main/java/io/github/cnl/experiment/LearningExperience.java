@@ -1,4 +1,4 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
@@ -7,6 +7,11 @@ import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
 import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.Angles;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -21,13 +26,8 @@ import java.util.Objects;
  * the learner's seed {@code derive(s, 3)}, so the same parameters give the same result, wall times
  * aside. Angles are given to the learner in {@link AngleUnit#CENTIRADIAN}, the unit of the paper's
  * error margin.
- *
- * <p><b>Not part of the stable API</b>: public only for the command line ({@code
- * io.github.cnl.experiment}), which runs the paper's experiences; the task-generic {@code
- * io.github.cnl.tasks.Protocol} is the stable way to run one; it may change in any release (README,
- * "Stable API").
  */
-public final class LearningExperience {
+final class LearningExperience {
 
     /** Index of the exploration stream derived from the experience's seed. */
     public static final long EXPLORATION_STREAM = Experience.EXPLORATION_STREAM;

@@ -1,6 +1,8 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import io.github.cnl.core.ContextLearner;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -13,10 +15,6 @@ import java.util.Objects;
  *
  * <p>The learner is the live object the experience trained; exploiting it does not change it.
  *
- * <p><b>Not part of the stable API</b>: public only for the command line ({@code
- * io.github.cnl.experiment}), which draws the paper's experiences; it may change in any release
- * (README, "Stable API").
- *
  * @param result the measures of the experience
  * @param learner the trained learner
  * @param arm the arm of the experience
@@ -24,7 +22,7 @@ import java.util.Objects;
  * @param goals the goals, in exploitation order (copied)
  * @param reachedPostures the posture answered for each goal, in radians (deep-copied)
  */
-public record ExperienceRun(
+record ExperienceRun(
         ExperienceResult result,
         ContextLearner learner,
         PlanarArm arm,

@@ -1,9 +1,10 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
 

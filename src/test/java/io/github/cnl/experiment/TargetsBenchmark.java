@@ -1,13 +1,12 @@
-package io.github.cnl.bench;
+package io.github.cnl.experiment;
 
+import io.github.cnl.bench.Stats;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.arm.Exploration;
-import io.github.cnl.tasks.arm.ExperienceParameters;
 import io.github.cnl.tasks.arm.InverseKinematicsTask;
-import io.github.cnl.tasks.arm.LearningExperience;
 import io.github.cnl.tasks.arm.PlanarArm;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
@@ -22,7 +21,7 @@ import java.util.Locale;
  * cycles per second at n = 3 perceptions k_N 8 after 1000 situations; and the cost of a cooperative
  * cycle after {@code bench.long} situations against its cost after 1000, at n = 3 and n = 31.
  *
- * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.bench.TargetsBenchmark
+ * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.experiment.TargetsBenchmark
  * -Dexec.classpathScope=test}; properties: {@code -Dbench.parts=experience,cycles,ratio} (which
  * measures), {@code -Dbench.repeats=5} (experiences per configuration, the median reported),
  * {@code -Dbench.long=100000}, {@code -Dbench.ratioJoints=2,30}, {@code -Dbench.window=500},

@@ -1,17 +1,17 @@
-package io.github.cnl.tasks.arm;
+package io.github.cnl.experiment;
 
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.tasks.Protocol;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.PlanarArm;
 import java.util.Objects;
 
 /**
  * The parameters of one learning experience of the arm study (docs/SPECIFICATION.md §11): the arm, the
  * learner's parameters, the protocol and the seed. Immutable, validated by {@link #builder()} and
  * by the canonical constructor alike.
- *
- * <p><b>Not part of the stable API</b>: public only for the command line ({@code
- * io.github.cnl.experiment}), which runs the paper's experiences; its options are the stable
- * interface; it may change in any release (README, "Stable API").
  *
  * @param joints the number of joints n of an arm of equal segments, at least 2
  * @param armLength the stretched length L of the arm, finite and &gt; 0
@@ -24,7 +24,7 @@ import java.util.Objects;
  * @param goals how the goals are drawn in the reachable zone
  * @param seed the seed from which every random stream of the experience is derived
  */
-public record ExperienceParameters(
+record ExperienceParameters(
         int joints,
         double armLength,
         double precisionRange,
@@ -161,7 +161,7 @@ public record ExperienceParameters(
      * Builds {@link ExperienceParameters}, starting from the paper's defaults. Each setter checks its
      * argument at once and throws {@link IllegalArgumentException} naming it.
      */
-    public static final class Builder {
+    static final class Builder {
         private int joints = 3;
         private double armLength = PlanarArm.DEFAULT_TOTAL_LENGTH;
         private double precisionRange = 0.03;
