@@ -134,12 +134,6 @@ final class ArmStudies {
                     throw new IllegalArgumentException("--exploitation original is for the planar arm only (--task"
                             + " planar)");
                 }
-                ComparisonMethod method = cell.get(ArmAxes.METHOD);
-                if (learnerOptions(cell) && (method == ComparisonMethod.JACOBIAN || method == ComparisonMethod.CLOSED_LOOP)) {
-                    throw new IllegalArgumentException("--update-weighting and --neighborhood-cap are for the learner"
-                            + " methods: --method " + method.csvName() + " learns its forward model with the paper's"
-                            + " update and neighbourhood; compare it in a run without them");
-                }
                 if (!planar(cell)) {
                     spatialTask(cell);
                 }
@@ -184,11 +178,6 @@ final class ArmStudies {
     private static void checkExploitation(Cell cell) {
         Exploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
         String name = ArmAxes.EXPLOITATION.format(exploitation);
-        if (jacobian(cell) && learnerOptions(cell)) {
-            throw new IllegalArgumentException("--update-weighting and --neighborhood-cap are for the learner's own"
-                    + " exploitation (paper or original): --exploitation jacobian learns with the paper's update and"
-                    + " neighbourhood");
-        }
         if (exploitation == Exploitation.ORIGINAL && !planar(cell)) {
             throw new IllegalArgumentException("--exploitation " + name + " is for the planar arm only (--task planar)");
         }

@@ -49,14 +49,15 @@ enum ComparisonMethod {
     JACOBIAN("jacobian") {
         @Override
         public InverseModel create(Cell cell, PlanarArm arm, long experienceSeed) {
-            return new ReachingInverseModel(csvName(), arm, 0, experienceSeed);
+            return new ReachingInverseModel(csvName(), arm, 0, experienceSeed, cell);
         }
     },
     /** The closed loop on the same forward model, {@link ArmAxes#COMPARE_ATTEMPTS} executions per goal. */
     CLOSED_LOOP("closed-loop") {
         @Override
         public InverseModel create(Cell cell, PlanarArm arm, long experienceSeed) {
-            return new ReachingInverseModel(csvName(), arm, cell.get(ArmAxes.COMPARE_ATTEMPTS), experienceSeed);
+            return new ReachingInverseModel(csvName(), arm, cell.get(ArmAxes.COMPARE_ATTEMPTS), experienceSeed,
+                    cell);
         }
 
         @Override

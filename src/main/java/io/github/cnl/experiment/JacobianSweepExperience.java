@@ -45,13 +45,7 @@ final class JacobianSweepExperience {
     static Measures run(Cell cell, long seed) {
         Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
         ArmKinematics arm = data.arm;
-        LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
-                cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(seed));
-        Reacher reacher = Reacher.builder(arm.joints(), arm.taskDimension())
-                .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM)))
-                .inverseLearner(inverse)
-                .reach(ReachSettings.builder().attempts(cell.get(ArmAxes.ATTEMPTS)).build()).build();
+        Reacher reacher = reacher(cell, arm, seed);
         long t0 = System.nanoTime();
         for (double[] p : data.postures) {
             reacher.learn(p, arm.position(p));
@@ -66,6 +60,26 @@ final class JacobianSweepExperience {
         MeanStd summary = MeanStd.of(errors);
         return ArmStudies.measures(summary.mean(), median(errors), summary.std(),
                 reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9);
+    }
+
+    /**
+     * @param cell a sweep cell
+     * @param arm its arm
+     * @param seed the experience's seed
+     * @return the cell's reacher: the forward model seeded from stream {@value #FORWARD_STREAM}, the
+     *     paper's inverse learner with the cell's parameters, both with the cell's learner options
+     *     ({@link ArmAxes#UPDATE_WEIGHTING}, {@link ArmAxes#NEIGHBORHOOD_CAP}), and
+     *     {@link ArmAxes#ATTEMPTS} attempts
+     */
+    static Reacher reacher(Cell cell, ArmKinematics arm, long seed) {
+        LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
+                cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
+                LearnerInverseModel.learnerSeed(seed));
+        return Reacher.builder(arm.joints(), arm.taskDimension())
+                .learnerOptions(config -> ArmStudies.withOptions(config, cell))
+                .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM)))
+                .inverseLearner(inverse)
+                .reach(ReachSettings.builder().attempts(cell.get(ArmAxes.ATTEMPTS)).build()).build();
     }
 
     private static Data planar(Cell cell, long seed) {

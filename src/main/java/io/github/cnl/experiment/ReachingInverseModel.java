@@ -31,16 +31,17 @@ final class ReachingInverseModel implements InverseModel {
      * @param arm the arm
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
      * @param experienceSeed the experience's seed
+     * @param cell the comparison's cell, whose learner options the forward model's learner takes
      * @throws IllegalArgumentException if attempts is negative
      */
-    ReachingInverseModel(String name, PlanarArm arm, int attempts, long experienceSeed) {
+    ReachingInverseModel(String name, PlanarArm arm, int attempts, long experienceSeed, Cell cell) {
         if (attempts < 0) {
             throw new IllegalArgumentException("attempts must be >= 0, got " + attempts);
         }
         this.name = Objects.requireNonNull(name, "name");
         this.arm = Objects.requireNonNull(arm, "arm");
         this.attempts = attempts;
-        this.reacher = reacher(arm.joints(), 2, attempts, experienceSeed);
+        this.reacher = reacher(arm.joints(), 2, attempts, experienceSeed, cell);
     }
 
     /**
@@ -50,12 +51,14 @@ final class ReachingInverseModel implements InverseModel {
      * @param taskDimension its task coordinates d
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
      * @param experienceSeed the experience's seed
+     * @param cell the comparison's cell: its {@link ArmAxes#UPDATE_WEIGHTING} and
+     *     {@link ArmAxes#NEIGHBORHOOD_CAP} are the forward model's learner's
      * @return a reacher whose forward model is seeded from stream
      *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, with the default
      *     reach settings and max(1, attempts) attempts
      */
-    static Reacher reacher(int joints, int taskDimension, int attempts, long experienceSeed) {
-        return Reacher.builder(joints, taskDimension)
+    static Reacher reacher(int joints, int taskDimension, int attempts, long experienceSeed, Cell cell) {
+        return Reacher.builder(joints, taskDimension).learnerOptions(config -> ArmStudies.withOptions(config, cell))
                 .forwardModel(ForwardModel.Settings.defaults(
                         SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)))
                 .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();

@@ -111,7 +111,7 @@ final class SpatialComparison {
 
     private static Measures reaching(Cell cell, ArmTask task, long seed, int attempts) {
         ArmKinematics arm = task.arm();
-        Reacher reacher = ReachingInverseModel.reacher(arm.joints(), arm.taskDimension(), attempts, seed);
+        Reacher reacher = ReachingInverseModel.reacher(arm.joints(), arm.taskDimension(), attempts, seed, cell);
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
                 Experience.EXPLORATION_STREAM)));
         long t0 = System.nanoTime();

@@ -6,7 +6,11 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.reach.Reacher;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /** The update's weighting and the neighbourhood cap as settings of a sweep: out of the seed, into the learner. */
@@ -73,12 +77,46 @@ class LearnerOptionAxesTest {
     }
 
     @Test
-    void aNegativeCap_andOptionsWithJacobianExploitation_areRefused() {
-        assertThrows(IllegalArgumentException.class, () -> ArmAxes.NEIGHBORHOOD_CAP.parse("-1"));
-        Cell jacobian = cell(grid().value(ArmAxes.EXPLOITATION, Exploitation.JACOBIAN)
-                .value(ArmAxes.NEIGHBORHOOD_CAP, 4));
+    void aNegativeCap_isRefused() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> ArmStudies.sweep(ExperienceRunner.learning()).function().check(jacobian));
-        assertTrue(e.getMessage().contains("--neighborhood-cap"), e.getMessage());
+                () -> ArmAxes.NEIGHBORHOOD_CAP.parse("-1"));
+        assertTrue(e.getMessage().contains("neighborhood"), e.getMessage());
+    }
+
+    @Test
+    void jacobianExploitation_givesTheOptionsToBothOfItsLearners_andChangesItsRows() {
+        Grid.Builder jacobian = grid().value(ArmAxes.EXPLOITATION, Exploitation.JACOBIAN);
+        Cell options = cell(jacobian.value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
+                .value(ArmAxes.NEIGHBORHOOD_CAP, 1));
+        Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, Exploitation.JACOBIAN));
+        Study sweep = ArmStudies.sweep(ExperienceRunner.learning());
+        sweep.function().check(options);
+        Reacher reacher = JacobianSweepExperience.reacher(options, PlanarArm.equalSegments(2, 50), 5);
+        for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),
+                reacher.inverseLearner().orElseThrow().config())) {
+            assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
+            assertEquals(1, config.neighborhoodCap());
+        }
+        Reacher plain = JacobianSweepExperience.reacher(paper, PlanarArm.equalSegments(2, 50), 5);
+        assertEquals(LearnerConfig.NO_NEIGHBORHOOD_CAP, plain.forwardModel().orElseThrow().config().neighborhoodCap());
+        long seed = SEEDS.seed(options, 0);
+        assertEquals(SEEDS.seed(paper, 0), seed, "a paired comparison: the same postures and goals");
+        assertNotEquals(sweep.function().run(paper, seed).get("mean_error"),
+                sweep.function().run(options, seed).get("mean_error"));
+    }
+
+    @Test
+    void aComparisonsJacobianMethods_learnTheirForwardModelWithTheOptions() {
+        for (ComparisonMethod method : List.of(ComparisonMethod.JACOBIAN, ComparisonMethod.CLOSED_LOOP)) {
+            Grid.Builder grid = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2).value(ArmAxes.METHOD, method)
+                    .value(ArmAxes.NEIGHBORHOOD_CAP, 3);
+            if (method.executes()) {
+                grid.value(ArmAxes.COMPARE_ATTEMPTS, 2);
+            }
+            Cell c = grid.build().cells().get(0);
+            ArmStudies.comparison(null).function().check(c);
+            Reacher reacher = ReachingInverseModel.reacher(2, 2, c.get(ArmAxes.COMPARE_ATTEMPTS), 3, c);
+            assertEquals(3, reacher.forwardModel().orElseThrow().config().neighborhoodCap(), method.csvName());
+        }
     }
 }

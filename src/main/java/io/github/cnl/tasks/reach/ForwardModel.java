@@ -7,6 +7,7 @@ import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.Angles;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 
 /**
  * The forward model θ → x of an arm learnt by context agents: one {@link ContextLearner} of d
@@ -93,6 +94,21 @@ public final class ForwardModel implements ObservationLearner {
      * @throws IllegalArgumentException if a count is below 1
      */
     public ForwardModel(int joints, int taskDimension, Settings settings) {
+        this(joints, taskDimension, settings, UnaryOperator.identity());
+    }
+
+    /**
+     * A forward model that has learnt nothing yet, whose learner has options beyond its parameters.
+     *
+     * @param joints the number of joints n, &ge; 1
+     * @param taskDimension the number of coordinates d, &ge; 1
+     * @param settings the learner's parameters
+     * @param options sets the learner's options beyond those parameters (the update's weighting, the
+     *     neighbourhood cap) on the configuration they give; it must keep n perceptions and d outputs
+     * @throws IllegalArgumentException if a count is below 1 or the options change the perceptions
+     *     or outputs
+     */
+    public ForwardModel(int joints, int taskDimension, Settings settings, UnaryOperator<LearnerConfig> options) {
         if (joints < 1) {
             throw new IllegalArgumentException("joints must be >= 1, got " + joints);
         }
@@ -102,7 +118,7 @@ public final class ForwardModel implements ObservationLearner {
         this.settings = Objects.requireNonNull(settings, "settings");
         this.joints = joints;
         this.dimension = taskDimension;
-        this.learner = new ContextLearner(settings.config(joints, taskDimension));
+        this.learner = new ContextLearner(LearnerOptions.apply(options, settings.config(joints, taskDimension)));
         this.mirror = new ContextMirror(learner, settings.unit());
         this.perceptions = new double[joints];
     }

@@ -8,6 +8,7 @@ import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.Angles;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 
 /**
  * The paper's inverse model (ALGORITHM.md §7) for a task space of d coordinates: one context
@@ -37,6 +38,23 @@ public final class InverseLearner implements ObservationLearner {
      * @throws IllegalArgumentException if a count is out of range
      */
     public InverseLearner(int joints, int taskDimension, LearnerInverseModel.Parameters parameters) {
+        this(joints, taskDimension, parameters, UnaryOperator.identity());
+    }
+
+    /**
+     * A learner that has learnt nothing yet, with options beyond its parameters.
+     *
+     * @param joints the number of joints n, &ge; 2 (θ<sub>n</sub> is the oracle)
+     * @param taskDimension the number of coordinates d, &ge; 1
+     * @param parameters the learner's parameters, as {@link LearnerInverseModel}'s
+     * @param options sets the learner's options beyond those parameters (the update's weighting, the
+     *     neighbourhood cap) on the configuration they give; it must keep d + n − 1 perceptions and
+     *     one output
+     * @throws IllegalArgumentException if a count is out of range or the options change the
+     *     perceptions or outputs
+     */
+    public InverseLearner(int joints, int taskDimension, LearnerInverseModel.Parameters parameters,
+            UnaryOperator<LearnerConfig> options) {
         if (joints < 2) {
             throw new IllegalArgumentException("joints must be >= 2 for an inverse model (the last angle is the"
                     + " oracle), got " + joints);
@@ -47,11 +65,11 @@ public final class InverseLearner implements ObservationLearner {
         Objects.requireNonNull(parameters, "parameters");
         this.joints = joints;
         this.dimension = taskDimension;
-        this.learner = new ContextLearner(LearnerConfig.builder().perceptions(taskDimension + joints - 1)
-                .errorMargin(parameters.errorMargin()).precisionRange(parameters.precisionRange())
-                .neighborhoodMultiplier(parameters.neighborhoodMultiplier())
+        this.learner = new ContextLearner(LearnerOptions.apply(options, LearnerConfig.builder()
+                .perceptions(taskDimension + joints - 1).errorMargin(parameters.errorMargin())
+                .precisionRange(parameters.precisionRange()).neighborhoodMultiplier(parameters.neighborhoodMultiplier())
                 .endogenousWeight(parameters.endogenousWeight()).learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT)
-                .seed(parameters.seed()).build());
+                .seed(parameters.seed()).build()));
         this.goalIndices = new int[taskDimension];
         for (int i = 0; i < taskDimension; i++) {
             goalIndices[i] = i;

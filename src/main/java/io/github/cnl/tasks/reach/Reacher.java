@@ -1,10 +1,12 @@
 package io.github.cnl.tasks.reach;
 
+import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.function.UnaryOperator;
 
 /**
  * Everything that reaches goals from data, put together: the {@link SampleStore} of observed
@@ -33,8 +35,9 @@ public final class Reacher implements ObservationLearner {
 
     private Reacher(Builder b) {
         this.store = new SampleStore(b.joints, b.dimension);
-        this.forward = b.source == JacobianSource.CONTEXTS ? new ForwardModel(b.joints, b.dimension, b.forward) : null;
-        this.inverse = b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse);
+        this.forward = b.source == JacobianSource.CONTEXTS
+                ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null;
+        this.inverse = b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options);
         this.jacobians = forward != null ? new ContextJacobian(forward, b.fit, ContextJacobian.Pooling.CENTRES)
                 : new SampleJacobian(store, b.fit);
         this.exploitation = new JacobianExploitation(store, jacobians, b.reach);
@@ -127,6 +130,7 @@ public final class Reacher implements ObservationLearner {
         private LearnerInverseModel.Parameters inverse;
         private FitSettings fit = FitSettings.DEFAULT;
         private ReachSettings reach = ReachSettings.builder().build();
+        private UnaryOperator<LearnerConfig> options = UnaryOperator.identity();
 
         private Builder(int joints, int dimension) {
             if (joints < 1) {
@@ -169,6 +173,18 @@ public final class Reacher implements ObservationLearner {
                 throw new IllegalArgumentException("an inverse learner needs >= 2 joints, got " + joints);
             }
             this.inverse = parameters;
+            return this;
+        }
+
+        /**
+         * @param learnerOptions sets the options of the forward model's and the inverse learner's
+         *     learners beyond their parameters (the update's weighting, the neighbourhood cap) on the
+         *     configuration those give; it must keep each learner's perceptions and outputs (checked
+         *     when the reacher is built). The default changes nothing.
+         * @return this builder
+         */
+        public Builder learnerOptions(UnaryOperator<LearnerConfig> learnerOptions) {
+            this.options = Objects.requireNonNull(learnerOptions, "learnerOptions");
             return this;
         }
 

@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import org.junit.jupiter.api.Test;
 
@@ -23,6 +25,34 @@ class ReacherTest {
         assertInstanceOf(SampleJacobian.class, samples.jacobians());
         assertFalse(samples.forwardModel().isPresent());
         assertFalse(samples.inverseLearner().isPresent());
+    }
+
+    @Test
+    void learnerOptions_reachBothLearners_andTheDefaultChangesNothing() {
+        Reacher capped = Reacher.builder(3, 2).inverseLearner(PAPER)
+                .learnerOptions(c -> c.toBuilder().neighborhoodCap(6).updateWeighting(UpdateWeighting.ROW_WEIGHTS).build())
+                .build();
+        for (LearnerConfig c : new LearnerConfig[] {capped.forwardModel().orElseThrow().config(),
+                capped.inverseLearner().orElseThrow().config()}) {
+            assertEquals(6, c.neighborhoodCap());
+            assertEquals(UpdateWeighting.ROW_WEIGHTS, c.updateWeighting());
+        }
+        Reacher plain = Reacher.builder(3, 2).inverseLearner(PAPER).build();
+        assertEquals(new ForwardModel(3, 2, ForwardModel.Settings.defaults(0)).config(),
+                plain.forwardModel().orElseThrow().config());
+        assertEquals(new InverseLearner(3, 2, PAPER).config(), plain.inverseLearner().orElseThrow().config());
+    }
+
+    @Test
+    void learnerOptions_thatChangeALearnersShapeOrGiveNothing_areRefused() {
+        IllegalArgumentException shape = assertThrows(IllegalArgumentException.class, () -> Reacher.builder(3, 2)
+                .learnerOptions(c -> c.toBuilder().perceptions(c.perceptions() + 1).build()).build());
+        assertEquals("learner options must keep the learner's 3 perceptions and 2 outputs, got 4 and 2",
+                shape.getMessage());
+        IllegalArgumentException none = assertThrows(IllegalArgumentException.class,
+                () -> Reacher.builder(3, 2).learnerOptions(c -> null).build());
+        assertEquals("learner options gave no configuration", none.getMessage());
+        assertThrows(NullPointerException.class, () -> Reacher.builder(3, 2).learnerOptions(null));
     }
 
     @Test
