@@ -111,14 +111,14 @@ final class Cli {
     }
 
     /** Runs a spatial cell's experience in detail and draws its 3-D arm picture into {@code dir/name}. */
-    static void drawSpatialArm(CommandSpec spec, io.github.cnl.experiment.Cell cell, long seed, Path dir, String name)
+    static void drawSpatialArm(CommandSpec spec, Cell cell, long seed, Path dir, String name)
             throws IOException {
-        io.github.cnl.tasks.Experience experience = io.github.cnl.experiment.ArmStudies.experience(cell, seed);
+        io.github.cnl.tasks.Experience experience = ArmStudies.experience(cell, seed);
         io.github.cnl.tasks.ExperienceTrace trace = experience.trace();
         java.nio.file.Files.createDirectories(dir);
         Path png = dir.resolve(name);
-        io.github.cnl.experiment.SpatialArmFigure.of((io.github.cnl.tasks.arm.ArmTask) experience.task(), trace,
-                6, "k_N = " + cell.get(io.github.cnl.experiment.ArmAxes.NEIGHBORHOOD)).build().write(png);
+        SpatialArmFigure.of((io.github.cnl.tasks.arm.ArmTask) experience.task(), trace,
+                6, "k_N = " + cell.get(ArmAxes.NEIGHBORHOOD)).build().write(png);
         PrintWriter out = spec.commandLine().getOut();
         out.println("arm:      " + png);
         out.flush();

@@ -77,11 +77,11 @@ final class FiguresCommand implements Callable<Integer> {
             Cli.drawFigures(spec, figures, in, target);
             if (first.isPresent()) {
                 Row row = first.get();
-                java.nio.file.Path planFile = in.resolve(io.github.cnl.experiment.PlanFile.NAME);
-                if (java.nio.file.Files.exists(planFile) && io.github.cnl.experiment.PlanFile.read(planFile,
+                java.nio.file.Path planFile = in.resolve(PlanFile.NAME);
+                if (java.nio.file.Files.exists(planFile) && PlanFile.read(planFile,
                         n -> ArmStudies.sweepSchema()).grid().text(ArmAxes.TASK).equals("spatial")) {
-                    Plan spatial = io.github.cnl.experiment.PlanFile.read(planFile, n -> ArmStudies.sweepSchema());
-                    io.github.cnl.experiment.Cell cell = spatial.experiences().stream()
+                    Plan spatial = PlanFile.read(planFile, n -> ArmStudies.sweepSchema());
+                    Cell cell = spatial.experiences().stream()
                             .filter(e -> e.seed() == row.seed()).findFirst().orElseThrow().cell();
                     Cli.drawSpatialArm(spec, cell, row.seed(), target, "arm-" + cell.get(ArmAxes.JOINTS)
                             + "-joints-spatial-e" + row.episode() + ".png");

@@ -154,7 +154,7 @@ class CnlCommandTest {
     void aSecondWriterIntoTheSameOut_getsOneLineAndExitTwo() throws Exception {
         Path out = dir.resolve("out");
         Files.createDirectories(out);
-        try (var lock = io.github.cnl.experiment.DirectoryLock.acquire(out)) {
+        try (var lock = DirectoryLock.acquire(out)) {
             Result r = cnl("sweep --quiet --joints 2 --episodes 1 " + TINY + " --out " + out);
             assertEquals(CnlCommand.USAGE, r.code());
             assertEquals(1, r.errLines().size(), r.err());
