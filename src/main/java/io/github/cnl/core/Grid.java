@@ -2,9 +2,7 @@ package io.github.cnl.core;
 
 import java.util.ArrayList;
 import java.util.Collection;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 
 /**
  * One uniform grid of {@link ContextIndex} over at most {@value #MAX_DIMS} perceptions: each context
@@ -29,7 +27,7 @@ final class Grid {
     private final double[] origin;
     private static final int MAX_CELLS_PER_CONTEXT = 256;
 
-    private final Map<Long, List<ContextAgent>> cells = new HashMap<>();
+    private final CellMap cells = new CellMap();
     /** Contexts whose box overlaps more than {@value #MAX_CELLS_PER_CONTEXT} cells: visited by every query. */
     private final List<ContextAgent> oversized = new ArrayList<>();
     private long registrations;
@@ -103,7 +101,7 @@ final class Grid {
             return;
         }
         forEachCell(span, key -> {
-            insertInIdOrder(cells.computeIfAbsent(key, x -> new ArrayList<>(4)), c);
+            insertInIdOrder(cells.getOrCreate(key), c);
             registrations++;
         });
     }
@@ -188,8 +186,10 @@ final class Grid {
         collect(oversized, lo, hi, mark, out);
         int[] range = range(lo, hi);
         if (cellCount(range) > cells.size()) {
-            for (List<ContextAgent> list : cells.values()) {
-                collect(list, lo, hi, mark, out);
+            for (List<ContextAgent> list : cells.slots()) {
+                if (list != null) {
+                    collect(list, lo, hi, mark, out);
+                }
             }
         } else {
             forEachCell(range, key -> {
