@@ -26,6 +26,8 @@ import java.util.Locale;
  * -Dexec.classpathScope=test}; properties: {@code -Dbench.parts=experience,cycles,ratio} (which
  * measures), {@code -Dbench.repeats=5} (experiences per configuration, the median reported),
  * {@code -Dbench.long=100000}, {@code -Dbench.ratioJoints=2,30}, {@code -Dbench.window=500},
+ * {@code -Dbench.warmup=1} (unmeasured runs of each configuration first: one leaves the JIT still
+ * compiling during the first measures, a few dozen measure the compiled steady state),
  * and for the learner's options {@code -Dbench.weighting=rows} and {@code -Dbench.cap=20}, set through
  * reflection so that the same harness also runs on a version of the learner without them (to
  * compare before and after in one run). Times are the thread's CPU time ({@code bench.clock=cpu}, the
@@ -55,14 +57,15 @@ public final class TargetsBenchmark {
         int window = Integer.parseInt(System.getProperty("bench.window", "500"));
         int[] ratioJoints = Stats.ints(System.getProperty("bench.ratioJoints", "2,30"));
         String label = System.getProperty("bench.label", "");
+        int warmup = Integer.parseInt(System.getProperty("bench.warmup", "1"));
         if (parts.contains("experience")) {
-            experience(label, 30, 0.03, 8, repeats);
-            experience(label, 2, 0.03, 8, repeats);
-            experience(label, 2, 0.03, 16, repeats);
+            experience(label, 30, 0.03, 8, repeats, warmup);
+            experience(label, 2, 0.03, 8, repeats, warmup);
+            experience(label, 2, 0.03, 16, repeats, warmup);
         }
         if (parts.contains("cycles")) {
             double[] perSecond = new double[repeats];
-            for (int r = -1; r < repeats; r++) {
+            for (int r = -warmup; r < repeats; r++) {
                 Run run = new Run(2, 8, r + 100);
                 run.learnUntil(1000);
                 double seconds = run.timeCycles(window);
@@ -90,10 +93,10 @@ public final class TargetsBenchmark {
         }
     }
 
-    private static void experience(String label, int joints, double rho, double kn, int repeats)
+    private static void experience(String label, int joints, double rho, double kn, int repeats, int warmup)
             throws ReflectiveOperationException {
         double[] seconds = new double[repeats];
-        for (int r = -1; r < repeats; r++) {
+        for (int r = -warmup; r < repeats; r++) {
             ExperienceParameters p = ExperienceParameters.builder().joints(joints).precisionRange(rho)
                     .neighborhoodMultiplier(kn).seed(1000 + Math.max(r, 0)).build();
             Experience e = LearningExperience.experience(p);
