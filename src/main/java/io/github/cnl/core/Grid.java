@@ -2,7 +2,9 @@ package io.github.cnl.core;
 
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
 /**
  * One uniform grid of {@link ContextIndex} over at most {@value #MAX_DIMS} perceptions: each context
@@ -27,7 +29,7 @@ final class Grid {
     private final double[] origin;
     private static final int MAX_CELLS_PER_CONTEXT = 256;
 
-    private final CellMap cells = new CellMap();
+    private final Map<Long, List<ContextAgent>> cells = new HashMap<>();
     /** Contexts whose box overlaps more than {@value #MAX_CELLS_PER_CONTEXT} cells: visited by every query. */
     private final List<ContextAgent> oversized = new ArrayList<>();
     private long registrations;
@@ -101,7 +103,7 @@ final class Grid {
             return;
         }
         forEachCell(span, key -> {
-            insertInIdOrder(cells.getOrCreate(key), c);
+            insertInIdOrder(cells.computeIfAbsent(key, x -> new ArrayList<>(4)), c);
             registrations++;
         });
     }
@@ -186,10 +188,8 @@ final class Grid {
         collect(oversized, lo, hi, mark, out);
         int[] range = range(lo, hi);
         if (cellCount(range) > cells.size()) {
-            for (List<ContextAgent> list : cells.slots()) {
-                if (list != null) {
-                    collect(list, lo, hi, mark, out);
-                }
+            for (List<ContextAgent> list : cells.values()) {
+                collect(list, lo, hi, mark, out);
             }
         } else {
             forEachCell(range, key -> {
