@@ -69,8 +69,7 @@ class PublicSurfaceTest {
     private static final Set<String> INTERNAL = Set.of(
             "amas.Agent", "amas.Amas", "amas.Environment", "amas.ExecutionPolicy", "amas.AgentFailureException",
             "core.ContextState", "core.LearnerState",
-            "core.model.LocalModel", "core.model.MillerLocalModel", "core.model.AffineModelUpdate",
-            "core.model.WeightedMillerRegression",
+            "core.model.LocalModel", "core.model.AffineModelUpdate",
             "persist.AtomicFile", "persist.AtomicFile$Content", "persist.LegacyArmSidecar",
             "tasks.arm.Angles");
 

@@ -2,7 +2,7 @@ package io.github.cnl.core;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -27,7 +27,7 @@ class BoxTableTest {
                 centre[i] = random.nextDouble();
                 half[i] = 0.2 * random.nextDouble() + 1e-9;
             }
-            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), MillerLocalModel.constant(n, 0)));
+            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), LocalModel.constant(n, new double[] {0})));
         }
         // added out of id order, then in order
         List<ContextAgent> shuffled = new ArrayList<>(all.subList(0, population / 3));

@@ -3,7 +3,7 @@ package io.github.cnl.core;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -56,7 +56,7 @@ class ContextIndexTest {
                 centre[i] = offset + span[i] * spread * random.nextGaussian();
                 half[i] = maxLength[i] * (random.nextDouble() < 0.02 ? 40 : random.nextDouble()) / 2 + 1e-9;
             }
-            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), MillerLocalModel.constant(n, 0)));
+            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), LocalModel.constant(n, new double[] {0})));
         }
         index.rebuild(all.subList(0, population / 2), maxLength, span, origin);
         for (ContextAgent c : all.subList(population / 2, population)) {

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.core.model.MillerLocalModel;
+import io.github.cnl.core.model.LocalModel;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
@@ -38,7 +38,7 @@ class NeighborhoodCapTest {
                 centre[i] = Math.round(4 * random.nextDouble()) / 4.0;
                 half[i] = 0.1 + Math.round(2 * random.nextDouble()) / 4.0;
             }
-            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), MillerLocalModel.constant(n, 0)));
+            all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), LocalModel.constant(n, new double[] {0})));
         }
         List<ContextAgent> neighbours = new ArrayList<>(all);
         new NeighborhoodCap(cap).apply(neighbours, p, span);

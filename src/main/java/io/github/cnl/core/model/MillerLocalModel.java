@@ -26,11 +26,8 @@ import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
  *
  * <p>As a {@link LocalModel} it is the model of one output (output 0), the one a learner of one
  * output gives its contexts; {@link AffineLocalModel} holds one per output.
- *
- * <p><b>Not part of the stable API</b>: public as the reference the learner's lean update is
- * checked against; it may change in any release (README, "Stable API").
  */
-public final class MillerLocalModel implements LocalModel {
+final class MillerLocalModel implements LocalModel {
 
     /** Upper bound on the repetitions of one real situation. */
     public static final int MAX_REPETITIONS = 1000;

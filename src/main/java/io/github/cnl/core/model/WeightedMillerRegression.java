@@ -24,11 +24,8 @@ import java.util.Objects;
  * (a column that is a linear combination of the previous ones, the intercept included) has a NaN
  * estimate in {@link #estimates}; {@link #fit} then reports failure and leaves its target unchanged,
  * which is what {@link MillerLocalModel} does when Commons Math's estimates are not all finite.
- *
- * <p><b>Not part of the stable API</b>: public only for the learner's local models; it may change
- * in any release (README, "Stable API").
  */
-public final class WeightedMillerRegression {
+final class WeightedMillerRegression {
 
     /** The largest number of regressors (the triangle R then holds 5 * 10^7 values). */
     public static final int MAX_DIMENSION = 10_000;

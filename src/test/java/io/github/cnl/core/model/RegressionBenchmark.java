@@ -1,10 +1,6 @@
-package io.github.cnl.bench;
+package io.github.cnl.core.model;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.core.model.AffineModelUpdate;
-import io.github.cnl.core.model.MillerLocalModel;
-import io.github.cnl.core.model.UpdateWeighting;
-import io.github.cnl.core.model.WeightedMillerRegression;
 import java.lang.management.ManagementFactory;
 import java.util.Arrays;
 import java.util.Locale;
@@ -17,7 +13,7 @@ import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
  * both {@link UpdateWeighting} forms, on the learner's typical updates: {@code m} situations at weight
  * 0.1 for n = 3 perceptions (10 to 450 rows in the paper's form) and for n = 31 (37 rows).
  *
- * <p>Run with {@code mvn -o -q test-compile exec:java -Dexec.mainClass=io.github.cnl.bench.RegressionBenchmark
+ * <p>Run with {@code mvn -o -q test-compile exec:java -Dexec.mainClass=io.github.cnl.core.model.RegressionBenchmark
  * -Dexec.classpathScope=test}; options as system properties: {@code -Dbench.seconds=0.5} (per measure),
  * {@code -Dbench.rounds=5}, {@code -Dbench.clock=cpu|wall}. One thread; each measure is the median of
  * its rounds, the rounds of the implementations alternate, and a warm-up round of each comes first.
