@@ -400,6 +400,11 @@ final class BadInputCatalogue {
                 f -> Reacher.builder(3, 2).build().learn(new double[] {0, 0}, new double[] {1, 1}));
         add(c, g, "Reacher.learn(position with NaN)", "position", IAE,
                 f -> Reacher.builder(3, 2).build().learn(new double[] {0, 0, 0}, new double[] {1, Double.NaN}));
+        add(c, g, "Reacher learnerOptions changing the perceptions", "perceptions", IAE,
+                f -> Reacher.builder(3, 2).learnerOptions(k -> k.toBuilder().perceptions(4).build()).build());
+        add(c, g, "Reacher learnerOptions giving no configuration", "options", IAE,
+                f -> Reacher.builder(3, 2).learnerOptions(k -> null).build());
+        add(c, g, "Reacher learnerOptions(null)", "learnerOptions", NPE, f -> Reacher.builder(3, 2).learnerOptions(null));
     }
 
     private static void cli(List<Case> c) {
