@@ -2,10 +2,8 @@ package io.github.cnl.experiment;
 
 import java.awt.BasicStroke;
 import java.awt.Color;
-import java.awt.Shape;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
-import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
 import java.io.IOException;
 import java.nio.file.Path;
@@ -143,7 +141,7 @@ final class ArmFigure {
             plot.setDataset(0, goalData);
             plot.setRenderer(0, goalRenderer());
             plot.setDataset(1, postureData);
-            plot.setRenderer(1, postureRenderer());
+            plot.setRenderer(1, ChartStyle.postures(goals.size()));
             plot.setDataset(2, pointData);
             XYLineAndShapeRenderer pointRenderer = pointRenderer();
             plot.setRenderer(2, pointRenderer);
@@ -200,29 +198,9 @@ final class ArmFigure {
         }
 
         private XYLineAndShapeRenderer goalRenderer() {
-            XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
-            r.setDefaultShape(cross(7));
-            r.setDefaultOutlineStroke(new BasicStroke(3f));
-            r.setUseOutlinePaint(true);
-            r.setDrawOutlines(true);
+            XYLineAndShapeRenderer r = ChartStyle.crosses(goals.size());
+            r.setDefaultShape(ChartStyle.cross(7));
             r.setUseFillPaint(true);
-            r.setDefaultShapesFilled(false);
-            for (int g = 0; g < goals.size(); g++) {
-                r.setSeriesShape(g, cross(7));
-                r.setSeriesOutlinePaint(g, ChartStyle.color(g));
-                r.setSeriesPaint(g, ChartStyle.color(g));
-            }
-            return r;
-        }
-
-        private XYLineAndShapeRenderer postureRenderer() {
-            XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
-            Shape joint = new Ellipse2D.Double(-3, -3, 6, 6);
-            for (int g = 0; g < goals.size(); g++) {
-                r.setSeriesPaint(g, ChartStyle.color(g));
-                r.setSeriesStroke(g, new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-                r.setSeriesShape(g, joint);
-            }
             return r;
         }
 
@@ -247,8 +225,8 @@ final class ArmFigure {
             }
             if (!goals.isEmpty()) {
                 Color ink = (Color) ChartStyle.color(0);
-                LegendItem goal = new LegendItem("goals", null, null, null, true, cross(6), false, ink, true, ink,
-                        new BasicStroke(2.5f), false, new Line2D.Double(-7, 0, 7, 0), new BasicStroke(1f), ink);
+                LegendItem goal = new LegendItem("goals", null, null, null, true, ChartStyle.cross(6), false, ink, true,
+                        ink, new BasicStroke(2.5f), false, new Line2D.Double(-7, 0, 7, 0), new BasicStroke(1f), ink);
                 items.add(goal);
                 items.add(new LegendItem("reached postures (joints)", null, null, null, false,
                         new Ellipse2D.Double(-3, -3, 6, 6), true, ink, false, ink, new BasicStroke(1f), true,
@@ -260,15 +238,6 @@ final class ArmFigure {
                     DISK));
             return items;
         }
-    }
-
-    private static Shape cross(double h) {
-        Path2D.Double p = new Path2D.Double();
-        p.moveTo(-h, -h);
-        p.lineTo(h, h);
-        p.moveTo(-h, h);
-        p.lineTo(h, -h);
-        return p;
     }
 
     /** Builds an {@link ArmFigure}; every method checks its arguments at once and copies arrays. */
@@ -284,10 +253,7 @@ final class ArmFigure {
         private int height = DEFAULT_SIDE;
 
         private Builder(double reachRadius) {
-            if (!(reachRadius > 0) || !Double.isFinite(reachRadius)) {
-                throw new IllegalArgumentException("reachRadius must be finite and > 0, got " + reachRadius);
-            }
-            this.reachRadius = reachRadius;
+            this.reachRadius = FigureArguments.positive(reachRadius, "reachRadius");
         }
 
         /**
@@ -295,12 +261,7 @@ final class ArmFigure {
          * @return this builder
          */
         public Builder trainingEndPoints(List<double[]> points) {
-            Objects.requireNonNull(points, "points");
-            for (int i = 0; i < points.size(); i++) {
-                double[] p = points.get(i);
-                checkPoint(p, "training end point " + i);
-                endPoints.add(p.clone());
-            }
+            FigureArguments.addPoints(points, 2, "training end point", endPoints);
             return this;
         }
 
@@ -353,7 +314,7 @@ final class ArmFigure {
          * @return this builder
          */
         public Builder goal(double[] goal, double[] xs, double[] ys) {
-            checkPoint(goal, "goal");
+            double[] g = FigureArguments.point(goal, 2, "goal");
             Objects.requireNonNull(xs, "xs");
             Objects.requireNonNull(ys, "ys");
             if (xs.length < 2 || xs.length != ys.length) {
@@ -366,7 +327,7 @@ final class ArmFigure {
                             + " must be finite, got (" + xs[j] + ", " + ys[j] + ")");
                 }
             }
-            goals.add(new Goal(goal[0], goal[1], xs.clone(), ys.clone()));
+            goals.add(new Goal(g[0], g[1], xs.clone(), ys.clone()));
             return this;
         }
 
@@ -403,14 +364,6 @@ final class ArmFigure {
         /** @return the figure */
         public ArmFigure build() {
             return new ArmFigure(this);
-        }
-
-        private static void checkPoint(double[] p, String what) {
-            Objects.requireNonNull(p, what);
-            if (p.length != 2 || !Double.isFinite(p[0]) || !Double.isFinite(p[1])) {
-                throw new IllegalArgumentException(what + " must be {x, y} with finite numbers, got "
-                        + java.util.Arrays.toString(p));
-            }
         }
     }
 }

@@ -14,6 +14,7 @@ import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.block.BlockBorder;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.chart.title.LegendTitle;
 import org.jfree.chart.title.TextTitle;
 import org.jfree.chart.ui.RectangleInsets;
@@ -76,6 +77,55 @@ final class ChartStyle {
         return p;
     }
 
+    /**
+     * @param h half the side of the cross's square, in pixels
+     * @return an x-shaped cross centred on the origin, two strokes from corner to corner
+     */
+    static Shape cross(double h) {
+        Path2D.Double p = new Path2D.Double();
+        p.moveTo(-h, -h);
+        p.lineTo(h, h);
+        p.moveTo(-h, h);
+        p.lineTo(h, -h);
+        return p;
+    }
+
+    /**
+     * @param seriesCount the number of series drawn
+     * @return a renderer of points as {@link #cross crosses} of half side 7 pixels, outlined 3 pixels
+     *     wide and not filled, series {@code i} in {@link #color} {@code i}, without lines
+     */
+    static XYLineAndShapeRenderer crosses(int seriesCount) {
+        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
+        r.setDefaultShapesFilled(false);
+        r.setUseOutlinePaint(true);
+        r.setDrawOutlines(true);
+        r.setDefaultOutlineStroke(new BasicStroke(3f));
+        for (int i = 0; i < seriesCount; i++) {
+            r.setSeriesShape(i, cross(7));
+            r.setSeriesPaint(i, color(i));
+            r.setSeriesOutlinePaint(i, color(i));
+        }
+        return r;
+    }
+
+    /**
+     * @param seriesCount the number of postures drawn, one series each
+     * @return a renderer of arm postures: each series a polyline through its joints, drawn 2.5 pixels
+     *     wide with round ends and joins, a dot of 6 pixels at each joint, series {@code i} in
+     *     {@link #color} {@code i}
+     */
+    static XYLineAndShapeRenderer postures(int seriesCount) {
+        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
+        Shape joint = new Ellipse2D.Double(-3, -3, 6, 6);
+        for (int i = 0; i < seriesCount; i++) {
+            r.setSeriesPaint(i, color(i));
+            r.setSeriesStroke(i, new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            r.setSeriesShape(i, joint);
+        }
+        return r;
+    }
+
     /** @return the stroke of series lines */
     static BasicStroke line() {
         return new BasicStroke(2f);
@@ -123,6 +173,22 @@ final class ChartStyle {
         renderer.setDefaultShapesVisible(true);
         renderer.setCapLength(capLength);
         renderer.setErrorStroke(new BasicStroke(1.2f));
+        return renderer;
+    }
+
+    /**
+     * @param capLength the length of an error bar's caps, in pixels
+     * @param seriesCount the number of series drawn
+     * @return the renderer of {@link #errorBars(double)}, series {@code i} drawn in {@link #color}
+     *     {@code i}, with {@link #shape} {@code i} and the {@link #line} stroke
+     */
+    static XYErrorRenderer errorBars(double capLength, int seriesCount) {
+        XYErrorRenderer renderer = errorBars(capLength);
+        for (int i = 0; i < seriesCount; i++) {
+            renderer.setSeriesPaint(i, color(i));
+            renderer.setSeriesShape(i, shape(i));
+            renderer.setSeriesStroke(i, line());
+        }
         return renderer;
     }
 

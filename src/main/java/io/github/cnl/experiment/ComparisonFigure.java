@@ -211,12 +211,7 @@ final class ComparisonFigure {
             xAxis.setAutoRangeIncludesZero(false);
             yAxis.setAutoRangeIncludesZero(true);
             ChartStyle.margins(AXIS_MARGIN, xAxis, yAxis);
-            XYErrorRenderer renderer = ChartStyle.errorBars(8);
-            for (int i = 0; i < data.getSeriesCount(); i++) {
-                renderer.setSeriesPaint(i, ChartStyle.color(i));
-                renderer.setSeriesShape(i, ChartStyle.shape(i));
-                renderer.setSeriesStroke(i, ChartStyle.line());
-            }
+            XYErrorRenderer renderer = ChartStyle.errorBars(8, data.getSeriesCount());
             XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
             JFreeChart chart = new JFreeChart("Inverse kinematics: goal error by method", ChartStyle.TITLE, plot, true);
             return ChartStyle.apply(chart, subtitle);

@@ -252,7 +252,7 @@ final class SpatialArmFigure {
         }
         if (!goals.isEmpty()) {
             items.add(new LegendItem("goals (" + goals.size() + ") and the error to the point reached", null, null, null,
-                    true, cross(5), false, ERROR, true, ERROR, new BasicStroke(1.5f), true,
+                    true, ChartStyle.cross(5), false, ERROR, true, ERROR, new BasicStroke(1.5f), true,
                     new Line2D.Double(-9, 0, 9, 0), new BasicStroke(1.2f), ERROR));
         }
         if (!postures.isEmpty()) {
@@ -315,9 +315,9 @@ final class SpatialArmFigure {
         plot.setRangeAxis(up);
         plot.setDatasetRenderingOrder(DatasetRenderingOrder.REVERSE);
         plot.setDataset(0, targetData);
-        plot.setRenderer(0, targetRenderer());
+        plot.setRenderer(0, ChartStyle.crosses(postures.size()));
         plot.setDataset(1, postureData);
-        plot.setRenderer(1, postureRenderer());
+        plot.setRenderer(1, ChartStyle.postures(postures.size()));
         plot.setDataset(2, errorData);
         plot.setRenderer(2, errorRenderer());
         plot.setDataset(3, pointData);
@@ -349,31 +349,6 @@ final class SpatialArmFigure {
         return path;
     }
 
-    private XYLineAndShapeRenderer targetRenderer() {
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(false, true);
-        r.setDefaultShapesFilled(false);
-        r.setUseOutlinePaint(true);
-        r.setDrawOutlines(true);
-        r.setDefaultOutlineStroke(new BasicStroke(3f));
-        for (int p = 0; p < postures.size(); p++) {
-            r.setSeriesShape(p, cross(7));
-            r.setSeriesPaint(p, ChartStyle.color(p));
-            r.setSeriesOutlinePaint(p, ChartStyle.color(p));
-        }
-        return r;
-    }
-
-    private XYLineAndShapeRenderer postureRenderer() {
-        XYLineAndShapeRenderer r = new XYLineAndShapeRenderer(true, true);
-        Shape joint = new Ellipse2D.Double(-3, -3, 6, 6);
-        for (int p = 0; p < postures.size(); p++) {
-            r.setSeriesPaint(p, ChartStyle.color(p));
-            r.setSeriesStroke(p, new BasicStroke(2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
-            r.setSeriesShape(p, joint);
-        }
-        return r;
-    }
-
     private static XYLineAndShapeRenderer errorRenderer() {
         XYLineAndShapeRenderer r = new XYLineAndShapeRenderer();
         r.setSeriesLinesVisible(0, true);
@@ -383,7 +358,7 @@ final class SpatialArmFigure {
         r.setSeriesLinesVisible(1, false);
         r.setSeriesShapesVisible(1, true);
         r.setSeriesShapesFilled(1, false);
-        r.setSeriesShape(1, cross(3));
+        r.setSeriesShape(1, ChartStyle.cross(3));
         r.setUseOutlinePaint(true);
         r.setDrawOutlines(true);
         r.setSeriesPaint(1, ERROR);
@@ -397,15 +372,6 @@ final class SpatialArmFigure {
         r.setSeriesShape(0, new Ellipse2D.Double(-1.5, -1.5, 3, 3));
         r.setSeriesPaint(0, POINT);
         return r;
-    }
-
-    private static Shape cross(double h) {
-        Path2D.Double p = new Path2D.Double();
-        p.moveTo(-h, -h);
-        p.lineTo(h, h);
-        p.moveTo(-h, h);
-        p.lineTo(h, -h);
-        return p;
     }
 
     /** @return the smallest of 1, 2, 5 times a power of ten that is at least L / 5 */
@@ -437,10 +403,7 @@ final class SpatialArmFigure {
         private int panel = DEFAULT_PANEL;
 
         private Builder(double reachRadius) {
-            if (!(reachRadius > 0) || !Double.isFinite(reachRadius)) {
-                throw new IllegalArgumentException("reachRadius must be finite and > 0, got " + reachRadius);
-            }
-            this.reachRadius = reachRadius;
+            this.reachRadius = FigureArguments.positive(reachRadius, "reachRadius");
         }
 
         /**
@@ -471,11 +434,8 @@ final class SpatialArmFigure {
          * @return this builder
          */
         public Builder trainingEndPoints(List<double[]> points) {
-            Objects.requireNonNull(points, "points");
             List<double[]> copy = new ArrayList<>();
-            for (int i = 0; i < points.size(); i++) {
-                copy.add(point(points.get(i), "training end point " + i));
-            }
+            FigureArguments.addPoints(points, 3, "training end point", copy);
             endPoints.addAll(copy);
             return this;
         }
@@ -486,8 +446,8 @@ final class SpatialArmFigure {
          * @return this builder
          */
         public Builder goal(double[] goal, double[] reached) {
-            double[] g = point(goal, "goal");
-            double[] r = point(reached, "reached");
+            double[] g = FigureArguments.point(goal, 3, "goal");
+            double[] r = FigureArguments.point(reached, 3, "reached");
             goals.add(new Goal(g, r));
             return this;
         }
@@ -498,7 +458,7 @@ final class SpatialArmFigure {
          * @return this builder
          */
         public Builder posture(double[] goal, double[][] joints) {
-            double[] g = point(goal, "goal");
+            double[] g = FigureArguments.point(goal, 3, "goal");
             Objects.requireNonNull(joints, "joints");
             if (joints.length < 2) {
                 throw new IllegalArgumentException("joints must hold >= 2 points (base to end effector), got "
@@ -506,7 +466,7 @@ final class SpatialArmFigure {
             }
             double[][] copy = new double[joints.length][];
             for (int j = 0; j < joints.length; j++) {
-                copy[j] = point(joints[j], "joint " + j + " of posture " + postures.size());
+                copy[j] = FigureArguments.point(joints[j], 3, "joint " + j + " of posture " + postures.size());
             }
             postures.add(new Posture(g, copy));
             return this;
@@ -545,15 +505,6 @@ final class SpatialArmFigure {
         /** @return the figure */
         public SpatialArmFigure build() {
             return new SpatialArmFigure(this);
-        }
-
-        private static double[] point(double[] p, String what) {
-            Objects.requireNonNull(p, what);
-            if (p.length != 3 || !Double.isFinite(p[0]) || !Double.isFinite(p[1]) || !Double.isFinite(p[2])) {
-                throw new IllegalArgumentException(what + " must be {x, y, z} with finite numbers, got "
-                        + Arrays.toString(p));
-            }
-            return p.clone();
         }
     }
 }

@@ -324,12 +324,7 @@ final class SweepFigure {
             NumberAxis yAxis = new NumberAxis(yLabel);
             yAxis.setAutoRangeIncludesZero(true);
             ChartStyle.margins(AXIS_MARGIN, xAxis, yAxis);
-            XYErrorRenderer renderer = ChartStyle.errorBars(8);
-            for (int i = 0; i < data.getSeriesCount(); i++) {
-                renderer.setSeriesPaint(i, ChartStyle.color(i));
-                renderer.setSeriesShape(i, ChartStyle.shape(i));
-                renderer.setSeriesStroke(i, ChartStyle.line());
-            }
+            XYErrorRenderer renderer = ChartStyle.errorBars(8, data.getSeriesCount());
             XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
             plot.setOrientation(PlotOrientation.VERTICAL);
             JFreeChart chart = new JFreeChart(heading, ChartStyle.TITLE, plot, true);
@@ -494,10 +489,7 @@ final class SweepFigure {
          * @return this builder
          */
         public Builder yScale(double factor) {
-            if (!(factor > 0) || !Double.isFinite(factor)) {
-                throw new IllegalArgumentException("yScale must be finite and > 0, got " + factor);
-            }
-            yScale = factor;
+            yScale = FigureArguments.positive(factor, "yScale");
             return this;
         }
 
