@@ -1,5 +1,6 @@
 package io.github.cnl.experiment;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
@@ -48,7 +49,8 @@ final class FigureArguments {
     }
 
     /**
-     * Checks the points in order and adds a copy of each to {@code into} as soon as it is checked.
+     * Checks every point, then adds a copy of each to {@code into}, in order: a refused list adds
+     * nothing.
      *
      * @param points the points (message "points" if null)
      * @param dimension their number of coordinates, 2 or 3
@@ -58,8 +60,10 @@ final class FigureArguments {
      */
     static void addPoints(List<double[]> points, int dimension, String what, List<double[]> into) {
         Objects.requireNonNull(points, "points");
+        List<double[]> copies = new ArrayList<>(points.size());
         for (int i = 0; i < points.size(); i++) {
-            into.add(point(points.get(i), dimension, what + " " + i));
+            copies.add(point(points.get(i), dimension, what + " " + i));
         }
+        into.addAll(copies);
     }
 }

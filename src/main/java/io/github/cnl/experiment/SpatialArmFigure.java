@@ -434,9 +434,7 @@ final class SpatialArmFigure {
          * @return this builder
          */
         public Builder trainingEndPoints(List<double[]> points) {
-            List<double[]> copy = new ArrayList<>();
-            FigureArguments.addPoints(points, 3, "training end point", copy);
-            endPoints.addAll(copy);
+            FigureArguments.addPoints(points, 3, "training end point", endPoints);
             return this;
         }
 

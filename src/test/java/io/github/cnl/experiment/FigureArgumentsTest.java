@@ -44,12 +44,14 @@ class FigureArgumentsTest {
     }
 
     @Test
-    void addPoints_addsCopiesInOrder_upToTheFirstBadPoint() {
+    void addPoints_addsCopiesInOrder_orNothingWhenAPointIsBad() {
         List<double[]> into = new ArrayList<>();
         List<double[]> points = List.of(new double[] {1, 2}, new double[] {3, 4}, new double[] {5});
         assertEquals("end point 2 must be {x, y} with finite numbers, got [5.0]", assertThrows(
                 IllegalArgumentException.class, () -> FigureArguments.addPoints(points, 2, "end point", into))
                 .getMessage());
+        assertEquals(List.of(), into);
+        FigureArguments.addPoints(points.subList(0, 2), 2, "end point", into);
         assertEquals(List.of("[1.0, 2.0]", "[3.0, 4.0]"), into.stream().map(Arrays::toString).toList());
         assertNotSame(points.get(0), into.get(0));
         assertEquals("points", assertThrows(NullPointerException.class,
