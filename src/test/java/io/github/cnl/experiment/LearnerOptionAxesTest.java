@@ -38,6 +38,23 @@ class LearnerOptionAxesTest {
     }
 
     @Test
+    void thePlanarRunnerAndTheTaskGenericExperience_giveTheSameRow() {
+        // a cell with learner options runs the task-generic experience, a paper cell the planar
+        // runner: the same values at the defaults make their rows comparable, pair by pair
+        for (double kN : new double[] {0, 8}) {
+            Cell c = cell(grid().value(ArmAxes.JOINTS, 3).value(ArmAxes.NEIGHBORHOOD, kN));
+            long seed = SEEDS.seed(c, 1);
+            Measures planar = ArmStudies.measures(LearningExperience.run(ArmStudies.parameters(c, seed)));
+            Measures generic = ArmStudies.measures(ArmStudies.experience(c, seed).run());
+            for (Metric m : ArmStudies.SWEEP_METRICS) {
+                if (!m.name().endsWith("_s")) {
+                    assertEquals(planar.get(m.name()), generic.get(m.name()), m.name() + " at k_N " + kN);
+                }
+            }
+        }
+    }
+
+    @Test
     void options_reachTheLearner_butNotTheSeed() {
         Cell paper = cell(grid());
         Cell options = cell(grid().value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
