@@ -155,18 +155,22 @@ class TestClassesRunTest {
 
     @Test
     void theScan_catchesEachWayATestIsLost() {
-        assertEquals(1, nestingProblems(PropertyInNested.class).size());
+        assertEquals(1, nestingProblems(PropertyOutsideAGroup.class).size());
         assertEquals(1, nestingProblems(TestInPlainInnerClass.class).size());
         assertEquals(1, nestingProblems(TestInStaticNestedClass.class).size());
         assertEquals(List.of(), nestingProblems(WellNested.class));
         assertEquals(1, problems(WellNested.class).size(), "a name surefire skips: " + problems(WellNested.class));
-        assertTrue(holdsTests(WellNested.class) && holdsTests(PropertyInNested.class),
+        assertTrue(holdsTests(WellNested.class) && holdsTests(PropertyOutsideAGroup.class),
                 "both JUnit's @Test and jqwik's @Property count as tests");
     }
 
-    /** Examples for the scan, never run themselves (surefire skips member classes). */
-    static class PropertyInNested {
-        @Nested
+    /**
+     * Examples for the scan, never run themselves (surefire skips member classes). A property in a
+     * nested class that is not a jqwik {@code @Group} is never tried, whether the class is plain or
+     * a JUnit {@code @Nested} one (the scan asks for {@code @Group} only, so one example covers
+     * both, and no property sits in a {@code @Nested} class here).
+     */
+    static class PropertyOutsideAGroup {
         class Inner {
             @Property
             boolean neverTried() {
