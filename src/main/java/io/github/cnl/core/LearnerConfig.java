@@ -3,6 +3,7 @@ package io.github.cnl.core;
 import io.github.cnl.core.model.UpdateWeighting;
 import java.util.Arrays;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 
 /**
  * The parameters of a {@link ContextLearner} (docs/SPECIFICATION.md §3): immutable, validated by
@@ -275,6 +276,32 @@ public record LearnerConfig(
     /** @return a builder with the paper's defaults and no number of perceptions yet */
     public static Builder builder() {
         return new Builder();
+    }
+
+    /**
+     * This configuration with a user's options applied: what a learner built for a role (a forward
+     * model, an inverse model) takes beyond the parameters of that role, such as the update's
+     * weighting or the neighbourhood cap. The role fixes the numbers of perceptions and outputs, so
+     * options may change anything but those.
+     *
+     * @param options returns the configuration to use, given this one
+     * @return what {@code options} returned
+     * @throws NullPointerException if {@code options} is null
+     * @throws IllegalArgumentException if the options returned no configuration or one of other
+     *     numbers of perceptions or outputs
+     */
+    public LearnerConfig withOptions(UnaryOperator<LearnerConfig> options) {
+        Objects.requireNonNull(options, "options");
+        LearnerConfig config = options.apply(this);
+        if (config == null) {
+            throw new IllegalArgumentException("learner options gave no configuration");
+        }
+        if (config.perceptions != perceptions || config.outputs != outputs) {
+            throw new IllegalArgumentException("learner options must keep the learner's " + perceptions
+                    + " perceptions and " + outputs + " outputs, got " + config.perceptions + " and "
+                    + config.outputs);
+        }
+        return config;
     }
 
     /** @return a builder holding this configuration's values */

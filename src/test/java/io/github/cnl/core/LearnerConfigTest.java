@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.model.UpdateWeighting;
 import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
 
@@ -122,5 +123,23 @@ class LearnerConfigTest {
     void errorMargin_afterErrorMargins_appliesToEveryOutput() {
         LearnerConfig c = LearnerConfig.builder().perceptions(1).outputs(2).errorMargins(1, 2).errorMargin(3).build();
         org.junit.jupiter.api.Assertions.assertArrayEquals(new double[] {3, 3}, c.errorMargins());
+    }
+
+    @Test
+    void withOptions_changesWhatTheOptionsSet_butNeverTheShape() {
+        LearnerConfig base = LearnerConfig.builder().perceptions(3).outputs(2).seed(9).build();
+        assertEquals(base, base.withOptions(c -> c));
+        LearnerConfig capped = base.withOptions(c -> c.toBuilder().neighborhoodCap(5)
+                .updateWeighting(UpdateWeighting.ROW_WEIGHTS).build());
+        assertEquals(5, capped.neighborhoodCap());
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, capped.updateWeighting());
+        assertEquals(base, capped.toBuilder().neighborhoodCap(LearnerConfig.NO_NEIGHBORHOOD_CAP)
+                .updateWeighting(UpdateWeighting.ARTIFICIAL_SITUATIONS).build());
+        assertEquals("learner options must keep the learner's 3 perceptions and 2 outputs, got 3 and 1",
+                assertThrows(IllegalArgumentException.class,
+                        () -> base.withOptions(c -> c.toBuilder().outputs(1).build())).getMessage());
+        assertEquals("learner options gave no configuration",
+                assertThrows(IllegalArgumentException.class, () -> base.withOptions(c -> null)).getMessage());
+        assertEquals("options", assertThrows(NullPointerException.class, () -> base.withOptions(null)).getMessage());
     }
 }

@@ -117,7 +117,9 @@ public final class LearnerInverseModel implements InverseModel {
      * @param rule how the trained learner answers a goal
      * @param options sets the learner's options beyond those parameters (the update's weighting, the
      *     neighbourhood cap) on the configuration the parameters give
-     * @throws IllegalArgumentException if the name is blank or the arm has fewer than 2 joints
+     *     ({@link LearnerConfig#withOptions}: they must keep its perceptions and output)
+     * @throws IllegalArgumentException if the name is blank, the arm has fewer than 2 joints or the
+     *     options give no configuration or one of another shape
      */
     public LearnerInverseModel(String name, PlanarArm arm, Parameters parameters, AnswerRule rule,
             UnaryOperator<LearnerConfig> options) {
@@ -131,8 +133,7 @@ public final class LearnerInverseModel implements InverseModel {
         Objects.requireNonNull(parameters, "parameters");
         this.name = name;
         this.task = new InverseKinematicsTask(arm, AngleUnit.CENTIRADIAN);
-        this.learner = new ContextLearner(Objects.requireNonNull(options.apply(parameters.config(task.perceptions())),
-                "options gave no configuration"));
+        this.learner = new ContextLearner(parameters.config(task.perceptions()).withOptions(options));
         this.rule = rule;
     }
 

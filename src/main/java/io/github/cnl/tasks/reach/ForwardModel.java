@@ -118,7 +118,7 @@ public final class ForwardModel implements ObservationLearner {
         this.settings = Objects.requireNonNull(settings, "settings");
         this.joints = joints;
         this.dimension = taskDimension;
-        this.learner = new ContextLearner(LearnerOptions.apply(options, settings.config(joints, taskDimension)));
+        this.learner = new ContextLearner(settings.config(joints, taskDimension).withOptions(options));
         this.mirror = new ContextMirror(learner, settings.unit());
         this.perceptions = new double[joints];
     }

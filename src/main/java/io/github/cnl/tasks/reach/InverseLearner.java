@@ -65,11 +65,11 @@ public final class InverseLearner implements ObservationLearner {
         Objects.requireNonNull(parameters, "parameters");
         this.joints = joints;
         this.dimension = taskDimension;
-        this.learner = new ContextLearner(LearnerOptions.apply(options, LearnerConfig.builder()
+        this.learner = new ContextLearner(LearnerConfig.builder()
                 .perceptions(taskDimension + joints - 1).errorMargin(parameters.errorMargin())
                 .precisionRange(parameters.precisionRange()).neighborhoodMultiplier(parameters.neighborhoodMultiplier())
                 .endogenousWeight(parameters.endogenousWeight()).learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT)
-                .seed(parameters.seed()).build()));
+                .seed(parameters.seed()).build().withOptions(options));
         this.goalIndices = new int[taskDimension];
         for (int i = 0; i < taskDimension; i++) {
             goalIndices[i] = i;
