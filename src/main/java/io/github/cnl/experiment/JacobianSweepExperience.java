@@ -9,7 +9,6 @@ import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
 import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ForwardModel;
 import io.github.cnl.tasks.reach.ReachSettings;
 import io.github.cnl.tasks.reach.ReachableSet;
 import io.github.cnl.tasks.reach.Reacher;
@@ -75,9 +74,7 @@ final class JacobianSweepExperience {
         LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
                 cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
                 LearnerInverseModel.learnerSeed(seed));
-        return Reacher.builder(arm.joints(), arm.taskDimension())
-                .learnerOptions(config -> ArmStudies.withOptions(config, cell))
-                .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM)))
+        return ReachingInverseModel.builder(arm.joints(), arm.taskDimension(), seed, cell)
                 .inverseLearner(inverse)
                 .reach(ReachSettings.builder().attempts(cell.get(ArmAxes.ATTEMPTS)).build()).build();
     }

@@ -58,10 +58,24 @@ final class ReachingInverseModel implements InverseModel {
      *     reach settings and max(1, attempts) attempts
      */
     static Reacher reacher(int joints, int taskDimension, int attempts, long experienceSeed, Cell cell) {
+        return builder(joints, taskDimension, experienceSeed, cell)
+                .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();
+    }
+
+    /**
+     * @param joints the arm's joints n
+     * @param taskDimension its task coordinates d
+     * @param experienceSeed the experience's seed
+     * @param cell the cell whose {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}
+     *     the learners take
+     * @return the builder of every Jacobian method's reacher: the forward model seeded from stream
+     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the cell's learner
+     *     options
+     */
+    static Reacher.Builder builder(int joints, int taskDimension, long experienceSeed, Cell cell) {
         return Reacher.builder(joints, taskDimension).learnerOptions(config -> ArmStudies.withOptions(config, cell))
                 .forwardModel(ForwardModel.Settings.defaults(
-                        SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)))
-                .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();
+                        SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)));
     }
 
     @Override
