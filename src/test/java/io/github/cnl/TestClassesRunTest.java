@@ -17,7 +17,6 @@ import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
 import net.jqwik.api.Group;
-import net.jqwik.api.Property;
 import org.junit.jupiter.api.Nested;
 import org.junit.jupiter.api.Test;
 import org.junit.platform.commons.annotation.Testable;
@@ -33,6 +32,8 @@ import org.junit.platform.commons.annotation.Testable;
 class TestClassesRunTest {
 
     private static final List<String> PREFIXES = List.of("Test");
+    private static final Set<String> EXAMPLES = Set.of(TestClassesRunTest.class.getName(),
+            PropertyExamples.class.getName());
     private static final List<String> SUFFIXES = List.of("Test", "Tests", "TestCase");
 
     /** @return whether surefire's default includes match a top-level class of this simple name */
@@ -113,7 +114,8 @@ class TestClassesRunTest {
 
     /**
      * The top-level classes compiled from a source still in src/test/java (a renamed class may
-     * leave its old class file behind), but this one, whose examples break the rules.
+     * leave its old class file behind), but this one and {@link PropertyExamples}, whose examples
+     * break the rules.
      */
     private static List<Class<?>> compiledTestClasses() throws IOException, URISyntaxException, ClassNotFoundException {
         Path root = Path.of(TestClassesRunTest.class.getProtectionDomain().getCodeSource().getLocation().toURI());
@@ -123,7 +125,7 @@ class TestClassesRunTest {
                 String name = root.relativize(file).toString().replace(file.getFileSystem().getSeparator(), ".")
                         .replaceFirst("\\.class$", "");
                 boolean hasSource = Files.exists(Path.of("src", "test", "java", name.replace('.', '/') + ".java"));
-                if (!name.contains("$") && !name.equals(TestClassesRunTest.class.getName()) && hasSource) {
+                if (!name.contains("$") && !EXAMPLES.contains(name) && hasSource) {
                     classes.add(Class.forName(name, false, TestClassesRunTest.class.getClassLoader()));
                 }
             }
@@ -155,30 +157,17 @@ class TestClassesRunTest {
 
     @Test
     void theScan_catchesEachWayATestIsLost() {
-        assertEquals(1, nestingProblems(PropertyOutsideAGroup.class).size());
+        assertEquals(1, nestingProblems(PropertyExamples.OutsideAGroup.class).size());
         assertEquals(1, nestingProblems(TestInPlainInnerClass.class).size());
         assertEquals(1, nestingProblems(TestInStaticNestedClass.class).size());
         assertEquals(List.of(), nestingProblems(WellNested.class));
+        assertEquals(List.of(), nestingProblems(PropertyExamples.Grouped.class));
         assertEquals(1, problems(WellNested.class).size(), "a name surefire skips: " + problems(WellNested.class));
-        assertTrue(holdsTests(WellNested.class) && holdsTests(PropertyOutsideAGroup.class),
+        assertTrue(holdsTests(WellNested.class) && holdsTests(PropertyExamples.OutsideAGroup.class),
                 "both JUnit's @Test and jqwik's @Property count as tests");
     }
 
-    /**
-     * Examples for the scan, never run themselves (surefire skips member classes). A property in a
-     * nested class that is not a jqwik {@code @Group} is never tried, whether the class is plain or
-     * a JUnit {@code @Nested} one (the scan asks for {@code @Group} only, so one example covers
-     * both, and no property sits in a {@code @Nested} class here).
-     */
-    static class PropertyOutsideAGroup {
-        class Inner {
-            @Property
-            boolean neverTried() {
-                return false;
-            }
-        }
-    }
-
+    /** Examples for the scan, never run themselves (surefire skips member classes). */
     static class TestInPlainInnerClass {
         class Inner {
             @Test
@@ -204,14 +193,6 @@ class TestClassesRunTest {
         class Inner {
             @Test
             void runsToo() {
-            }
-        }
-
-        @Group
-        class Properties {
-            @Property
-            boolean tried() {
-                return true;
             }
         }
     }
