@@ -40,6 +40,13 @@ class ArchitectureTest {
     }
 
     @Test
+    void tasks_doNotDependOnReaching() {
+        noClasses().that().resideInAPackage("io.github.cnl.tasks..")
+                .should().dependOnClassesThat().resideInAPackage("io.github.cnl.reach..")
+                .check(CLASSES);
+    }
+
+    @Test
     void arm_doesNotDependOnTheExperiments() {
         noClasses().that().resideInAPackage("io.github.cnl.tasks.arm..")
                 .should().dependOnClassesThat().resideInAPackage("io.github.cnl.experiment..")
@@ -58,11 +65,14 @@ class ArchitectureTest {
                 .layer("learner").definedBy("io.github.cnl.core..")
                 .layer("files").definedBy("io.github.cnl.persist..")
                 .layer("tasks").definedBy("io.github.cnl.tasks..")
+                .layer("reaching").definedBy("io.github.cnl.reach..")
                 .layer("experiments and command line").definedBy("io.github.cnl.experiment..")
                 .whereLayer("experiments and command line").mayNotBeAccessedByAnyLayer()
-                .whereLayer("tasks").mayOnlyBeAccessedByLayers("experiments and command line")
-                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "experiments and command line")
-                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "experiments and command line")
+                .whereLayer("reaching").mayOnlyBeAccessedByLayers("experiments and command line")
+                .whereLayer("tasks").mayOnlyBeAccessedByLayers("reaching", "experiments and command line")
+                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "reaching", "experiments and command line")
+                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "reaching",
+                        "experiments and command line")
                 .whereLayer("kernel").mayOnlyBeAccessedByLayers("learner")
                 .check(CLASSES);
     }

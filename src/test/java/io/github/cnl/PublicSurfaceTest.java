@@ -30,7 +30,7 @@ class PublicSurfaceTest {
 
     private static final List<String> PACKAGES = List.of("io.github.cnl.amas", "io.github.cnl.core",
             "io.github.cnl.core.model", "io.github.cnl.persist", "io.github.cnl.tasks", "io.github.cnl.tasks.arm",
-            "io.github.cnl.tasks.reach", "io.github.cnl.tasks.table", "io.github.cnl.tasks.catalog", "io.github.cnl.tasks.chain",
+            "io.github.cnl.reach", "io.github.cnl.tasks.table", "io.github.cnl.tasks.catalog", "io.github.cnl.tasks.chain",
             "io.github.cnl.experiment");
 
     /** The stable API (README, "Stable API"). */
@@ -61,12 +61,12 @@ class PublicSurfaceTest {
             "tasks.chain.UrdfRobot", "tasks.chain.KinematicChain", "tasks.chain.JointType", "tasks.chain.UrdfException",
             "tasks.chain.ChainTask", "tasks.chain.SolveRates",
             // reaching through learnt Jacobians, closed loop
-            "tasks.reach.Reacher", "tasks.reach.Reacher$Builder", "tasks.reach.Reacher$JacobianSource",
-            "tasks.reach.ReachSettings", "tasks.reach.ReachSettings$Builder", "tasks.reach.FitSettings",
-            "tasks.reach.ForwardModel", "tasks.reach.ForwardModel$Settings", "tasks.reach.InverseLearner",
-            "tasks.reach.JacobianProvider", "tasks.reach.LocalJacobian", "tasks.reach.ExactJacobian",
-            "tasks.reach.JacobianExploitation", "tasks.reach.ClosedLoop", "tasks.reach.ReachResult",
-            "tasks.reach.World", "tasks.reach.ReachableSet", "tasks.reach.ReachableShell",
+            "reach.Reacher", "reach.Reacher$Builder", "reach.Reacher$JacobianSource",
+            "reach.ReachSettings", "reach.ReachSettings$Builder", "reach.FitSettings",
+            "reach.ForwardModel", "reach.ForwardModel$Settings", "reach.InverseLearner",
+            "reach.JacobianProvider", "reach.LocalJacobian", "reach.ExactJacobian",
+            "reach.JacobianExploitation", "reach.ClosedLoop", "reach.ReachResult",
+            "reach.World", "reach.ReachableSet", "reach.ReachableShell",
             // a user's own table
             "tasks.table.DataTable", "tasks.table.CsvTables", "tasks.table.InvalidTableException",
             "tasks.table.TableColumns", "tasks.table.TableTask", "tasks.table.RowOrder", "tasks.table.TableScore",

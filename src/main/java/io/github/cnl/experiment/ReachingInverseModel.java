@@ -5,11 +5,11 @@ import io.github.cnl.tasks.arm.InverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ForwardModel;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.ReachableShell;
-import io.github.cnl.tasks.reach.Reacher;
+import io.github.cnl.reach.ClosedLoop;
+import io.github.cnl.reach.ForwardModel;
+import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.ReachableShell;
+import io.github.cnl.reach.Reacher;
 import java.util.Objects;
 
 /**

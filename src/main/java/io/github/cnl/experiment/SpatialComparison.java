@@ -8,9 +8,9 @@ import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.ArmTask;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ReachableSet;
-import io.github.cnl.tasks.reach.Reacher;
+import io.github.cnl.reach.ClosedLoop;
+import io.github.cnl.reach.ReachableSet;
+import io.github.cnl.reach.Reacher;
 import java.util.Arrays;
 import java.util.Objects;
 

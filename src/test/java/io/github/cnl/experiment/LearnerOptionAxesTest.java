@@ -9,7 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.tasks.arm.PlanarArm;
-import io.github.cnl.tasks.reach.Reacher;
+import io.github.cnl.reach.Reacher;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 

@@ -7,12 +7,12 @@ import io.github.cnl.tasks.arm.JointLimits;
 import io.github.cnl.tasks.chain.ChainTask;
 import io.github.cnl.tasks.chain.KinematicChain;
 import io.github.cnl.tasks.chain.SolveRates;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ForwardModel;
-import io.github.cnl.tasks.reach.ReachResult;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.ReachableShell;
-import io.github.cnl.tasks.reach.Reacher;
+import io.github.cnl.reach.ClosedLoop;
+import io.github.cnl.reach.ForwardModel;
+import io.github.cnl.reach.ReachResult;
+import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.ReachableShell;
+import io.github.cnl.reach.Reacher;
 import java.util.List;
 import java.util.Locale;
 

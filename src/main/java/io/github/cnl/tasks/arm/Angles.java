@@ -4,7 +4,7 @@ package io.github.cnl.tasks.arm;
  * Angle arithmetic in radians.
  *
  * <p><b>Not part of the stable API</b>: public only for the reaching package
- * ({@code io.github.cnl.tasks.reach}); it may change in any release (README, "Stable API").
+ * ({@code io.github.cnl.reach}); it may change in any release (README, "Stable API").
  */
 public final class Angles {
 

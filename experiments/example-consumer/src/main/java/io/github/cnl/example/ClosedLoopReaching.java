@@ -5,11 +5,11 @@ import io.github.cnl.tasks.arm.Exploration;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
-import io.github.cnl.tasks.reach.ClosedLoop;
-import io.github.cnl.tasks.reach.ReachResult;
-import io.github.cnl.tasks.reach.ReachSettings;
-import io.github.cnl.tasks.reach.Reacher;
-import io.github.cnl.tasks.reach.ReachableSet;
+import io.github.cnl.reach.ClosedLoop;
+import io.github.cnl.reach.ReachResult;
+import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.ReachableSet;
 import java.util.Locale;
 
 /**

@@ -1,0 +1,243 @@
+package io.github.cnl.reach;
+
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.tasks.arm.JointLimits;
+import io.github.cnl.tasks.arm.LearnerInverseModel;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.function.UnaryOperator;
+
+/**
+ * Everything that reaches goals from data, put together: the {@link SampleStore} of observed
+ * situations, the Jacobian provider, the open-loop {@link JacobianExploitation}, and the learners
+ * that every situation is given to — the {@link ForwardModel} learnt by context agents (when the
+ * Jacobian comes from its contexts) and, optionally, the paper's {@link InverseLearner}, so that the
+ * paper's exploitation can be asked too. {@link #learn} feeds a situation to all of them;
+ * {@link #closedLoop} runs the closed loop over the same parts, so that every execution is learnt by
+ * all. Not thread-safe.
+ */
+public final class Reacher implements ObservationLearner {
+
+    /** Where the Jacobian comes from. */
+    public enum JacobianSource {
+        /** The contexts of the forward model ({@link ContextJacobian}, centres pooled). */
+        CONTEXTS,
+        /** A local fit over the stored situations ({@link SampleJacobian}); no forward model is learnt. */
+        SAMPLES
+    }
+
+    private final SampleStore store;
+    private final ForwardModel forward;
+    private final InverseLearner inverse;
+    private final JacobianProvider jacobians;
+    private final JacobianExploitation exploitation;
+
+    private Reacher(Builder b) {
+        this.store = new SampleStore(b.joints, b.dimension);
+        this.forward = b.source == JacobianSource.CONTEXTS
+                ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null;
+        this.inverse = b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options);
+        this.jacobians = forward != null ? new ContextJacobian(forward, b.fit, ContextJacobian.Pooling.CENTRES)
+                : new SampleJacobian(store, b.fit);
+        this.exploitation = new JacobianExploitation(store, jacobians, b.reach, b.limits);
+    }
+
+    /**
+     * {@return a builder with the defaults: Jacobians from the contexts of a forward model with {@link
+     * ForwardModel.Settings#defaults(long) its defaults} (seed 0), {@link FitSettings#DEFAULT}, {@link
+     * ReachSettings}' defaults and no inverse learner}
+     *
+     * @param joints the number of joints n, &ge; 1 (&ge; 2 with an inverse learner)
+     * @param taskDimension the number of task coordinates d, &ge; 1
+     * @throws IllegalArgumentException if a count is below 1
+     */
+    public static Builder builder(int joints, int taskDimension) {
+        return new Builder(joints, taskDimension);
+    }
+
+    /** Gives the situation to the store and to every learner (one learning cycle each). */
+    @Override
+    public void learn(double[] posture, double[] position) {
+        Vectors.check(posture, store.joints(), "posture");
+        Vectors.check(position, store.taskDimension(), "position");
+        for (ObservationLearner l : all()) {
+            l.learn(posture, position);
+        }
+    }
+
+    /** @return the stored situations */
+    SampleStore store() {
+        return store;
+    }
+
+    /** {@return the forward model, if the Jacobian comes from its contexts} */
+    public Optional<ForwardModel> forwardModel() {
+        return Optional.ofNullable(forward);
+    }
+
+    /** {@return the paper's inverse learner, if one was asked for} */
+    public Optional<InverseLearner> inverseLearner() {
+        return Optional.ofNullable(inverse);
+    }
+
+    /** {@return the Jacobian provider} */
+    public JacobianProvider jacobians() {
+        return jacobians;
+    }
+
+    /** {@return the open-loop exploitation (it learns nothing)} */
+    public JacobianExploitation openLoop() {
+        return exploitation;
+    }
+
+    /**
+     * {@return a closed loop over these parts: every execution is stored and learnt by the forward model and
+     * the inverse learner}
+     *
+     * @param world where executed postures land
+     * @param reachable the reachable set (what a goal outside it is replaced by)
+     */
+    public ClosedLoop closedLoop(World world, ReachableSet reachable) {
+        List<ObservationLearner> learners = new ArrayList<>();
+        if (forward != null) {
+            learners.add(forward);
+        }
+        if (inverse != null) {
+            learners.add(inverse);
+        }
+        return new ClosedLoop(exploitation, world, reachable, learners);
+    }
+
+    private List<ObservationLearner> all() {
+        List<ObservationLearner> all = new ArrayList<>(3);
+        all.add(store);
+        if (forward != null) {
+            all.add(forward);
+        }
+        if (inverse != null) {
+            all.add(inverse);
+        }
+        return all;
+    }
+
+    /**
+     * Builds a {@link Reacher}; each setter checks its argument and names it in its exception.
+     */
+    public static final class Builder {
+        private final int joints;
+        private final int dimension;
+        private JacobianSource source = JacobianSource.CONTEXTS;
+        private ForwardModel.Settings forward = ForwardModel.Settings.defaults(0);
+        private LearnerInverseModel.Parameters inverse;
+        private FitSettings fit = FitSettings.DEFAULT;
+        private ReachSettings reach = ReachSettings.builder().build();
+        private UnaryOperator<LearnerConfig> options = UnaryOperator.identity();
+        private JointLimits limits;
+
+        private Builder(int joints, int dimension) {
+            if (joints < 1) {
+                throw new IllegalArgumentException("joints must be >= 1, got " + joints);
+            }
+            if (dimension < 1) {
+                throw new IllegalArgumentException("taskDimension must be >= 1, got " + dimension);
+            }
+            this.joints = joints;
+            this.dimension = dimension;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param from where the Jacobian comes from
+         */
+        public Builder jacobians(JacobianSource from) {
+            this.source = Objects.requireNonNull(from, "from");
+            return this;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param settings the forward model's learner's parameters (used with
+         *     {@link JacobianSource#CONTEXTS})
+         */
+        public Builder forwardModel(ForwardModel.Settings settings) {
+            this.forward = Objects.requireNonNull(settings, "settings");
+            return this;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param parameters the paper's inverse learner's parameters; it then learns every situation too
+         * @throws IllegalArgumentException if the arm has fewer than 2 joints
+         */
+        public Builder inverseLearner(LearnerInverseModel.Parameters parameters) {
+            Objects.requireNonNull(parameters, "parameters");
+            if (joints < 2) {
+                throw new IllegalArgumentException("an inverse learner needs >= 2 joints, got " + joints);
+            }
+            this.inverse = parameters;
+            return this;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param learnerOptions sets the options of the forward model's and the inverse learner's
+         *     learners beyond their parameters (the update's weighting, the neighbourhood cap) on the
+         *     configuration those give; it must keep each learner's perceptions and outputs (checked
+         *     when the reacher is built). The default changes nothing.
+         */
+        public Builder learnerOptions(UnaryOperator<LearnerConfig> learnerOptions) {
+            this.options = Objects.requireNonNull(learnerOptions, "learnerOptions");
+            return this;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param settings how the local Jacobians are fitted
+         */
+        public Builder fit(FitSettings settings) {
+            this.fit = Objects.requireNonNull(settings, "settings");
+            return this;
+        }
+
+        /**
+         * {@return this builder}
+         *
+         * @param settings damping, starts, error scale, attempts and tolerance
+         */
+        public Builder reach(ReachSettings settings) {
+            this.reach = Objects.requireNonNull(settings, "settings");
+            return this;
+        }
+
+        /**
+         * Keeps every posture within joint limits.
+         *
+         * @param ranges the joints' ranges: every posture the open and the closed loop propose then lies
+         *     within them, each damped step solved by an active set (a joint that would leave its range
+         *     is fixed at the bound, the others solved again). Without (the default) the joints turn
+         *     freely.
+         * @return this builder
+         * @throws IllegalArgumentException if the ranges are not of the reacher's n joints
+         */
+        public Builder limits(JointLimits ranges) {
+            Objects.requireNonNull(ranges, "ranges");
+            if (ranges.joints() != joints) {
+                throw new IllegalArgumentException("limits must hold " + joints + " joints, got " + ranges.joints());
+            }
+            this.limits = ranges;
+            return this;
+        }
+
+        /** {@return the reacher, which has learnt nothing yet} */
+        public Reacher build() {
+            return new Reacher(this);
+        }
+    }
+}
