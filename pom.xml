@@ -107,16 +107,16 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
         <includes>
-          <include>io/github/cnl/experiment/version.properties</include>
-          <include>io/github/cnl/experiment/jfreechart.properties</include>
+          <include>io/github/cnl/cli/version.properties</include>
+          <include>io/github/cnl/figures/jfreechart.properties</include>
         </includes>
       </resource>
       <resource>
         <directory>src/main/resources</directory>
         <filtering>false</filtering>
         <excludes>
-          <exclude>io/github/cnl/experiment/version.properties</exclude>
-          <exclude>io/github/cnl/experiment/jfreechart.properties</exclude>
+          <exclude>io/github/cnl/cli/version.properties</exclude>
+          <exclude>io/github/cnl/figures/jfreechart.properties</exclude>
         </excludes>
       </resource>
     </resources>
@@ -210,7 +210,7 @@
               <createDependencyReducedPom>false</createDependencyReducedPom>
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
-                  <mainClass>io.github.cnl.experiment.CnlCommand</mainClass>
+                  <mainClass>io.github.cnl.cli.CnlCommand</mainClass>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>

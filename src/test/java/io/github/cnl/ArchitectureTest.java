@@ -20,14 +20,16 @@ class ArchitectureTest {
     void kernel_dependsOnNothingOfTheLearner() {
         noClasses().that().resideInAPackage("io.github.cnl.amas..")
                 .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.core..", "io.github.cnl.tasks.arm..",
-                        "io.github.cnl.experiment..", "io.github.cnl.persist..")
+                        "io.github.cnl.experiment..", "io.github.cnl.persist..", "io.github.cnl.studies..", "io.github.cnl.cli..",
+                        "io.github.cnl.figures..", "io.github.cnl.reach..")
                 .check(CLASSES);
     }
 
     @Test
     void core_dependsNeitherOnTheArmNorOnTheExperiments() {
         noClasses().that().resideInAPackage("io.github.cnl.core..")
-                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.tasks.arm..", "io.github.cnl.experiment..")
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.tasks..", "io.github.cnl.reach..",
+                        "io.github.cnl.experiment..", "io.github.cnl.studies..", "io.github.cnl.cli..", "io.github.cnl.figures..")
                 .check(CLASSES);
     }
 
@@ -49,7 +51,18 @@ class ArchitectureTest {
     @Test
     void arm_doesNotDependOnTheExperiments() {
         noClasses().that().resideInAPackage("io.github.cnl.tasks.arm..")
-                .should().dependOnClassesThat().resideInAPackage("io.github.cnl.experiment..")
+                .should().dependOnClassesThat().resideInAnyPackage("io.github.cnl.experiment..", "io.github.cnl.studies..",
+                        "io.github.cnl.cli..", "io.github.cnl.figures..")
+                .check(CLASSES);
+    }
+
+    @Test
+    void onlyTheCommandLineAndTheFigures_usePicocliAndJFreeChart() {
+        noClasses().that().resideOutsideOfPackages("io.github.cnl.cli..", "io.github.cnl.figures..")
+                .should().dependOnClassesThat().resideInAPackage("picocli..")
+                .check(CLASSES);
+        noClasses().that().resideOutsideOfPackages("io.github.cnl.figures..")
+                .should().dependOnClassesThat().resideInAPackage("org.jfree..")
                 .check(CLASSES);
     }
 
@@ -66,13 +79,20 @@ class ArchitectureTest {
                 .layer("files").definedBy("io.github.cnl.persist..")
                 .layer("tasks").definedBy("io.github.cnl.tasks..")
                 .layer("reaching").definedBy("io.github.cnl.reach..")
-                .layer("experiments and command line").definedBy("io.github.cnl.experiment..")
-                .whereLayer("experiments and command line").mayNotBeAccessedByAnyLayer()
-                .whereLayer("reaching").mayOnlyBeAccessedByLayers("experiments and command line")
-                .whereLayer("tasks").mayOnlyBeAccessedByLayers("reaching", "experiments and command line")
-                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "reaching", "experiments and command line")
-                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "reaching",
-                        "experiments and command line")
+                .layer("engine").definedBy("io.github.cnl.experiment..")
+                .layer("figures").definedBy("io.github.cnl.figures..")
+                .layer("studies").definedBy("io.github.cnl.studies..")
+                .layer("command line").definedBy("io.github.cnl.cli..")
+                .whereLayer("command line").mayNotBeAccessedByAnyLayer()
+                .whereLayer("studies").mayOnlyBeAccessedByLayers("command line")
+                .whereLayer("figures").mayOnlyBeAccessedByLayers("studies", "command line")
+                .whereLayer("engine").mayOnlyBeAccessedByLayers("figures", "studies", "command line")
+                .whereLayer("reaching").mayOnlyBeAccessedByLayers("studies", "command line")
+                .whereLayer("tasks").mayOnlyBeAccessedByLayers("reaching", "figures", "studies", "command line")
+                .whereLayer("files").mayOnlyBeAccessedByLayers("tasks", "reaching", "engine", "figures", "studies",
+                        "command line")
+                .whereLayer("learner").mayOnlyBeAccessedByLayers("files", "tasks", "reaching", "engine", "figures", "studies",
+                        "command line")
                 .whereLayer("kernel").mayOnlyBeAccessedByLayers("learner")
                 .check(CLASSES);
     }

@@ -31,7 +31,13 @@ class PublicSurfaceTest {
     private static final List<String> PACKAGES = List.of("io.github.cnl.amas", "io.github.cnl.core",
             "io.github.cnl.core.model", "io.github.cnl.persist", "io.github.cnl.tasks", "io.github.cnl.tasks.arm",
             "io.github.cnl.reach", "io.github.cnl.tasks.table", "io.github.cnl.tasks.catalog", "io.github.cnl.tasks.chain",
-            "io.github.cnl.experiment");
+            "io.github.cnl.experiment", "io.github.cnl.studies", "io.github.cnl.figures", "io.github.cnl.cli");
+
+    /**
+     * The application packages behind the command line: their public types are public for one
+     * another only, and each package's javadoc says so once.
+     */
+    private static final List<String> APPLICATION_PACKAGES = List.of("experiment", "studies", "figures", "cli");
 
     /** The stable API (README, "Stable API"). */
     private static final Set<String> STABLE = Set.of(
@@ -74,7 +80,7 @@ class PublicSurfaceTest {
             "tasks.table.CsvText", "tasks.table.OutputErrors", "tasks.table.ScoreReport", "tasks.table.TableModel",
             "tasks.table.TableModelFile",
             // the command line
-            "experiment.CnlCommand");
+            "cli.CnlCommand");
 
     /** Public because another package of cnl uses them; marked "not part of the stable API". */
     private static final Set<String> INTERNAL = Set.of(
@@ -83,6 +89,29 @@ class PublicSurfaceTest {
             "core.model.LocalModel", "core.model.AffineModelUpdate", "core.model.Cholesky",
             "persist.AtomicFile", "persist.AtomicFile$Content",
             "tasks.arm.Angles");
+
+    /** Public for another application package only (see {@link #APPLICATION_PACKAGES}). */
+    private static final Set<String> APPLICATION = Set.of(
+           "cli.Cli", "cli.DemoCommand", "cli.ExecutionOptions", "cli.SweepExecution", "experiment.Axis",
+            "experiment.Cell", "experiment.CellSummary", "experiment.Columns", "experiment.CsvTable",
+            "experiment.DirectoryLock", "experiment.ExperienceFunction", "experiment.ExperienceKey",
+            "experiment.Grid", "experiment.Grid$Builder", "experiment.ListOption", "experiment.MeanStd",
+            "experiment.Measures", "experiment.Measures$Builder", "experiment.Merge", "experiment.Merge$Outcome",
+            "experiment.Metric", "experiment.Metric$Kind", "experiment.OutputDirectory", "experiment.OutputPaths",
+            "experiment.Plan", "experiment.Plan$Difference", "experiment.PlanFile", "experiment.PlannedExperience",
+            "experiment.Progress", "experiment.Progress$Style", "experiment.Provenance", "experiment.ResultTable",
+            "experiment.ResultWriter", "experiment.Row", "experiment.Schema", "experiment.SeedPlan",
+            "experiment.ShardSpec", "experiment.Study", "experiment.StudyDirectory", "experiment.SummaryCsv",
+            "experiment.Sweep", "experiment.Sweep$Outcome", "experiment.SweepCells", "experiment.SweepCells$Cell",
+            "experiment.SweepRunner", "experiment.SweepRunner$RowSink", "experiment.TextTable", "figures.ArmFigure",
+            "figures.ArmFigure$Builder", "figures.ComparisonFigures", "figures.ComparisonProtocol",
+            "figures.ComparisonRow", "figures.ConfidenceRange", "figures.ContextProjectionFigure",
+            "figures.FigureWriter", "figures.PaperFigures", "figures.SnapshotCsv", "figures.SpatialArmFigure",
+            "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmExploitation", "studies.ArmPictures",
+            "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.ArmTaskKind", "studies.BestNeighborhoods",
+            "studies.ComparisonMethod", "studies.ExperienceBudget", "studies.ExperienceParameters",
+            "studies.ExperienceParameters$Builder", "studies.ExperienceResult", "studies.ExperienceRun",
+            "studies.ExperienceRunner", "studies.LearningExperience");
 
     @Test
     void publicTypes_areExactlyTheStableAndTheMarkedInternalOnes() {
@@ -96,7 +125,20 @@ class PublicSurfaceTest {
         }
         Set<String> expected = new TreeSet<>(STABLE);
         expected.addAll(INTERNAL);
+        expected.addAll(APPLICATION);
         assertEquals(expected, actual);
+    }
+
+    @Test
+    void applicationPackages_sayInTheirJavadocThatTheyAreNotStableAPI() throws IOException {
+        Set<String> unmarked = new TreeSet<>();
+        for (String name : APPLICATION_PACKAGES) {
+            Path info = Path.of("src/main/java/io/github/cnl", name, "package-info.java");
+            if (!Files.readString(info).contains("<b>Not part of the stable API</b>")) {
+                unmarked.add(name);
+            }
+        }
+        assertEquals(Set.of(), unmarked);
     }
 
     @Test

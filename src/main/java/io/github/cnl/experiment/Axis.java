@@ -17,12 +17,12 @@ import java.util.function.Predicate;
  * <p>An axis that enters the seed changes what an experience is (the arm, say), so two values give
  * unrelated random streams; one that does not (a learner parameter, a protocol count, a method)
  * leaves the postures and goals of an experience unchanged, so the cells that differ only there are
- * paired. Adding an axis is adding one definition like those of {@link ArmAxes}; since a seed only
+ * paired. Adding an axis is adding one definition like those of {@code ArmAxes} ({@code io.github.cnl.studies}); since a seed only
  * reads the seed axes whose value differs from their default, adding an axis reseeds nothing.
  *
  * @param <T> the type of its values
  */
-final class Axis<T> {
+public final class Axis<T> {
 
     private final String name;
     private final Class<T> type;
@@ -65,8 +65,9 @@ final class Axis<T> {
     }
 
     /**
+     * {@return this axis with that description (a new axis: an axis is identified by its instance)}
+     *
      * @param text what the axis is, for help texts, e.g. {@code Joint counts}
-     * @return this axis with that description (a new axis: an axis is identified by its instance)
      */
     public Axis<T> describedAs(String text) {
         return new Axis<>(this, Objects.requireNonNull(text, "text"));
@@ -193,32 +194,32 @@ final class Axis<T> {
         return "--" + name.replace('_', '-');
     }
 
-    /** @return the name: the CSV column and the key in plan files */
+    /** {@return the name: the CSV column and the key in plan files} */
     public String name() {
         return name;
     }
 
-    /** @return the command-line option, {@code --} and the name with dashes for underscores */
+    /** {@return the command-line option, {@code --} and the name with dashes for underscores} */
     public String option() {
         return option(name);
     }
 
-    /** @return what the axis is, for help texts; its name if it was not described */
+    /** {@return what the axis is, for help texts; its name if it was not described} */
     public String description() {
         return description;
     }
 
-    /** @return the type of the values */
+    /** {@return the type of the values} */
     public Class<T> type() {
         return type;
     }
 
-    /** @return the default value */
+    /** {@return the default value} */
     public T defaultValue() {
         return defaultValue;
     }
 
-    /** @return whether a value other than the default enters the seed of an experience */
+    /** {@return whether a value other than the default enters the seed of an experience} */
     public boolean seeded() {
         return seeded;
     }
@@ -248,8 +249,9 @@ final class Axis<T> {
     }
 
     /**
+     * {@return its canonical text, the same for equal values}
+     *
      * @param value a value of this axis
-     * @return its canonical text, the same for equal values
      * @throws ClassCastException if the value is not of the axis's type
      */
     public String format(Object value) {
@@ -257,8 +259,9 @@ final class Axis<T> {
     }
 
     /**
+     * {@return the value, cast}
+     *
      * @param value a value of this axis
-     * @return the value, cast
      * @throws IllegalArgumentException naming the axis and the accepted range if it is refused
      */
     public T check(Object value) {
@@ -285,7 +288,7 @@ final class Axis<T> {
         return order.compare(type.cast(a), type.cast(b));
     }
 
-    /** @return the name */
+    /** {@return the name} */
     @Override
     public String toString() {
         return name;

@@ -13,12 +13,14 @@ import java.util.TreeMap;
  * then settings. Cells order by their column values, axis by axis in column order, which is the
  * order of the rows in files.
  */
-final class Cell implements Comparable<Cell> {
+public final class Cell implements Comparable<Cell> {
 
     private final Schema schema;
     private final List<Object> values;
 
     /**
+     * The cell of the given values, checked by their axes.
+     *
      * @param schema the study's schema
      * @param values one value per axis of {@link Schema#axes()}, in that order
      * @throws IllegalArgumentException if a value is missing, of the wrong type or refused by its axis
@@ -37,15 +39,16 @@ final class Cell implements Comparable<Cell> {
         this.values = List.copyOf(checked);
     }
 
-    /** @return the schema */
+    /** {@return the schema} */
     public Schema schema() {
         return schema;
     }
 
     /**
+     * {@return this cell's value of it}
+     *
      * @param axis an axis of the schema
      * @param <T> its type
-     * @return this cell's value of it
      * @throws IllegalArgumentException if the schema has no such axis
      */
     public <T> T get(Axis<T> axis) {
@@ -59,10 +62,11 @@ final class Cell implements Comparable<Cell> {
     }
 
     /**
+     * {@return this cell with that value of the axis}
+     *
      * @param axis an axis of the schema
      * @param value its new value
      * @param <T> its type
-     * @return this cell with that value of the axis
      * @throws IllegalArgumentException if the schema has no such axis or the value is refused
      */
     public <T> Cell with(Axis<T> axis, T value) {
@@ -71,12 +75,12 @@ final class Cell implements Comparable<Cell> {
         return new Cell(schema, changed);
     }
 
-    /** @return the values, in the order of {@link Schema#axes()} */
+    /** {@return the values, in the order of {@link Schema#axes()}} */
     public List<Object> values() {
         return values;
     }
 
-    /** @return the column values' canonical texts, in column order */
+    /** {@return the column values' canonical texts, in column order} */
     public List<String> csvFields() {
         List<String> f = new ArrayList<>();
         for (int i = 0; i < schema.columns().size(); i++) {
@@ -147,7 +151,7 @@ final class Cell implements Comparable<Cell> {
         return values.hashCode();
     }
 
-    /** @return the columns as {@code joints=3 arm_length=50.0 ...}, for messages */
+    /** {@return the columns as {@code joints=3 arm_length=50.0 ...}, for messages} */
     @Override
     public String toString() {
         List<String> fields = csvFields();

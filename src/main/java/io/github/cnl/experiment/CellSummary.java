@@ -15,7 +15,7 @@ import java.util.TreeMap;
  * @param episodes how many experiences were averaged
  * @param metrics one entry per metric of the cell's schema, in its order
  */
-record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
+public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
 
     /**
      * Validates and copies.
@@ -38,8 +38,9 @@ record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
     }
 
     /**
+     * {@return its mean and standard deviation}
+     *
      * @param metric a metric name of the schema
-     * @return its mean and standard deviation
      * @throws IllegalArgumentException if the schema has no such metric
      */
     public MeanStd metric(String metric) {

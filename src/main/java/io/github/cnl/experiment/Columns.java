@@ -4,16 +4,17 @@ import java.math.BigDecimal;
 import java.math.MathContext;
 
 /** Human words for the columns of episodes.csv: axis labels and legend entries. */
-final class Columns {
+public final class Columns {
 
     private Columns() {
     }
 
     /**
+     * {@return an axis label with its unit, or the name itself for an unknown column}
+     *
      * @param column a column name
-     * @return an axis label with its unit, or the name itself for an unknown column
      */
-    static String axisLabel(String column) {
+    public static String axisLabel(String column) {
         return switch (column) {
             case "joints" -> "number of joints";
             case "arm_length" -> "arm length L";
@@ -37,20 +38,22 @@ final class Columns {
     }
 
     /**
+     * {@return the factor that turns the column's values into its axis unit: 100 for goal errors
+     *     (fractions shown in percent), 1 otherwise}
+     *
      * @param column a column name
-     * @return the factor that turns the column's values into its axis unit: 100 for goal errors
-     *     (fractions shown in percent), 1 otherwise
      */
-    static double scale(String column) {
+    public static double scale(String column) {
         return column.endsWith("_error") ? 100 : 1;
     }
 
     /**
+     * {@return a legend phrase such as "6 joints" or "\u03c1 = 3 %"}
+     *
      * @param column a parameter column
      * @param value its value in a cell: a Double, or a String for word columns
-     * @return a legend phrase such as "6 joints" or "\u03c1 = 3 %"
      */
-    static String describe(String column, Object value) {
+    public static String describe(String column, Object value) {
         if (!(value instanceof Double d)) {
             return "goals".equals(column) ? "goals: " + value : column + " = " + value;
         }
@@ -68,10 +71,11 @@ final class Columns {
     }
 
     /**
+     * {@return it with at most 6 significant digits and no trailing zeros ("3", "0.1", "2.5E-7")}
+     *
      * @param value a number
-     * @return it with at most 6 significant digits and no trailing zeros ("3", "0.1", "2.5E-7")
      */
-    static String number(double value) {
+    public static String number(double value) {
         if (!Double.isFinite(value)) {
             return Double.toString(value);
         }

@@ -17,7 +17,7 @@ import java.util.Objects;
  * the column order of the file does not matter. No quoting: the project's CSV files hold numbers
  * and plain words only.
  */
-final class CsvTable {
+public final class CsvTable {
 
     private final String name;
     private final Map<String, Integer> columns;
@@ -40,7 +40,7 @@ final class CsvTable {
      *     or has a row whose number of fields differs from the header's
      * @throws IOException if the file cannot be read
      */
-    static CsvTable read(Path file) throws IOException {
+    public static CsvTable read(Path file) throws IOException {
         Objects.requireNonNull(file, "file");
         if (!Files.isRegularFile(file)) {
             throw new IllegalArgumentException("CSV file does not exist: " + file);
@@ -89,42 +89,46 @@ final class CsvTable {
         return fields;
     }
 
-    /** @return the file name, for messages */
-    String name() {
+    /** {@return the file name, for messages} */
+    public String name() {
         return name;
     }
 
-    /** @return the number of data rows */
-    int size() {
+    /** {@return the number of data rows} */
+    public int size() {
         return rows.size();
     }
 
     /**
+     * {@return the row's line number in the file (the header is line 1)}
+     *
      * @param row a row index in [0, size())
-     * @return the row's line number in the file (the header is line 1)
      */
-    int line(int row) {
+    public int line(int row) {
         return lineNumbers.get(row);
     }
 
-    /** @return the header's column names, in file order */
-    List<String> columns() {
+    /** {@return the header's column names, in file order} */
+    public List<String> columns() {
         return List.copyOf(columns.keySet());
     }
 
     /**
+     * {@return whether the header has it}
+     *
      * @param column a column name
-     * @return whether the header has it
      */
-    boolean has(String column) {
+    public boolean has(String column) {
         return columns.containsKey(column);
     }
 
     /**
+     * Checks that the header has every required column.
+     *
      * @param required column names
      * @throws IllegalArgumentException naming the missing columns if the header lacks any
      */
-    void require(Collection<String> required) {
+    public void require(Collection<String> required) {
         List<String> missing = required.stream().filter(c -> !columns.containsKey(c)).toList();
         if (!missing.isEmpty()) {
             throw new IllegalArgumentException(name + " lacks column(s) " + missing + "; its header has "
@@ -133,11 +137,12 @@ final class CsvTable {
     }
 
     /**
+     * {@return the field as written}
+     *
      * @param row a row index in [0, size())
      * @param column a column of the header
-     * @return the field as written
      */
-    String text(int row, String column) {
+    public String text(int row, String column) {
         Integer index = columns.get(column);
         if (index == null) {
             throw new IllegalArgumentException(name + " has no column '" + column + "'; its header has "
@@ -147,12 +152,13 @@ final class CsvTable {
     }
 
     /**
+     * {@return the field parsed as a double}
+     *
      * @param row a row index in [0, size())
      * @param column a numeric column of the header
-     * @return the field parsed as a double
      * @throws IllegalArgumentException naming line and column if the field is not a number
      */
-    double number(int row, String column) {
+    public double number(int row, String column) {
         String text = text(row, column);
         try {
             return Double.parseDouble(text);

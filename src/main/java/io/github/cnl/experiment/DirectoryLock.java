@@ -30,7 +30,7 @@ import java.util.concurrent.ConcurrentHashMap;
  * That set mirrors the operating system's own lock table for this process; it is the only
  * process-wide state of the engine.
  */
-final class DirectoryLock implements Closeable {
+public final class DirectoryLock implements Closeable {
 
     /** The lock file's name. */
     public static final String NAME = ".cnl-lock";
@@ -56,7 +56,7 @@ final class DirectoryLock implements Closeable {
      * @throws IllegalArgumentException if another writer holds the directory or the lock cannot be
      *     taken (the message says which)
      */
-    static DirectoryLock claim(OutputDirectory out) {
+    public static DirectoryLock claim(OutputDirectory out) {
         try {
             return acquire(out.path());
         } catch (IllegalStateException | IOException e) {

@@ -7,12 +7,13 @@ package io.github.cnl.experiment;
  * same values, wall times aside.
  */
 @FunctionalInterface
-interface ExperienceFunction {
+public interface ExperienceFunction {
 
     /**
+     * {@return the values of the study's metrics}
+     *
      * @param cell the parameter values, by axis
      * @param seed the experience's seed ({@link SeedPlan})
-     * @return the values of the study's metrics
      * @throws IllegalArgumentException if the cell's values do not make a valid experience
      */
     Measures run(Cell cell, long seed);

@@ -9,7 +9,7 @@ import java.util.Objects;
  * @param cell the configuration
  * @param episode the experience's number within the cell, from 0
  */
-record ExperienceKey(Cell cell, int episode) implements Comparable<ExperienceKey> {
+public record ExperienceKey(Cell cell, int episode) implements Comparable<ExperienceKey> {
 
     private static final Comparator<ExperienceKey> ORDER =
             Comparator.comparing(ExperienceKey::cell).thenComparingInt(ExperienceKey::episode);

@@ -14,7 +14,7 @@ import java.util.TreeSet;
  * takes its default as its only value. Lists are kept sorted in file order and without repeats, so
  * that two grids of the same values are equal whatever the order they were given in.
  */
-final class Grid {
+public final class Grid {
 
     /** The most cells a grid may hold: a guard against mistyped lists. */
     public static final int MAX_CELLS = 1_000_000;
@@ -29,21 +29,23 @@ final class Grid {
     }
 
     /**
+     * {@return a builder whose every axis holds its default}
+     *
      * @param schema the study's schema
-     * @return a builder whose every axis holds its default
      */
     public static Builder builder(Schema schema) {
         return new Builder(schema);
     }
 
-    /** @return the schema */
+    /** {@return the schema} */
     public Schema schema() {
         return schema;
     }
 
     /**
+     * {@return its values, sorted}
+     *
      * @param axis an axis of the schema
-     * @return its values, sorted
      */
     public List<Object> values(Axis<?> axis) {
         List<Object> v = values.get(axis);
@@ -54,8 +56,9 @@ final class Grid {
     }
 
     /**
+     * {@return its values' canonical texts, comma-separated, in file order}
+     *
      * @param axis an axis of the schema
-     * @return its values' canonical texts, comma-separated, in file order
      */
     public String text(Axis<?> axis) {
         List<String> parts = new ArrayList<>();
@@ -66,8 +69,8 @@ final class Grid {
     }
 
     /**
-     * @return the cells of the study that the cells of the product of the values stand for
-     *     ({@link Schema#canonical()}), sorted
+     * {@return the cells of the study that the cells of the product of the values stand for
+     *     ({@link Schema#canonical()}), sorted}
      */
     public synchronized List<Cell> cells() {
         if (cells == null) {
@@ -101,8 +104,9 @@ final class Grid {
     }
 
     /**
+     * {@return whether it is one of {@link #cells()}}
+     *
      * @param cell a cell of the schema
-     * @return whether it is one of {@link #cells()}
      */
     public boolean contains(Cell cell) {
         if (!cell.schema().equals(schema)) {
@@ -125,7 +129,7 @@ final class Grid {
     }
 
     /** Builds a {@link Grid}; every setter checks its values at once. */
-    static final class Builder {
+    public static final class Builder {
         private final Schema schema;
         private final Map<Axis<?>, List<Object>> values = new LinkedHashMap<>();
 
@@ -137,10 +141,11 @@ final class Grid {
         }
 
         /**
+         * {@return this builder}
+         *
          * @param axis an axis of the schema
          * @param list its values, at least one (one only for a setting), each accepted by the axis
          * @param <T> the axis's type
-         * @return this builder
          * @throws IllegalArgumentException if the schema has no such axis, the list is empty, a
          *         setting gets several values or a value is refused
          */
@@ -163,10 +168,11 @@ final class Grid {
         }
 
         /**
+         * {@return this builder}
+         *
          * @param axis an axis of the schema
          * @param value its only value
          * @param <T> the axis's type
-         * @return this builder
          * @throws IllegalArgumentException if the schema has no such axis or the value is refused
          */
         public <T> Builder value(Axis<T> axis, T value) {
@@ -187,7 +193,8 @@ final class Grid {
         }
 
         /**
-         * @return the grid
+         * {@return the grid}
+         *
          * @throws IllegalArgumentException if it would hold more than {@link #MAX_CELLS} cells
          */
         public Grid build() {

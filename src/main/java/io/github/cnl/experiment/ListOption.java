@@ -19,7 +19,7 @@ import java.util.function.Function;
  * the list and what is wrong with it; a single value that is refused gets the option and what is
  * wrong with it alone (for a name, the accepted names), not the word "list".
  */
-final class ListOption {
+public final class ListOption {
 
     /** The most values one list may expand to: a guard against a mistyped range. */
     public static final int MAX_VALUES = 10_000;

@@ -6,7 +6,7 @@ package io.github.cnl.experiment;
  * @param mean the arithmetic mean
  * @param std the sample standard deviation (n - 1 in the denominator), 0 for one value
  */
-record MeanStd(double mean, double std) {
+public record MeanStd(double mean, double std) {
 
     /**
      * Computes both in two passes.

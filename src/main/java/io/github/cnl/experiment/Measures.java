@@ -11,7 +11,7 @@ import java.util.Objects;
  *
  * @param values the values by metric name (an unmodifiable copy)
  */
-record Measures(Map<String, Double> values) {
+public record Measures(Map<String, Double> values) {
 
     /**
      * Copies the values.
@@ -23,8 +23,9 @@ record Measures(Map<String, Double> values) {
     }
 
     /**
+     * {@return its value}
+     *
      * @param metric a metric name
-     * @return its value
      * @throws IllegalArgumentException if it was not measured
      */
     public double get(String metric) {
@@ -35,22 +36,23 @@ record Measures(Map<String, Double> values) {
         return v;
     }
 
-    /** @return an empty builder */
+    /** {@return an empty builder} */
     public static Builder builder() {
         return new Builder();
     }
 
     /** Collects metric values; a name may be given once. */
-    static final class Builder {
+    public static final class Builder {
         private final Map<String, Double> values = new LinkedHashMap<>();
 
         private Builder() {
         }
 
         /**
+         * {@return this builder}
+         *
          * @param metric the metric's name
          * @param value its value
-         * @return this builder
          * @throws IllegalArgumentException if the name was already given
          */
         public Builder put(String metric, double value) {
@@ -61,7 +63,7 @@ record Measures(Map<String, Double> values) {
             return this;
         }
 
-        /** @return the measures */
+        /** {@return the measures} */
         public Measures build() {
             return new Measures(values);
         }

@@ -24,7 +24,7 @@ import java.util.function.Function;
  * DirectoryLock#shared}): one that a running sweep holds is refused, and so is an output directory
  * that is neither new, empty nor a cnl output ({@link StudyDirectory}).
  */
-final class Merge implements Closeable {
+public final class Merge implements Closeable {
 
     /**
      * What a merge did.
@@ -37,7 +37,7 @@ final class Merge implements Closeable {
      * @param outputs the other files written
      * @param all the rows written, sorted
      */
-    record Outcome(List<Path> inputs, int rows, int duplicates, int planned, Path rowsFile,
+    public record Outcome(List<Path> inputs, int rows, int duplicates, int planned, Path rowsFile,
             List<Path> outputs, List<Row> all) {
 
         /**
@@ -218,7 +218,7 @@ final class Merge implements Closeable {
         return new Input(rowsFile, plan);
     }
 
-    /** @return the merged plan: the inputs' plan, with the most episodes, whole */
+    /** {@return the merged plan: the inputs' plan, with the most episodes, whole} */
     public Plan plan() {
         return plan;
     }

@@ -15,7 +15,7 @@ import java.util.Objects;
  * @param wallTime whether it measures time, so that equal experiences may differ in it
  * @param max the largest value an experience can give
  */
-record Metric(String name, Kind kind, boolean wallTime, double max) {
+public record Metric(String name, Kind kind, boolean wallTime, double max) {
 
     /** The most a count can be: every whole number up to it is a double. */
     public static final double MAX_COUNT = 0x1p53;
@@ -28,7 +28,7 @@ record Metric(String name, Kind kind, boolean wallTime, double max) {
     public static final double MAX_REAL = io.github.cnl.core.ContextLearner.MAX_MAGNITUDE;
 
     /** How a metric's values are written. */
-    enum Kind {
+    public enum Kind {
         /** A whole number, written as a {@code long}. */
         COUNT,
         /** A real number, written by {@link Double#toString(double)}. */
@@ -57,16 +57,18 @@ record Metric(String name, Kind kind, boolean wallTime, double max) {
     }
 
     /**
+     * {@return a count that is not a time, up to {@link #MAX_COUNT}}
+     *
      * @param name the name
-     * @return a count that is not a time, up to {@link #MAX_COUNT}
      */
     public static Metric count(String name) {
         return new Metric(name, Kind.COUNT, false, MAX_COUNT);
     }
 
     /**
+     * {@return a real number that is not a time, up to {@link #MAX_REAL}}
+     *
      * @param name the name
-     * @return a real number that is not a time, up to {@link #MAX_REAL}
      */
     public static Metric real(String name) {
         return new Metric(name, Kind.REAL, false, MAX_REAL);
@@ -84,16 +86,18 @@ record Metric(String name, Kind kind, boolean wallTime, double max) {
     }
 
     /**
+     * {@return a wall time in seconds or milliseconds, a real number up to {@link #MAX_REAL}}
+     *
      * @param name the name
-     * @return a wall time in seconds or milliseconds, a real number up to {@link #MAX_REAL}
      */
     public static Metric wallTime(String name) {
         return new Metric(name, Kind.REAL, true, MAX_REAL);
     }
 
     /**
+     * {@return its text in a CSV file}
+     *
      * @param value a value of this metric
-     * @return its text in a CSV file
      */
     public String format(double value) {
         return kind == Kind.COUNT ? Long.toString((long) value) : Double.toString(value);
@@ -112,8 +116,9 @@ record Metric(String name, Kind kind, boolean wallTime, double max) {
     }
 
     /**
+     * {@return the value if it fits this metric}
+     *
      * @param value a value
-     * @return the value if it fits this metric
      * @throws IllegalArgumentException if it is not finite, below 0 or above {@link #max()}, or a
      *     count is not a whole number
      */

@@ -20,7 +20,7 @@ import java.util.List;
  * with a message naming it. No named file in it may be a symbolic link ({@link OutputPaths#refuseLink}):
  * nothing is written through one. The directory itself is the user's choice and may be a link.
  */
-final class OutputDirectory {
+public final class OutputDirectory {
 
     private final Path dir;
     private final List<Path> created;
@@ -117,12 +117,12 @@ final class OutputDirectory {
         }
     }
 
-    /** @return the directory, absolute */
+    /** {@return the directory, absolute} */
     public Path path() {
         return dir;
     }
 
-    /** @return whether {@link #prepare} created it */
+    /** {@return whether {@link #prepare} created it} */
     public boolean created() {
         return !created.isEmpty();
     }

@@ -12,7 +12,7 @@ import java.util.Map;
  * creates no missing directory for a file). Each check throws an {@link IllegalArgumentException}
  * whose message names the option, the path and what to do.
  */
-final class OutputPaths {
+public final class OutputPaths {
 
     private OutputPaths() {
     }
@@ -24,7 +24,7 @@ final class OutputPaths {
      * @param what what it is, for the message, e.g. {@code output file}
      * @throws IllegalArgumentException if it is a symbolic link
      */
-    static void refuseLink(Path path, String what) {
+    public static void refuseLink(Path path, String what) {
         if (Files.isSymbolicLink(path)) {
             String target;
             try {
@@ -84,7 +84,7 @@ final class OutputPaths {
      * @return the lock, to be closed once the file is written
      * @throws IllegalArgumentException naming the option and the problem, or the other command
      */
-    static DirectoryLock claimFile(String option, Path file, Map<String, Path> inputs) {
+    public static DirectoryLock claimFile(String option, Path file, Map<String, Path> inputs) {
         for (Map.Entry<String, Path> input : inputs.entrySet()) {
             refuseInput(option, file, input.getKey(), input.getValue());
         }

@@ -16,7 +16,7 @@ import java.util.Set;
  * @param seeds the base seed and the episodes per cell
  * @param shard the part to run, {@link ShardSpec#WHOLE} for all
  */
-record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
+public record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
 
     /** The record key of the study's name. */
     public static final String STUDY = "study";
@@ -53,32 +53,34 @@ record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
     /** The most experiences a plan may hold, its cells times its episodes: each is planned in memory. */
     public static final int MAX_EXPERIENCES = 1_000_000;
 
-    /** @return the study's schema */
+    /** {@return the study's schema} */
     public Schema schema() {
         return grid.schema();
     }
 
-    /** @return every experience of the whole plan, sorted by cell then episode */
+    /** {@return every experience of the whole plan, sorted by cell then episode} */
     public List<PlannedExperience> allExperiences() {
         return seeds.experiences(grid.cells());
     }
 
-    /** @return this shard's experiences, sorted by cell then episode */
+    /** {@return this shard's experiences, sorted by cell then episode} */
     public List<PlannedExperience> experiences() {
         return shard.select(allExperiences());
     }
 
     /**
+     * {@return this plan with it}
+     *
      * @param episodes another number of episodes per cell
-     * @return this plan with it
      */
     public Plan withEpisodes(int episodes) {
         return new Plan(grid, new SeedPlan(seeds.baseSeed(), episodes), shard);
     }
 
     /**
+     * {@return this plan with it}
+     *
      * @param part another part
-     * @return this plan with it
      */
     public Plan withShard(ShardSpec part) {
         return new Plan(grid, seeds, part);
@@ -110,11 +112,12 @@ record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
      * @param mine this plan's text
      * @param theirs the other plan's text
      */
-    record Difference(String key, String mine, String theirs) {
+    public record Difference(String key, String mine, String theirs) {
 
         /**
+         * {@return e.g. {@code --precision 0.01,0.03 (not 0.03)}}
+         *
          * @param schema the plans' schema, to name an axis by its option
-         * @return e.g. {@code --precision 0.01,0.03 (not 0.03)}
          */
         public String describe(Schema schema) {
             String name = key;

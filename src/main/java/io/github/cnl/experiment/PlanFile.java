@@ -17,7 +17,7 @@ import java.util.function.Function;
  * file (one added to the study after the file was written) reads as its default, which is the
  * value the rows were made with.
  */
-final class PlanFile {
+public final class PlanFile {
 
     /** The file's name in an output directory. */
     public static final String NAME = "plan.txt";

@@ -8,7 +8,7 @@ import java.util.Objects;
  * @param key its cell and episode
  * @param seed its seed, derived by a {@link SeedPlan}
  */
-record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
+public record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
 
     /**
      * Checks that the key is there.
@@ -20,12 +20,12 @@ record PlannedExperience(ExperienceKey key, long seed) implements Comparable<Pla
         Objects.requireNonNull(key, "key");
     }
 
-    /** @return the cell */
+    /** {@return the cell} */
     public Cell cell() {
         return key.cell();
     }
 
-    /** @return the episode number */
+    /** {@return the episode number} */
     public int episode() {
         return key.episode();
     }

@@ -14,7 +14,7 @@ import java.util.function.LongSupplier;
  * {@code sweep: 35/100 experiences (35%), 0.83/s, 0:42 spent, ~1:18 left}. Or nothing. Estimates
  * assume the experiences left take, on average, as long as those done.
  */
-final class Progress {
+public final class Progress {
 
     /** Seconds between two lines off a terminal. */
     public static final int LINE_SECONDS = 5;
@@ -23,7 +23,7 @@ final class Progress {
     private static final long REDRAW_NANOS = 200_000_000L;
 
     /** How progress is shown. */
-    enum Style {
+    public enum Style {
         /** Nothing. */
         NONE,
         /** A bar redrawn in place, for a terminal. */
@@ -44,6 +44,8 @@ final class Progress {
     private int drawnDone = -1;
 
     /**
+     * A progress report on {@code out}, in {@code style}.
+     *
      * @param out where to write
      * @param style how
      * @param clock a nanosecond clock, {@code System::nanoTime} outside tests
@@ -196,7 +198,7 @@ final class Progress {
      * @param nanos the duration
      * @return the text
      */
-    static String clockTime(long nanos) {
+    public static String clockTime(long nanos) {
         long s = Math.max(0, Math.round(nanos / 1e9));
         long h = s / 3600;
         long m = s / 60 % 60;

@@ -13,7 +13,7 @@ import java.util.function.Function;
  * @param setting the setting it writes, or null for a derived value
  * @param text the column's text for a cell (no comma)
  */
-record Provenance(String name, Axis<?> setting, Function<Cell, String> text) {
+public record Provenance(String name, Axis<?> setting, Function<Cell, String> text) {
 
     /**
      * Checks the name.
@@ -37,26 +37,29 @@ record Provenance(String name, Axis<?> setting, Function<Cell, String> text) {
     }
 
     /**
+     * {@return the column writing its value, under its name}
+     *
      * @param setting a setting of the study
      * @param <T> its type
-     * @return the column writing its value, under its name
      */
     public static <T> Provenance of(Axis<T> setting) {
         return new Provenance(setting.name(), setting, cell -> setting.format(cell.get(setting)));
     }
 
     /**
+     * {@return a column derived from the cell}
+     *
      * @param name the column's name
      * @param text the column's text for a cell (no comma)
-     * @return a column derived from the cell
      */
     public static Provenance derived(String name, Function<Cell, String> text) {
         return new Provenance(name, null, text);
     }
 
     /**
+     * {@return the column's text for it}
+     *
      * @param cell a cell of the study
-     * @return the column's text for it
      * @throws IllegalStateException if the text holds a comma or a line break
      */
     public String textOf(Cell cell) {

@@ -9,7 +9,7 @@ import java.util.function.Function;
  * The tables the command line prints, from rows with a {@code mean_error} metric: goal errors in
  * percent of the reachable zone's diameter (the CSV files keep fractions), counts as means.
  */
-final class ResultTable {
+public final class ResultTable {
 
     private ResultTable() {
     }

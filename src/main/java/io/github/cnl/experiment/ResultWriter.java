@@ -8,9 +8,9 @@ import java.util.List;
  * A file a study writes from all its rows once they are in, beside the rows file: the summary of a
  * sweep, the chart of a comparison. Its name is known before any work, so that it can be checked.
  */
-interface ResultWriter {
+public interface ResultWriter {
 
-    /** @return the file's name in the output directory */
+    /** {@return the file's name in the output directory} */
     String fileName();
 
     /**

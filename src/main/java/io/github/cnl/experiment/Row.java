@@ -13,7 +13,7 @@ import java.util.Objects;
  * @param seed the experience's seed
  * @param values one value per metric of the schema, in its order
  */
-record Row(Cell cell, int episode, long seed, List<Double> values) {
+public record Row(Cell cell, int episode, long seed, List<Double> values) {
 
     /**
      * Validates the row.
@@ -66,14 +66,15 @@ record Row(Cell cell, int episode, long seed, List<Double> values) {
         return metrics.stream().map(Metric::name).toList();
     }
 
-    /** @return the cell and episode */
+    /** {@return the cell and episode} */
     public ExperienceKey key() {
         return new ExperienceKey(cell, episode);
     }
 
     /**
+     * {@return its value in this row}
+     *
      * @param metric a metric name of the schema
-     * @return its value in this row
      * @throws IllegalArgumentException if the schema has no such metric
      */
     public double get(String metric) {
@@ -107,8 +108,9 @@ record Row(Cell cell, int episode, long seed, List<Double> values) {
     }
 
     /**
+     * {@return the first column whose value differs, wall times aside, as {@code name a vs b}}
+     *
      * @param other a row of the same experience
-     * @return the first column whose value differs, wall times aside, as {@code name a vs b}
      */
     public String difference(Row other) {
         if (seed != other.seed) {
@@ -124,7 +126,7 @@ record Row(Cell cell, int episode, long seed, List<Double> values) {
         return "no column";
     }
 
-    /** @return the CSV line, without a line terminator */
+    /** {@return the CSV line, without a line terminator} */
     public String toCsvLine() {
         List<String> f = new ArrayList<>(cell.csvFields());
         f.add(Integer.toString(episode));

@@ -25,7 +25,7 @@ import java.util.function.UnaryOperator;
  * @param provenance the columns after the metrics: settings (each a setting of this schema) and
  *     derived values
  */
-record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
+public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>> settings,
         List<Metric> metrics, UnaryOperator<Cell> canonical, List<Provenance> provenance) {
 
     /** Every cell of a grid's product stands for itself. */
@@ -115,14 +115,15 @@ record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>>
         return all;
     }
 
-    /** @return the column axes, then the settings: the order of a {@link Cell}'s values */
+    /** {@return the column axes, then the settings: the order of a {@link Cell}'s values} */
     public List<Axis<?>> axes() {
         return axes(columns, settings);
     }
 
     /**
+     * {@return its position in {@link #axes()}}
+     *
      * @param axisName an axis name
-     * @return its position in {@link #axes()}
      * @throws IllegalArgumentException if the schema has no such axis
      */
     public int indexOf(String axisName) {
@@ -135,7 +136,7 @@ record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>>
         throw new IllegalArgumentException("study " + name + " has no axis " + axisName);
     }
 
-    /** @return every column of the rows file, in order */
+    /** {@return every column of the rows file, in order} */
     public List<String> header() {
         List<String> h = new ArrayList<>();
         columns.forEach(a -> h.add(a.name()));
@@ -146,12 +147,12 @@ record Schema(String name, String rowsFile, List<Axis<?>> columns, List<Axis<?>>
         return List.copyOf(h);
     }
 
-    /** @return the header line of the rows file */
+    /** {@return the header line of the rows file} */
     public String headerLine() {
         return String.join(",", header());
     }
 
-    /** @return how many trailing metrics are wall times, all of them last */
+    /** {@return how many trailing metrics are wall times, all of them last} */
     public int wallTimeColumns() {
         int n = 0;
         for (int i = metrics.size() - 1; i >= 0 && metrics.get(i).wallTime(); i--) {

@@ -18,7 +18,7 @@ import java.util.List;
  * @param baseSeed the plan's seed
  * @param episodes experiences per cell, at least 1
  */
-record SeedPlan(long baseSeed, int episodes) {
+public record SeedPlan(long baseSeed, int episodes) {
 
     /** The version of the rule above, recorded in plan files. */
     public static final int RULE = 2;

@@ -12,7 +12,7 @@ import java.util.List;
  * @param index the part, from 1 to count
  * @param count the number of parts, at least 1
  */
-record ShardSpec(int index, int count) {
+public record ShardSpec(int index, int count) {
 
     /** The whole sweep: part 1 of 1. */
     public static final ShardSpec WHOLE = new ShardSpec(1, 1);
@@ -52,7 +52,7 @@ record ShardSpec(int index, int count) {
         }
     }
 
-    /** @return whether this is the whole sweep */
+    /** {@return whether this is the whole sweep} */
     public boolean isWhole() {
         return count == 1;
     }
@@ -72,7 +72,7 @@ record ShardSpec(int index, int count) {
         return List.copyOf(part);
     }
 
-    /** @return {@code i/N} */
+    /** {@return {@code i/N}} */
     @Override
     public String toString() {
         return index + "/" + count;

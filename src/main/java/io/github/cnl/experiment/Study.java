@@ -7,14 +7,14 @@ import java.util.Objects;
 /**
  * One kind of experiment run by the engine: the shape of its rows, the function that runs one
  * experience, and the files written from all rows at the end. A sweep of the arm study and a
- * comparison of inverse models are two studies ({@link ArmStudies}); both run through
+ * comparison of inverse models are two studies ({@code ArmStudies}, in {@code io.github.cnl.studies}); both run through
  * {@link Sweep}, resumable, sharded and parallel alike.
  *
  * @param schema the rows' shape
  * @param function runs one experience
  * @param outputs the files written from all rows, beside the rows file
  */
-record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outputs) {
+public record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outputs) {
 
     /**
      * Copies the outputs.
@@ -39,7 +39,7 @@ record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outp
         return names;
     }
 
-    /** @return the names of every file the study writes into its directory: rows, plan, outputs */
+    /** {@return the names of every file the study writes into its directory: rows, plan, outputs} */
     public List<String> fileNames() {
         return fileNames(schema, outputs);
     }

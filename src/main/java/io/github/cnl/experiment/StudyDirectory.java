@@ -19,10 +19,10 @@ import java.util.List;
  * interrupted save and an empty rows file (one with rows but no plan is refused: its rows cannot be
  * checked).
  */
-final class StudyDirectory {
+public final class StudyDirectory {
 
     /** The sub-directory of pictures that {@code demo} and {@code reproduce} write. */
-    static final String FIGURES = "figures";
+    public static final String FIGURES = "figures";
 
     private StudyDirectory() {
     }
@@ -70,7 +70,7 @@ final class StudyDirectory {
      * @param option its option, e.g. {@code --save-model}
      * @throws IllegalArgumentException if it holds a plan file
      */
-    static void refuseStudy(Path dir, String option) {
+    public static void refuseStudy(Path dir, String option) {
         Path plan = dir.resolve(PlanFile.NAME);
         if (Files.isRegularFile(plan, LinkOption.NOFOLLOW_LINKS)) {
             String study;

@@ -11,7 +11,7 @@ import java.util.List;
  * {@code <metric>_std} for every metric; one line per cell, sorted by cell. It summarises every row
  * of the rows file beside it.
  */
-final class SummaryCsv implements ResultWriter {
+public final class SummaryCsv implements ResultWriter {
 
     /** The file's name in an output directory. */
     public static final String FILE_NAME = "summary.csv";
@@ -21,8 +21,9 @@ final class SummaryCsv implements ResultWriter {
     }
 
     /**
+     * {@return the summary's columns, in order}
+     *
      * @param schema a schema
-     * @return the summary's columns, in order
      */
     public static List<String> columns(Schema schema) {
         List<String> columns = new ArrayList<>();
@@ -51,7 +52,7 @@ final class SummaryCsv implements ResultWriter {
         return String.join(",", fields);
     }
 
-    /** @return {@value #FILE_NAME} */
+    /** {@return {@value #FILE_NAME}} */
     @Override
     public String fileName() {
         return FILE_NAME;

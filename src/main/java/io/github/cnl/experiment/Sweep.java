@@ -28,7 +28,7 @@ import java.util.TreeMap;
  * left by a killed run, is dropped and its experience runs again, and said so; a damaged row
  * anywhere else is refused with its line number.
  */
-final class Sweep implements Closeable {
+public final class Sweep implements Closeable {
 
     /**
      * What a finished run did.
@@ -40,7 +40,7 @@ final class Sweep implements Closeable {
      * @param outputs the other files written
      * @param rows every row of the rows file, sorted
      */
-    record Outcome(int requested, int reused, int ran, Path rowsFile, List<Path> outputs, List<Row> rows) {
+    public record Outcome(int requested, int reused, int ran, Path rowsFile, List<Path> outputs, List<Row> rows) {
 
         /**
          * Copies the lists.
@@ -168,22 +168,22 @@ final class Sweep implements Closeable {
         return notes;
     }
 
-    /** @return the requested experiences, sorted */
+    /** {@return the requested experiences, sorted} */
     public List<PlannedExperience> requested() {
         return requested;
     }
 
-    /** @return the requested experiences not yet in the file, sorted */
+    /** {@return the requested experiences not yet in the file, sorted} */
     public List<PlannedExperience> missing() {
         return missing;
     }
 
-    /** @return what was repaired or kept, one sentence each, to tell the user */
+    /** {@return what was repaired or kept, one sentence each, to tell the user} */
     public List<String> notes() {
         return notes;
     }
 
-    /** @return the plan recorded in the directory by {@link #run}: the requested one, with the most episodes */
+    /** {@return the plan recorded in the directory by {@link #run}: the requested one, with the most episodes} */
     public Plan plan() {
         return plan;
     }

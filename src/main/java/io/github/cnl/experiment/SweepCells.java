@@ -13,10 +13,10 @@ import java.util.Set;
  * columns of {@code episodes.csv} that the file has. Each cell computes the mean and the sample
  * standard deviation of any numeric column over its episodes.
  */
-final class SweepCells {
+public final class SweepCells {
 
     /** The parameter columns of episodes.csv, in the order cells are sorted by. */
-    static final List<String> CELL_COLUMNS = List.of("joints", "arm_length", "precision", "neighborhood",
+    public static final List<String> CELL_COLUMNS = List.of("joints", "arm_length", "precision", "neighborhood",
             "error_margin", "endogenous_weight", "train", "exploit", "goals");
 
     /** Parameter columns that hold words rather than numbers. */
@@ -32,7 +32,7 @@ final class SweepCells {
      * @return the cells, sorted by their parameters (numbers numerically, words alphabetically)
      * @throws IllegalArgumentException if a numeric parameter field is not a number
      */
-    static List<Cell> of(CsvTable table) {
+    public static List<Cell> of(CsvTable table) {
         List<String> keyColumns = CELL_COLUMNS.stream().filter(table::has).toList();
         Map<List<Object>, List<Integer>> groups = new LinkedHashMap<>();
         for (int row = 0; row < table.size(); row++) {
@@ -55,7 +55,7 @@ final class SweepCells {
     }
 
     /** One cell of a sweep: its parameter values and its episodes. */
-    static final class Cell {
+    public static final class Cell {
 
         static final Comparator<Cell> ORDER = (a, b) -> {
             for (String column : CELL_COLUMNS) {
@@ -82,22 +82,24 @@ final class SweepCells {
             this.rows = rows;
         }
 
-        /** @return the parameter values by column: a Double, or a String for word columns */
-        Map<String, Object> parameters() {
+        /** {@return the parameter values by column: a Double, or a String for word columns} */
+        public Map<String, Object> parameters() {
             return parameters;
         }
 
-        /** @return the number of episodes in the cell */
-        int episodes() {
+        /** {@return the number of episodes in the cell} */
+        public int episodes() {
             return rows.size();
         }
 
         /**
+         * {@return whether this cell's parameter in that column equals {@code value} (numbers within
+         *     a relative 1e-9, words exactly); false if the column is not a parameter}
+         *
          * @param column a column of the table
-         * @return whether this cell's parameter in that column equals {@code value} (numbers within
-         *     a relative 1e-9, words exactly); false if the column is not a parameter
+         * @param value the value to compare with
          */
-        boolean matches(String column, Object value) {
+        public boolean matches(String column, Object value) {
             Object mine = parameters.get(column);
             if (mine instanceof Double d && value instanceof Number n) {
                 double v = n.doubleValue();
@@ -107,18 +109,20 @@ final class SweepCells {
         }
 
         /**
+         * {@return the mean of the column over the cell's episodes}
+         *
          * @param column a numeric column
-         * @return the mean of the column over the cell's episodes
          */
-        double mean(String column) {
+        public double mean(String column) {
             return MeanStd.of(values(column)).mean();
         }
 
         /**
+         * {@return the sample standard deviation of the column over the cell's episodes (0 for one)}
+         *
          * @param column a numeric column
-         * @return the sample standard deviation of the column over the cell's episodes (0 for one)
          */
-        double std(String column) {
+        public double std(String column) {
             return MeanStd.of(values(column)).std();
         }
 

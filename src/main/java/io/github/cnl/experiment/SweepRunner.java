@@ -20,12 +20,14 @@ import java.util.concurrent.atomic.AtomicInteger;
  * ticks every second ({@link Progress#tick()}). If an experience fails, the others are cancelled
  * and an {@link ExperienceFailure} is thrown; the rows handed over until then stay handed over.
  */
-final class SweepRunner {
+public final class SweepRunner {
 
     /** Receives finished rows, from one thread at a time. */
     @FunctionalInterface
-    interface RowSink {
+    public interface RowSink {
         /**
+         * Takes one finished row.
+         *
          * @param row a finished experience
          * @throws IOException if the row cannot be stored
          */
@@ -36,6 +38,8 @@ final class SweepRunner {
     private final int threads;
 
     /**
+     * A runner of {@code function} on a pool of {@code threads} threads.
+     *
      * @param function runs one experience
      * @param threads pool size, at least 1
      * @throws IllegalArgumentException if threads &lt; 1

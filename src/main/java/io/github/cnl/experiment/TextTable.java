@@ -4,16 +4,28 @@ import java.util.ArrayList;
 import java.util.List;
 
 /** A plain-text table: right-aligned columns, two spaces apart, a rule under the header. */
-final class TextTable {
+public final class TextTable {
 
     private final List<String> header;
     private final List<List<String>> rows = new ArrayList<>();
 
-    TextTable(List<String> header) {
+    /**
+     * An empty table with the given header.
+     *
+     * @param header the columns' names
+     */
+    public TextTable(List<String> header) {
         this.header = List.copyOf(header);
     }
 
-    TextTable add(List<String> row) {
+    /**
+     * Adds a row.
+     *
+     * @param row one cell per column
+     * @return this table
+     * @throws IllegalArgumentException if the row has not one cell per column
+     */
+    public TextTable add(List<String> row) {
         if (row.size() != header.size()) {
             throw new IllegalArgumentException("row must have " + header.size() + " cells, got " + row.size());
         }
@@ -21,7 +33,8 @@ final class TextTable {
         return this;
     }
 
-    String render() {
+    /** {@return the table as text, one line per row after the header and its rule} */
+    public String render() {
         int[] width = new int[header.size()];
         for (int c = 0; c < width.length; c++) {
             width[c] = header.get(c).length();

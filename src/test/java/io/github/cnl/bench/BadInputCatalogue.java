@@ -1,19 +1,19 @@
 package io.github.cnl.bench;
 
+import io.github.cnl.cli.CnlCommand;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.ContextSnapshot;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerListener;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.experiment.CnlCommand;
 import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.reach.FitSettings;
+import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.Reacher;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.InverseKinematicsTask;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.SpatialArm;
-import io.github.cnl.reach.FitSettings;
-import io.github.cnl.reach.ReachSettings;
-import io.github.cnl.reach.Reacher;
 import io.github.cnl.tasks.table.CsvTables;
 import io.github.cnl.tasks.table.InvalidTableException;
 import java.io.IOException;

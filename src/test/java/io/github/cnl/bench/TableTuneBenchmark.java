@@ -1,7 +1,7 @@
 package io.github.cnl.bench;
 
+import io.github.cnl.cli.CnlCommand;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.experiment.CnlCommand;
 import io.github.cnl.tasks.chain.KinematicChain;
 import io.github.cnl.tasks.chain.UrdfRobot;
 import java.io.IOException;

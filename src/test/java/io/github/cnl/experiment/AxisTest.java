@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.BestNeighborhoods;
 import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.List;
 import org.junit.jupiter.api.Test;

@@ -5,6 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ComparisonMethod;
 import java.util.List;
 import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;

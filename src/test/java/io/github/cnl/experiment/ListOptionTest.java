@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmTaskKind;
 import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.List;
 import org.junit.jupiter.api.Test;

@@ -5,6 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ExperienceResult;
+import io.github.cnl.studies.ExperienceRunner;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

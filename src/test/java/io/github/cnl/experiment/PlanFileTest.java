@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

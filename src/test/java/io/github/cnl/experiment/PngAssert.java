@@ -13,7 +13,7 @@ import java.util.Set;
 import javax.imageio.ImageIO;
 
 /** Checks that a PNG file is a real, non-blank picture of the expected size. */
-final class PngAssert {
+public final class PngAssert {
 
     private PngAssert() {
     }
@@ -25,7 +25,7 @@ final class PngAssert {
      * @param minColours fewest distinct colours expected
      * @return the decoded image
      */
-    static BufferedImage assertPicture(Path png, int width, int height, int minColours) throws IOException {
+    public static BufferedImage assertPicture(Path png, int width, int height, int minColours) throws IOException {
         assertTrue(Files.isRegularFile(png), png + " exists");
         BufferedImage image = ImageIO.read(png.toFile());
         assertNotNull(image, png + " decodes as an image");
@@ -49,7 +49,7 @@ final class PngAssert {
     }
 
     /** @return how many pixels of the image have exactly this colour */
-    static long count(BufferedImage image, int rgb) {
+    public static long count(BufferedImage image, int rgb) {
         long n = 0;
         for (int y = 0; y < image.getHeight(); y++) {
             for (int x = 0; x < image.getWidth(); x++) {

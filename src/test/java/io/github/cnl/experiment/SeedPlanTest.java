@@ -5,6 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ComparisonMethod;
 import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.ArrayList;
 import java.util.HashSet;

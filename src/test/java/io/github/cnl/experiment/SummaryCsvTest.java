@@ -2,6 +2,7 @@ package io.github.cnl.experiment;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
+import io.github.cnl.studies.ArmStudies;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

@@ -4,6 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.LearningExperience;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;

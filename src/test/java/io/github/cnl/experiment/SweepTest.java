@@ -5,6 +5,12 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ExperienceParameters;
+import io.github.cnl.studies.ExperienceResult;
+import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.LearningExperience;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;

@@ -9,9 +9,9 @@ import java.util.ArrayList;
 import java.util.List;
 
 /** Writes small episodes.csv files with the schema of the experiment package, for tests. */
-final class SyntheticEpisodes {
+public final class SyntheticEpisodes {
 
-    static final List<String> HEADER = List.of("joints", "arm_length", "precision", "neighborhood",
+    public static final List<String> HEADER = List.of("joints", "arm_length", "precision", "neighborhood",
             "error_margin", "endogenous_weight", "train", "exploit", "goals", "episode", "seed", "mean_error",
             "median_error", "std_error", "contexts", "endogenous_kept", "endogenous_proposed", "mean_neighborhood",
             "created", "destroyed", "extensions", "good", "bad", "failed_fits", "learning_s", "exploitation_s");
@@ -29,7 +29,7 @@ final class SyntheticEpisodes {
      * @param episodes episodes per cell
      * @param reversedColumns whether to write the columns in reverse order
      */
-    static void write(Path file, int[] joints, double[] precisions, int[] neighborhoods, int episodes,
+    public static void write(Path file, int[] joints, double[] precisions, int[] neighborhoods, int episodes,
             boolean reversedColumns) throws IOException {
         SeededRandom rng = new SeededRandom(7);
         List<List<String>> rows = new ArrayList<>();
@@ -54,7 +54,7 @@ final class SyntheticEpisodes {
     }
 
     /** Writes a header and rows, optionally with the column order reversed. */
-    static void writeRows(Path file, List<String> header, List<List<String>> rows, boolean reversed) throws IOException {
+    public static void writeRows(Path file, List<String> header, List<List<String>> rows, boolean reversed) throws IOException {
         StringBuilder out = new StringBuilder();
         out.append(line(header, reversed));
         for (List<String> row : rows) {
@@ -72,12 +72,12 @@ final class SyntheticEpisodes {
     }
 
     /** @return the whole paper grid's axes, with few episodes */
-    static int[] paperJoints() {
+    public static int[] paperJoints() {
         return new int[] {2, 3, 6, 10, 20, 30};
     }
 
     /** @return k_N 0, 2, ..., 16 */
-    static int[] paperNeighborhoods() {
+    public static int[] paperNeighborhoods() {
         return new int[] {0, 2, 4, 6, 8, 10, 12, 14, 16};
     }
 }

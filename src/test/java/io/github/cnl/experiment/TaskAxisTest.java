@@ -5,6 +5,12 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ArmTaskKind;
+import io.github.cnl.studies.ComparisonMethod;
+import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.LearningExperience;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.SpatialArm;

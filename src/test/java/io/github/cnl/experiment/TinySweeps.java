@@ -1,5 +1,8 @@
 package io.github.cnl.experiment;
 
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ExperienceRunner;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -9,7 +12,7 @@ import java.util.Arrays;
 import java.util.List;
 
 /** Tiny sweeps of the real learner (2 and 3 joints, 50 learning and 20 exploitation cycles) and file helpers. */
-final class TinySweeps {
+public final class TinySweeps {
 
     static final Study STUDY = ArmStudies.sweep(ExperienceRunner.learning());
 
@@ -30,11 +33,11 @@ final class TinySweeps {
         return new Plan(grid, new SeedPlan(42, episodes), shard);
     }
 
-    static Sweep.Outcome run(Plan plan, Path dir, int threads) throws IOException, InterruptedException {
+    public static Sweep.Outcome run(Plan plan, Path dir, int threads) throws IOException, InterruptedException {
         return run(STUDY, plan, dir, threads);
     }
 
-    static Sweep.Outcome run(Study study, Plan plan, Path dir, int threads) throws IOException, InterruptedException {
+    public static Sweep.Outcome run(Study study, Plan plan, Path dir, int threads) throws IOException, InterruptedException {
         try (Sweep sweep = Sweep.prepare(study, plan, dir, false)) {
             return sweep.run(threads, Progress.silent());
         }
@@ -55,7 +58,7 @@ final class TinySweeps {
     }
 
     /** The lines of a rows file without the columns of the schema's wall-time metrics. */
-    static List<String> withoutWallTimes(Path file, Schema schema) {
+    public static List<String> withoutWallTimes(Path file, Schema schema) {
         List<String> header = schema.header();
         List<Boolean> keep = new ArrayList<>();
         for (String column : header) {
@@ -79,12 +82,12 @@ final class TinySweeps {
         }
     }
 
-    static List<String> episodes(Path dir) {
+    public static List<String> episodes(Path dir) {
         return withoutWallTimes(dir.resolve("episodes.csv"), ArmStudies.sweepSchema());
     }
 
     /** summary.csv without the four wall-time columns. */
-    static List<String> summary(Path dir) {
+    public static List<String> summary(Path dir) {
         return withoutLastColumns(dir.resolve(SummaryCsv.FILE_NAME), 4);
     }
 

@@ -1,0 +1,167 @@
+package io.github.cnl.cli;
+
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.figures.FigureWriter;
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmExploitation;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ArmTaskKind;
+import io.github.cnl.studies.ExperienceRunner;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code cnl demo}: a short arm study, without and with cooperation. After the table it says what
+ * its error column measures: the goal error in % of the reach diameter 2L (the CSV files hold the
+ * same error as a fraction).
+ */
+@Command(name = "demo", header = "A short arm demo: 3 joints without and with cooperation, in a few seconds.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation "
+                + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. "
+                + "Prints the goal error table (error %%: the mean distance from the goal to the end effector, "
+                + "in %% of the reach diameter 2L = 100 length units) and writes OUT/episodes.csv and "
+                + "OUT/summary.csv afresh, where errors are fractions (0.0148 for 1.48 %%), and the figures, "
+                + "with a picture of one learnt arm.")
+public final class DemoCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: cnl-demo in the working directory).")
+    Path out;
+
+    @Option(names = "--task", paramLabel = "TASK",
+            description = "planar (the paper's arm, 3 joints) or spatial (the 3-D arm, 4 joints) (default: planar).")
+    String task = "planar";
+
+    @Option(names = "--exploitation", paramLabel = "VALUE",
+            description = "paper (the paper's exploitation), jacobian (through learnt Jacobians) or"
+                    + " original (the authors' implementation's exploitation, planar arm) (default: paper).")
+    String exploitation = "paper";
+
+    @Option(names = "--attempts", paramLabel = "VALUE",
+            description = "Executions per goal: 0 = the answer is not executed (open loop), k >= 1 = a closed loop"
+                    + " of k executions (--exploitation jacobian) (default: 0).")
+    String attempts = "0";
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+    private final Optional<FigureWriter> figures;
+
+    /**
+     * A demo that runs its experiences with {@code runner} and draws with {@code figures}.
+     *
+     * @param runner runs one experience
+     * @param figures draws the figures, if the figures are available
+     */
+    public DemoCommand(ExperienceRunner runner, Optional<FigureWriter> figures) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+        this.figures = Objects.requireNonNull(figures, "figures");
+    }
+
+    /** {@return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0} */
+    public static Plan demoPlan() {
+        return demoPlan(ArmTaskKind.PLANAR);
+    }
+
+    /**
+     * {@return the demo's plan: 3 joints for the planar arm, 4 for the spatial one, k_N 0 and 8, ρ 0.03,
+     *     3 experiences per cell, seed 0}
+     *
+     * @param kind the arm of the demo
+     */
+    public static Plan demoPlan(ArmTaskKind kind) {
+        return demoPlan(kind, ArmExploitation.PAPER, 0);
+    }
+
+    /**
+     * {@return {@link #demoPlan(ArmTaskKind)} with that exploitation and attempts}
+     *
+     * @param kind the arm of the demo
+     * @param exploitation how goals are answered
+     * @param attempts executions per goal, &ge; 0 (0: not executed)
+     * @throws IllegalArgumentException if attempts is negative
+     */
+    public static Plan demoPlan(ArmTaskKind kind, ArmExploitation exploitation, int attempts) {
+        int joints = kind == ArmTaskKind.PLANAR ? 3 : 4;
+        return new Plan(ArmStudies.sweepGrid().value(ArmAxes.TASK, kind).value(ArmAxes.EXPLOITATION, exploitation)
+                .value(ArmAxes.ATTEMPTS, attempts).values(ArmAxes.JOINTS, List.of(joints))
+                .values(ArmAxes.PRECISION, List.of(0.03)).values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(),
+                new SeedPlan(0, 3), ShardSpec.WHOLE);
+    }
+
+    /** What the table's error column measures, printed under it. */
+    static final String ERROR_NOTE = "error %: mean goal error, the distance from the goal to the end effector in %"
+            + " of the reach diameter 2L = 100 (arm length L = 50); ± std: over the experiences;"
+            + " the CSV files hold the same errors as fractions (0.0148 for 1.48 %)";
+
+    /** Runs the demo; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        ArmTaskKind kind;
+        Plan plan;
+        try {
+            kind = ArmAxes.TASK.parse(task);
+            plan = demoPlan(kind, ArmAxes.EXPLOITATION.parse(exploitation.trim().toLowerCase(java.util.Locale.ROOT)),
+                    ArmAxes.ATTEMPTS.parse(attempts.trim()));
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        Path out = Cli.out(spec, this.out);
+        try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
+            SweepExecution.run(spec, ArmStudies.sweep(runner), plan, out, true, execution);
+            spec.commandLine().getOut().println(ERROR_NOTE);
+            spec.commandLine().getOut().flush();
+            if (figures.isPresent()) {
+                Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
+                Cell cell = pictured(plan);
+                long seed = plan.seeds().seed(cell, 0);
+                if (kind == ArmTaskKind.PLANAR) {
+                    Cli.drawArm(spec, cell, seed, out.resolve("figures"), "arm-3-joints-kN8");
+                } else if (drawsSpatialArm(cell)) {
+                    Cli.drawSpatialArm(spec, cell, seed, out.resolve("figures"),
+                            "arm-" + cell.get(ArmAxes.JOINTS) + "-joints-spatial-kN8.png");
+                } else {
+                    spec.commandLine().getOut().println("arm:      not drawn: the 3-D arm's picture shows the"
+                            + " paper's exploitation only, not --exploitation "
+                            + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
+                }
+            }
+        }
+        return 0;
+    }
+
+    /**
+     * {@return whether its 3-D picture shows its own answers: only for the paper's exploitation (for
+     *     another the demo says it does not draw it)}
+     *
+     * @param cell the demo's pictured cell of the spatial arm
+     */
+    public static boolean drawsSpatialArm(Cell cell) {
+        return cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.PAPER;
+    }
+
+    /**
+     * {@return the cell whose first row's learnt arm the demo draws: the one with cooperation (k_N 8)}
+     *
+     * @param plan the demo's plan
+     */
+    public static Cell pictured(Plan plan) {
+        return plan.experiences().stream().map(e -> e.cell()).filter(c -> c.get(ArmAxes.NEIGHBORHOOD) > 0)
+                .findFirst().orElseThrow();
+    }
+}

@@ -1,0 +1,203 @@
+package io.github.cnl.cli;
+
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.DirectoryLock;
+import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.Grid;
+import io.github.cnl.experiment.Measures;
+import io.github.cnl.experiment.OutputDirectory;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.PlannedExperience;
+import io.github.cnl.experiment.ResultTable;
+import io.github.cnl.experiment.Row;
+import io.github.cnl.experiment.Schema;
+import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.StudyDirectory;
+import io.github.cnl.experiment.SweepRunner;
+import io.github.cnl.studies.ArmAxes;
+import io.github.cnl.studies.ArmExploitation;
+import io.github.cnl.studies.ArmStudies;
+import io.github.cnl.studies.ArmTaskKind;
+import io.github.cnl.studies.ExperienceBudget;
+import io.github.cnl.studies.ExperienceRun;
+import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.LearningExperience;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.arm.ArmModel;
+import io.github.cnl.tasks.arm.ArmModelFile;
+import io.github.cnl.tasks.arm.ArmTask;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code cnl run}: the experiences of one configuration, printed as a table. */
+@Command(name = "run", header = "Run the experiences of one configuration and print a table.",
+        mixinStandardHelpOptions = true, sortOptions = false,
+        description = "Runs --episodes learning experiences of one configuration and prints one line per "
+                + "experience and their mean and standard deviation. Errors are in percent of the reachable "
+                + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
+final class RunCommand implements Callable<Integer>, AxisOptions.Command {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Experiences (default: ${DEFAULT-VALUE}).")
+    int episodes = 15;
+
+    @Option(names = "--seed", paramLabel = "SEED", description = "Base seed (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--save-model", paramLabel = "DIR",
+            description = "A directory (unlike 'cnl learn --save-model', not a file; created if its parent exists)"
+                    + " where each experience's learnt arm model is saved as model-<joints>j-e<episode>.json"
+                    + " (model-<joints>j-spatial-e<episode>.json for --task spatial; one file: the learner and its"
+                    + " arm), for 'cnl predict --model'.")
+    Path saveModel;
+
+    @Mixin
+    ExecutionOptions execution;
+
+    private final ExperienceRunner runner;
+
+    /** @param runner runs one experience */
+    public RunCommand(ExperienceRunner runner) {
+        this.runner = Objects.requireNonNull(runner, "runner");
+    }
+
+    @Override
+    public Schema schema() {
+        return ArmStudies.sweepSchema();
+    }
+
+    @Override
+    public Grid.Builder defaults() {
+        return ArmStudies.sweepGrid();
+    }
+
+    @Override
+    public boolean single() {
+        return true;
+    }
+
+    /** Runs the experiences; returns 0 when done. */
+    @Override
+    public Integer call() throws Exception {
+        List<PlannedExperience> planned;
+        try {
+            planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
+                    ShardSpec.WHOLE).experiences();
+            ArmStudies.sweep(runner).function().check(planned.get(0).cell());
+            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) != ArmExploitation.PAPER) {
+                throw new IllegalArgumentException("--save-model saves the paper's learner: it takes"
+                        + " --exploitation paper only");
+            }
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        Cli.checkThreads(spec, execution.threads);
+        try {
+            ExperienceBudget.check(List.of(planned.get(0).cell()), Math.min(execution.threads, planned.size()));
+        } catch (IllegalArgumentException e) {
+            throw Cli.usage(spec, e);
+        }
+        ExperienceFunction function = ArmStudies.sweep(runner).function();
+        DirectoryLock saving = null;
+        if (saveModel != null) {
+            try {
+                StudyDirectory.refuseStudy(saveModel, "--save-model");
+                saving = DirectoryLock.claim(OutputDirectory.prepare(saveModel,
+                        planned.stream().map(RunCommand::modelName).toList()));
+            } catch (IllegalArgumentException e) {
+                throw Cli.usage(spec, "--save-model: " + e.getMessage());
+            }
+            function = savingModels(planned);
+        }
+        List<Row> rows = new ArrayList<>();
+        try {
+            new SweepRunner(function, execution.threads).run(planned, rows::add,
+                    Cli.progress(spec, execution.quiet));
+        } finally {
+            if (saving != null) {
+                saving.close();
+            }
+        }
+        rows.sort(Comparator.comparing(Row::key));
+        PrintWriter out = spec.commandLine().getOut();
+        out.println(planned.get(0).cell());
+        out.print(ResultTable.episodes(rows));
+        if (saveModel != null) {
+            out.println("models:   " + saveModel + " (" + planned.size() + " models)");
+        }
+        out.flush();
+        return 0;
+    }
+
+    /**
+     * The sweep's experiences that also save each learner with its arm task, named by its episode: a
+     * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
+     * on the trace of its experience (the same outcome as its run, wall times aside).
+     */
+    private ExperienceFunction savingModels(List<PlannedExperience> planned) {
+        Map<Long, PlannedExperience> experienceOfSeed = new HashMap<>();
+        for (PlannedExperience e : planned) {
+            experienceOfSeed.put(e.seed(), e);
+        }
+        ExperienceFunction planar = ArmStudies.sweep(p -> {
+            ExperienceRun run = LearningExperience.runDetailed(p);
+            save(experienceOfSeed.get(p.seed()), new ArmModel(run.learner(), p.task()));
+            return run.result();
+        }).function();
+        return new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
+                    return planar.run(cell, seed);
+                }
+                Experience experience = ArmStudies.experience(cell, seed);
+                ExperienceTrace trace = experience.trace();
+                save(experienceOfSeed.get(seed), new ArmModel(trace.learner().learner(), (ArmTask) experience.task()));
+                return ArmStudies.measures(trace.outcome());
+            }
+
+            @Override
+            public void check(Cell cell) {
+                planar.check(cell);
+            }
+        };
+    }
+
+    /**
+     * The model file of an experience: {@code model-<joints>j-e<episode>.json} for the planar arm,
+     * {@code model-<joints>j-spatial-e<episode>.json} for the spatial one, so that the models of
+     * two tasks never replace each other.
+     */
+    static String modelName(PlannedExperience experience) {
+        Cell cell = experience.cell();
+        ArmTaskKind kind = cell.get(ArmAxes.TASK);
+        String task = kind == ArmTaskKind.PLANAR ? "" : "-" + ArmAxes.TASK.format(kind);
+        return "model-" + cell.get(ArmAxes.JOINTS) + "j" + task + "-e" + experience.episode() + ".json";
+    }
+
+    private void save(PlannedExperience experience, ArmModel model) {
+        Path file = saveModel.resolve(modelName(experience));
+        try {
+            ArmModelFile.write(file, model);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
+        }
+    }
+}

@@ -1,0 +1,203 @@
+package io.github.cnl.figures;
+
+import io.github.cnl.experiment.Columns;
+import java.awt.Color;
+import java.awt.Paint;
+import java.awt.geom.Line2D;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.LegendItem;
+import org.jfree.chart.LegendItemCollection;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYErrorRenderer;
+import org.jfree.data.xy.YIntervalSeries;
+import org.jfree.data.xy.YIntervalSeriesCollection;
+
+/**
+ * A comparison's {@code attempts.png}: the mean goal error (% of the reach diameter) against the
+ * number of attempts k of the methods that execute (the closed loop, x = 1, 2, 3, 5), one colour
+ * per number of joints, with the methods that do not execute drawn as markers at x = 0 in the same
+ * colours, one marker shape per method. Drawn at one learning-situation count
+ * ({@link ComparisonRow#shownTrain}); the y axis is logarithmic when the means span a decade
+ * ({@link ErrorScale}), a mean below its floor drawn at the floor over an arrow. Points of different
+ * arms are shifted a little sideways so that their error bars do not hide each other; at 0 each
+ * method has its own group of markers, one per arm, so that no two markers share a place.
+ */
+final class AttemptsFigure {
+
+    /** The file name. */
+    static final String FILE = "attempts.png";
+    /** Picture width in pixels. */
+    static final int WIDTH = 900;
+    /** Picture height in pixels. */
+    static final int HEIGHT = 600;
+
+    /** The sideways shift between the points of two arms at k &ge; 1. */
+    private static final double DODGE = 0.06;
+    /** The sideways shift between two neighbouring markers at 0: wider, to keep them apart. */
+    private static final double ZERO_DODGE = 0.12;
+    /** The spread of the markers at 0 (every method's group, one slot apart) before it grows leftwards. */
+    private static final double ZERO_WIDTH = 1.1;
+    /** The narrowest shift between two neighbouring markers at 0: below it, the markers' spread grows. */
+    private static final double ZERO_MIN_DODGE = 0.07;
+    /** The rightmost place of a marker at 0, clear of the points at k = 1. */
+    private static final double ZERO_RIGHT = 0.55;
+    /** The widest spread of the points at one k &ge; 1. */
+    private static final double WIDTH_AT_K = 0.5;
+    private static final double X_MARGIN = 0.5;
+    private static final double ZERO_MARGIN = 0.75;
+    private static final Paint LEGEND_GREY = Color.DARK_GRAY;
+
+    private AttemptsFigure() {
+    }
+
+    /**
+     * @param rows a comparison's rows at one learning-situation count
+     * @return whether they call for the figure: rows of methods that execute at two or more
+     *     attempt counts
+     */
+    static boolean applies(List<ComparisonRow> rows) {
+        return ComparisonRow.attemptCounts(rows).size() >= 2;
+    }
+
+    /** The values of one marker series: a method at one number of joints, by attempts. */
+    private record Key(String method, double joints) {
+    }
+
+    /**
+     * @param all a comparison's rows
+     * @param protocol what the subtitle says of the task and goals
+     * @return the figure
+     * @throws IllegalArgumentException if the rows at the shown learning situations do not
+     *     {@linkplain #applies apply}
+     */
+    static JFreeChart chart(List<ComparisonRow> all, ComparisonProtocol protocol) {
+        PngFiles.headless();
+        double train = ComparisonRow.shownTrain(all);
+        List<ComparisonRow> rows = ComparisonRow.at(all, train);
+        if (!applies(rows)) {
+            throw new IllegalArgumentException("the attempts figure needs rows of two or more attempt counts k >= 1,"
+                    + " got " + ComparisonRow.attemptCounts(rows));
+        }
+        List<Double> joints = ComparisonRow.joints(rows);
+        TreeSet<String> methodSet = new TreeSet<>((a, b) -> ComparisonFigure.Line.ORDER.compare(
+                new ComparisonFigure.Line(a, 0), new ComparisonFigure.Line(b, 0)));
+        rows.forEach(r -> methodSet.add(r.method()));
+        List<String> methods = List.copyOf(methodSet);
+        Map<Key, Map<Integer, List<Double>>> points = new LinkedHashMap<>();
+        for (String method : methods) {
+            for (double n : joints) {
+                points.put(new Key(method, n), new TreeMap<>());
+            }
+        }
+        for (ComparisonRow r : rows) {
+            points.get(new Key(r.method(), r.joints())).computeIfAbsent(r.attempts(), k -> new ArrayList<>())
+                    .add(r.errorPercent());
+        }
+        points.values().removeIf(Map::isEmpty);
+        List<Double> means = new ArrayList<>();
+        points.values().forEach(byK -> byK.values().forEach(v -> means.add(Spread.of(v).mean())));
+        ErrorScale scale = ErrorScale.fit(means);
+        YIntervalSeriesCollection data = new YIntervalSeriesCollection();
+        List<Key> keys = new ArrayList<>(points.keySet());
+        List<String> atZero = methods.stream().filter(m -> keys.stream().anyMatch(k -> k.method().equals(m)
+                && points.get(k).containsKey(0))).toList();
+        int slots = Math.max(1, atZero.size() * (joints.size() + 1) - 1);
+        double zeroStep = Math.min(ZERO_DODGE, Math.max(ZERO_MIN_DODGE, ZERO_WIDTH / Math.max(1, slots - 1)));
+        double zeroCentre = Math.min(0, ZERO_RIGHT - zeroStep * (slots - 1) / 2);
+        double lowestX = Double.POSITIVE_INFINITY;
+        int fewest = Integer.MAX_VALUE;
+        int most = 0;
+        boolean openLoop = false;
+        for (Key key : keys) {
+            String name = key.method() + "/" + Columns.number(key.joints());
+            YIntervalSeries series = new YIntervalSeries(name, false, true);
+            double place = joints.indexOf(key.joints()) - (joints.size() - 1) / 2.0;
+            double spreadOut = Math.max(1, joints.size() - 1);
+            for (Map.Entry<Integer, List<Double>> p : points.get(key).entrySet()) {
+                Spread spread = Spread.of(p.getValue());
+                double x = p.getKey() == 0
+                        ? zeroCentre + zeroStep * (atZero.indexOf(key.method()) * (joints.size() + 1)
+                                + joints.indexOf(key.joints()) - (slots - 1) / 2.0)
+                        : p.getKey() + place * Math.min(DODGE, WIDTH_AT_K / spreadOut);
+                scale.add(series, x, spread);
+                lowestX = Math.min(lowestX, x);
+                fewest = Math.min(fewest, spread.count());
+                most = Math.max(most, spread.count());
+                openLoop |= p.getKey() == 0;
+            }
+            data.addSeries(series);
+        }
+        List<Integer> counts = ComparisonRow.attemptCounts(rows);
+        List<Double> ticks = new ArrayList<>();
+        if (openLoop) {
+            ticks.add(zeroCentre);
+        }
+        counts.forEach(k -> ticks.add((double) k));
+        String protocolText = protocol.describe(train);
+        String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
+                + ComparisonFigure.experiences(fewest, most)
+                + "\nclosed loop: every attempt executed and its landing learnt"
+                + (openLoop ? "; markers at 0: the methods that do not execute" : "");
+        return Drawing.render(data, keys.stream().map(k -> methods.indexOf(k.method())).toList(),
+                keys.stream().map(k -> joints.indexOf(k.joints())).toList(), keys.stream().map(k -> !points.get(k)
+                        .containsKey(0)).toList(), methods, joints, ticks, lowestX, scale, subtitle);
+    }
+
+    /** The axes, renderer and legend; the only part that refers to JFreeChart's class hierarchy. */
+    private static final class Drawing {
+
+        private Drawing() {
+        }
+
+        static JFreeChart render(YIntervalSeriesCollection data, List<Integer> methodOf, List<Integer> jointsOf,
+                List<Boolean> linesOf, List<String> methods, List<Double> joints, List<Double> ticks, double lowestX,
+                ErrorScale scale, String subtitle) {
+            double[] tickValues = ticks.stream().mapToDouble(Double::doubleValue).toArray();
+            String[] tickLabels = new String[tickValues.length];
+            for (int t = 0; t < tickValues.length; t++) {
+                tickLabels[t] = t == 0 && tickValues[0] < 1 ? "0" : Columns.number(tickValues[t]);
+            }
+            NumberAxis xAxis = new ValueTicksAxis("attempts k (executions per goal)", tickValues, tickLabels);
+            xAxis.setAutoRange(false);
+            xAxis.setRange(Math.min(tickValues[0] - (tickValues[0] < 1 ? ZERO_MARGIN : X_MARGIN),
+                    lowestX - X_MARGIN / 2), tickValues[tickValues.length - 1] + X_MARGIN);
+            NumberAxis yAxis = scale.axis();
+            yAxis.setLowerMargin(0.06);
+            yAxis.setUpperMargin(0.06);
+            XYErrorRenderer renderer = scale.renderer(data, 6);
+            for (int s = 0; s < data.getSeriesCount(); s++) {
+                renderer.setSeriesPaint(s, ChartStyle.color(jointsOf.get(s)));
+                renderer.setSeriesShape(s, ChartStyle.shape(methodOf.get(s)));
+                renderer.setSeriesStroke(s, ChartStyle.line());
+                renderer.setSeriesLinesVisible(s, linesOf.get(s));
+            }
+            XYPlot plot = new XYPlot(data, xAxis, yAxis, renderer);
+            LegendItemCollection legend = new LegendItemCollection();
+            for (int j = 0; j < joints.size(); j++) {
+                legend.add(line(Columns.describe("joints", joints.get(j)), ChartStyle.color(j)));
+            }
+            for (int m = 0; m < methods.size(); m++) {
+                legend.add(new LegendItem(ComparisonFigure.label(methods.get(m)), null, null, null,
+                        ChartStyle.shape(m), LEGEND_GREY));
+            }
+            if (scale.anyAtFloor()) {
+                legend.add(ErrorScale.floorLegend());
+            }
+            plot.setFixedLegendItems(legend);
+            JFreeChart chart = new JFreeChart("Goal error against attempts", ChartStyle.TITLE, plot, true);
+            return ChartStyle.apply(chart, subtitle);
+        }
+
+        private static LegendItem line(String label, Paint paint) {
+            return new LegendItem(label, null, null, null, false, new Line2D.Double(-7, 0, 7, 0), false, paint, false,
+                    paint, ChartStyle.line(), true, new Line2D.Double(-10, 0, 10, 0), ChartStyle.line(), paint);
+        }
+    }
+}

@@ -1,0 +1,104 @@
+package io.github.cnl.figures;
+
+import io.github.cnl.experiment.CsvTable;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.TreeSet;
+
+/**
+ * One row of a comparison's {@code compare.csv} as its figures read it, by header name.
+ *
+ * @param method the method's code name, e.g. {@code closed-loop}
+ * @param joints the number of joints
+ * @param attempts executions per goal: 0 for the methods that do not execute (and for a file
+ *     without an {@code attempts} column), k &ge; 1 for the closed loop after k attempts
+ * @param train the learning situations, or 0 for a file without a {@code train} column
+ * @param errorPercent the experience's mean goal error, in % of the reach diameter
+ */
+public record ComparisonRow(String method, double joints, int attempts, double train, double errorPercent) {
+
+    /** The learning situations of the paper's protocol, drawn by default when a file holds several. */
+    static final double DEFAULT_TRAIN = 1000;
+
+    /** The columns every comparison figure needs. */
+    static final List<String> REQUIRED = List.of("method", "joints", "episode", "mean_error");
+
+    /**
+     * {@return its rows, in file order}
+     *
+     * @param table a comparison's rows
+     * @throws IllegalArgumentException if a required column is missing, there is no row, or a
+     *     field that must be a number is not
+     */
+    public static List<ComparisonRow> read(CsvTable table) {
+        Objects.requireNonNull(table, "table");
+        table.require(REQUIRED);
+        if (table.size() == 0) {
+            throw new IllegalArgumentException(table.name() + " has no row to draw");
+        }
+        boolean withAttempts = table.has("attempts");
+        boolean withTrain = table.has("train");
+        List<ComparisonRow> rows = new ArrayList<>(table.size());
+        for (int r = 0; r < table.size(); r++) {
+            rows.add(new ComparisonRow(table.text(r, "method"), table.number(r, "joints"),
+                    withAttempts ? (int) table.number(r, "attempts") : 0, withTrain ? table.number(r, "train") : 0,
+                    100 * table.number(r, "mean_error")));
+        }
+        return List.copyOf(rows);
+    }
+
+    /**
+     * {@return their distinct learning-situation counts, increasing}
+     *
+     * @param rows rows of a comparison
+     */
+    public static List<Double> trains(List<ComparisonRow> rows) {
+        TreeSet<Double> values = new TreeSet<>();
+        rows.forEach(r -> values.add(r.train()));
+        return List.copyOf(values);
+    }
+
+    /**
+     * {@return the learning situations the figures other than the data-efficiency one are drawn at:
+     *     {@value #DEFAULT_TRAIN} when the rows hold it, the largest count otherwise}
+     *
+     * @param rows rows of a comparison, at least one
+     */
+    public static double shownTrain(List<ComparisonRow> rows) {
+        List<Double> trains = trains(rows);
+        return trains.contains(DEFAULT_TRAIN) ? DEFAULT_TRAIN : trains.get(trains.size() - 1);
+    }
+
+    /**
+     * {@return the rows of that count, in order}
+     *
+     * @param rows rows of a comparison
+     * @param train a learning-situation count
+     */
+    public static List<ComparisonRow> at(List<ComparisonRow> rows, double train) {
+        return rows.stream().filter(r -> r.train() == train).toList();
+    }
+
+    /**
+     * {@return the distinct attempt counts k &ge; 1 of the rows of methods that execute, increasing}
+     *
+     * @param rows rows of a comparison
+     */
+    public static List<Integer> attemptCounts(List<ComparisonRow> rows) {
+        TreeSet<Integer> values = new TreeSet<>();
+        rows.stream().filter(r -> r.attempts() > 0).forEach(r -> values.add(r.attempts()));
+        return List.copyOf(values);
+    }
+
+    /**
+     * {@return their distinct joint counts, increasing}
+     *
+     * @param rows rows of a comparison
+     */
+    public static List<Double> joints(List<ComparisonRow> rows) {
+        TreeSet<Double> values = new TreeSet<>();
+        rows.forEach(r -> values.add(r.joints()));
+        return List.copyOf(values);
+    }
+}

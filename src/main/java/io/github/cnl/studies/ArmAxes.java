@@ -1,0 +1,115 @@
+package io.github.cnl.studies;
+
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.experiment.Axis;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.GoalSampling;
+import java.util.Comparator;
+
+/**
+ * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
+ * {@link #ARM_LENGTH}) enter the seed: cells that differ in a learner parameter, a protocol count,
+ * the goal sampling or the method share their experiences' postures and goals, so that comparing
+ * them is a paired comparison. The {@link #TASK} enters the seed too, but only when it is not its
+ * default (planar), so the planar study keeps its seeds.
+ */
+public final class ArmAxes {
+
+    /** The arm learnt: planar (default) or spatial; enters the seed when spatial. */
+    public static final Axis<ArmTaskKind> TASK = Axis.enums("task", ArmTaskKind.class, ArmTaskKind.PLANAR, true)
+            .describedAs("Task: planar (the paper's arm in the plane) or spatial (the 3-D arm, joints >= 3)");
+    /** Number of joints of an arm of equal segments, in [2, {@value ArmTask#MAX_PLANAR_JOINTS}]; enters the seed. */
+    public static final Axis<Integer> JOINTS = Axis.ints("joints", 3, true,
+            v -> v >= 2 && v <= ArmTask.MAX_PLANAR_JOINTS, "in [2, " + ArmTask.MAX_PLANAR_JOINTS + "]")
+            .describedAs("Number of joints, in [2, " + ArmTask.MAX_PLANAR_JOINTS + "]");
+    /** Total arm length, in [{@link ArmTask#MIN_ARM_LENGTH}, {@link ArmTask#MAX_ARM_LENGTH}]; enters the seed. */
+    public static final Axis<Double> ARM_LENGTH = Axis.doubles("arm_length", 50, true,
+            v -> v >= ArmTask.MIN_ARM_LENGTH && v <= ArmTask.MAX_ARM_LENGTH,
+            "in [" + ArmTask.MIN_ARM_LENGTH + ", " + ArmTask.MAX_ARM_LENGTH + "]")
+            .describedAs("Total arm length L, in length units, in [" + ArmTask.MIN_ARM_LENGTH + ", "
+                    + ArmTask.MAX_ARM_LENGTH + "]");
+    /** Precision range ρ, in (0, 1]. */
+    public static final Axis<Double> PRECISION = Axis.doubles("precision", 0.03, false, v -> v > 0 && v <= 1,
+            "in (0, 1]").describedAs("Precision range ρ, in (0, 1]");
+    /** Neighbourhood multiplier k_N &ge; 0, 0 = no cooperation. */
+    public static final Axis<Double> NEIGHBORHOOD = Axis.doubles("neighborhood", 0, false, v -> v >= 0,
+            "finite and >= 0").describedAs("Neighbourhood multiplier k_N >= 0, 0 = no cooperation");
+    /**
+     * Error margin ε &gt; 0 on the joint angles the learner predicts, in centiradians (the unit the arm's
+     * angles are learnt in; {@code predict} prints angles in radians).
+     */
+    public static final Axis<Double> ERROR_MARGIN = Axis.doubles("error_margin", 1, false, v -> v > 0,
+            "finite and > 0").describedAs("Error margin ε > 0 on the predicted joint angles, in centiradians"
+                    + " (1 = 0.01 rad; 'cnl predict' prints angles in radians)");
+    /** Weight of endogenous situations, in [{@value LearnerConfig#MIN_WEIGHT}, 1): what the learner accepts. */
+    public static final Axis<Double> ENDOGENOUS_WEIGHT = Axis.doubles("endogenous_weight", 0.1, false,
+            v -> v >= LearnerConfig.MIN_WEIGHT && v < 1, "in [" + LearnerConfig.MIN_WEIGHT + ", 1)")
+            .describedAs("Weight of endogenous situations, in [" + LearnerConfig.MIN_WEIGHT + ", 1)");
+    /** Learning cycles: training postures, at least 1. */
+    public static final Axis<Integer> TRAIN = Axis.ints("train", 1000, false, v -> v >= 1, ">= 1")
+            .describedAs("Learning cycles (training postures)");
+    /** ArmExploitation cycles: goals, at least 1. */
+    public static final Axis<Integer> EXPLOIT = Axis.ints("exploit", 200, false, v -> v >= 1, ">= 1")
+            .describedAs("Exploitation cycles (goals)");
+    /** How goals are drawn: uniform over the reachable area, or uniform radius. */
+    public static final Axis<GoalSampling> GOALS = Axis.enums("goals", GoalSampling.class, GoalSampling.AREA, false)
+            .describedAs("Goal sampling: area (uniform over the reachable area) or radius (uniform radius)");
+    /** The inverse model of a comparison, written by its name; methods sort by name. */
+    public static final Axis<ComparisonMethod> METHOD = Axis.of("method", ComparisonMethod.class,
+            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, false, ComparisonMethod::named, ComparisonMethod::csvName,
+            (a, b) -> a.csvName().compareTo(b.csvName()))
+            .describedAs("Methods compared: " + ComparisonMethod.names());
+    /**
+     * How goals are answered: the paper's exploitation (default), through learnt Jacobians, or the
+     * original implementation's; not in the seed.
+     */
+    public static final Axis<ArmExploitation> EXPLOITATION = Axis.enums("exploitation", ArmExploitation.class,
+            ArmExploitation.PAPER, false)
+            .describedAs("Exploitation: paper (the paper's, from a stored context), jacobian (damped least squares"
+                    + " on local Jacobians of a forward model learnt by context agents) or original"
+                    + " (the authors' implementation's: the context chosen with the stale angles of the last"
+                    + " training posture, a last angle outside [-pi, pi) decoded to pi; planar arm)");
+    /**
+     * Executions per goal, the one attempts convention of every study: 0 for an answer that is not
+     * executed (every method but the closed loop), k &ge; 1 for a closed loop of k executions, each
+     * learnt ({@code --exploitation jacobian}, compare's {@code closed-loop}); not in the seed.
+     */
+    public static final Axis<Integer> ATTEMPTS = Axis.ints("attempts", 0, false, v -> v >= 0, ">= 0")
+            .describedAs("Executions per goal: 0 = the answer is not executed (open loop, every method but the"
+                    + " closed loop), k >= 1 = a closed loop of k executions (--exploitation jacobian; compare's"
+                    + " closed-loop, one row per k, the other methods at 0 whatever the list)");
+    /** The comparison's best k_N by number of joints. */
+    public static final Axis<BestNeighborhoods> BEST_NEIGHBORHOOD = Axis.whole("best_neighborhood",
+            BestNeighborhoods.class, BestNeighborhoods.NONE, false, BestNeighborhoods::parse,
+            BestNeighborhoods::toString)
+            .describedAs("Best neighbourhood multiplier per number of joints for learner-kN-best, e.g. 2=4,3=6;"
+                    + " arms not listed get 8");
+
+    /** How a model update gives its situations their weight: {@code artificial} (the paper's) or {@code rows}. */
+    public static final Axis<UpdateWeighting> UPDATE_WEIGHTING = Axis.of("update_weighting", UpdateWeighting.class,
+            UpdateWeighting.ARTIFICIAL_SITUATIONS, false, ArmAxes::weighting, ArmAxes::weightingName,
+            Comparator.naturalOrder())
+            .describedAs("Model update: artificial (the paper's artificial situations) or rows (the weight as row"
+                    + " weights, n + 2 artificial situations)");
+    /** The neighbourhood's cap in count, 0 for none (the paper's radius only); not in the seed. */
+    public static final Axis<Integer> NEIGHBORHOOD_CAP = Axis.ints("neighborhood_cap", LearnerConfig.NO_NEIGHBORHOOD_CAP,
+            false, v -> v >= 0, ">= 0").describedAs("Most neighbours of a cycle, the nearest kept, 0 = no cap (the"
+                    + " paper's radius only)");
+
+    private static UpdateWeighting weighting(String text) {
+        return switch (text) {
+            case "artificial" -> UpdateWeighting.ARTIFICIAL_SITUATIONS;
+            case "rows" -> UpdateWeighting.ROW_WEIGHTS;
+            default -> throw new IllegalArgumentException("--update-weighting must be artificial or rows, got '"
+                    + text + "'");
+        };
+    }
+
+    private static String weightingName(UpdateWeighting w) {
+        return w == UpdateWeighting.ROW_WEIGHTS ? "rows" : "artificial";
+    }
+
+    private ArmAxes() {
+    }
+}

@@ -1,0 +1,406 @@
+package io.github.cnl.studies;
+
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerStatistics;
+import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.Grid;
+import io.github.cnl.experiment.Measures;
+import io.github.cnl.experiment.Merge;
+import io.github.cnl.experiment.Metric;
+import io.github.cnl.experiment.Plan;
+import io.github.cnl.experiment.Provenance;
+import io.github.cnl.experiment.ResultWriter;
+import io.github.cnl.experiment.Schema;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.Study;
+import io.github.cnl.experiment.SummaryCsv;
+import io.github.cnl.experiment.Sweep;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.GoalSampling;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+import java.util.function.DoubleFunction;
+import java.util.function.Function;
+
+/**
+ * The two studies of the arm: the sweep of the learner's parameters ({@code episodes.csv},
+ * {@code summary.csv}) and the comparison of inverse models ({@code compare.csv}), both run by the
+ * one engine ({@link Sweep}, {@link Merge}).
+ */
+public final class ArmStudies {
+
+    /** The sweep study's name in plan files. */
+    public static final String SWEEP = "sweep";
+    /** The comparison study's name in plan files. */
+    public static final String COMPARE = "compare";
+
+    /** The sweep's metrics, in the columns' order; the two wall times last. */
+    public static final List<Metric> SWEEP_METRICS = List.of(Metric.fraction("mean_error"),
+            Metric.fraction("median_error"), Metric.fraction("std_error"), Metric.count("contexts"),
+            Metric.count("endogenous_kept"), Metric.count("endogenous_proposed"), Metric.real("mean_neighborhood"),
+            Metric.count("created"), Metric.count("destroyed"), Metric.count("extensions"), Metric.count("good"), Metric.count("bad"),
+            Metric.count("failed_fits"), Metric.wallTime("learning_s"), Metric.wallTime("exploitation_s"));
+
+    private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
+            ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK,
+            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP), SWEEP_METRICS,
+            Schema.EVERY_CELL, List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION),
+                    Provenance.of(ArmAxes.ATTEMPTS), Provenance.of(ArmAxes.UPDATE_WEIGHTING),
+                    Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
+
+    /** The column of a comparison's row that says which k_N its learner took, empty for a method without one. */
+    public static final String LEARNER_NEIGHBORHOOD = "neighborhood";
+
+    private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
+            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.ATTEMPTS, ArmAxes.TRAIN),
+            List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT,
+                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION,
+                    ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP),
+            List.of(Metric.fraction(ComparisonExperience.MEAN_ERROR),
+                    Metric.fraction(ComparisonExperience.MEDIAN_ERROR), Metric.fraction(ComparisonExperience.STD_ERROR),
+                    Metric.wallTime(ComparisonExperience.TRAIN_S),
+                    Metric.wallTime(ComparisonExperience.QUERY_MS)), ArmStudies::attemptsOfMethod,
+            List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
+                    Provenance.derived(LEARNER_NEIGHBORHOOD, c -> c.get(ArmAxes.METHOD).neighborhood(c)),
+                    Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT),
+                    Provenance.of(ArmAxes.UPDATE_WEIGHTING), Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
+
+    /** The closed loop's attempt counts a comparison writes by default. */
+    public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
+
+    /** The methods a comparison runs by default: those that need no forward model. */
+    public static final List<ComparisonMethod> DEFAULT_METHODS = List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
+            ComparisonMethod.DAMPED_LEAST_SQUARES, ComparisonMethod.LEARNER_WITHOUT_COOPERATION,
+            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD);
+
+    /** Experiences per cell in the paper. */
+    public static final int PAPER_EPISODES = 15;
+
+    private ArmStudies() {
+    }
+
+    /** {@return the sweep's schema: the nine axes of a learning experience as columns, and its metrics} */
+    public static Schema sweepSchema() {
+        return SWEEP_SCHEMA;
+    }
+
+    /**
+     * {@return the comparison's schema: method, joints, attempts and learning situations (train) as
+     *     columns, the rest of the protocol and the learners' values as settings}
+     */
+    public static Schema comparisonSchema() {
+        return COMPARE_SCHEMA;
+    }
+
+    /**
+     * The sweep study: each experience is the task-generic {@link Experience} of its cell
+     * ({@link #experience}); a planar cell runs through {@code runner} on the cell's
+     * {@link #parameters} ({@link ExperienceRunner#learning()} runs that same {@link Experience}),
+     * a spatial cell runs its {@link Experience} directly; a cell of {@link ArmExploitation#JACOBIAN},
+     * planar or spatial, runs {@link JacobianSweepExperience}. Its output beside {@code episodes.csv}
+     * is {@code summary.csv}.
+     *
+     * @param runner runs one learning experience of the planar arm, {@link ExperienceRunner#learning()}
+     *     but in tests
+     * @return the study
+     */
+    public static Study sweep(ExperienceRunner runner) {
+        Objects.requireNonNull(runner, "runner");
+        ExperienceFunction function = new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                if (jacobian(cell)) {
+                    return JacobianSweepExperience.run(cell, seed);
+                }
+                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
+                    return OriginalSweepExperience.run(cell, seed);
+                }
+                return planar(cell) && !learnerOptions(cell) ? measures(runner.run(parameters(cell, seed)))
+                        : measures(experience(cell, seed).run());
+            }
+
+            @Override
+            public void check(Cell cell) {
+                checkExploitation(cell);
+                experience(cell, 0);
+            }
+        };
+        return new Study(SWEEP_SCHEMA, function, List.of(new SummaryCsv()));
+    }
+
+    /**
+     * The comparison study: each experience trains the cell's method on the shared data of its seed
+     * ({@link ComparisonExperience}).
+     *
+     * @param chart draws the rows beside {@code compare.csv}, or null for none
+     * @return the study
+     */
+    public static Study comparison(ResultWriter chart) {
+        ExperienceFunction function = new ExperienceFunction() {
+            @Override
+            public Measures run(Cell cell, long seed) {
+                return planar(cell) ? planarComparison(cell, seed) : SpatialComparison.evaluate(cell, seed);
+            }
+
+            @Override
+            public void check(Cell cell) {
+                if (jacobian(cell)) {
+                    throw new IllegalArgumentException("--exploitation jacobian is not read by compare: --method says"
+                            + " how each method answers (jacobian, closed-loop); compare reads --exploitation paper or"
+                            + " original, how the learner methods answer");
+                }
+                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL && !planar(cell)) {
+                    throw new IllegalArgumentException("--exploitation original is for the planar arm only (--task"
+                            + " planar)");
+                }
+                if (!planar(cell)) {
+                    spatialTask(cell);
+                }
+            }
+        };
+        return new Study(COMPARE_SCHEMA, function, chart == null ? List.of() : List.of(chart));
+    }
+
+    private static Measures planarComparison(Cell cell, long seed) {
+        ComparisonExperience data = ComparisonExperience.of(cell, seed);
+        return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+    }
+
+    /**
+     * The attempts convention in a comparison: a method that does not execute has one row, at 0
+     * attempts, whatever counts the grid lists; one that executes has a row per count k &ge; 1.
+     */
+    private static Cell attemptsOfMethod(Cell cell) {
+        if (!cell.get(ArmAxes.METHOD).executes()) {
+            return cell.get(ArmAxes.ATTEMPTS) == 0 ? cell : cell.with(ArmAxes.ATTEMPTS, 0);
+        }
+        return cell.get(ArmAxes.ATTEMPTS) > 0 ? cell : null;
+    }
+
+    private static boolean jacobian(Cell cell) {
+        return cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN;
+    }
+
+    /**
+     * {@return whether it sets a learner option beyond the paper's parameters (the update's weighting,
+     *     the neighbourhood cap): its experience is then {@link #experience} itself}
+     *
+     * @param cell a cell of the sweep
+     */
+    public static boolean learnerOptions(Cell cell) {
+        return cell.get(ArmAxes.UPDATE_WEIGHTING) != UpdateWeighting.ARTIFICIAL_SITUATIONS
+                || cell.get(ArmAxes.NEIGHBORHOOD_CAP) != LearnerConfig.NO_NEIGHBORHOOD_CAP;
+    }
+
+    /**
+     * {@return {@code config} with the cell's {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}}
+     *
+     * @param config a learner's configuration
+     * @param cell a cell of the sweep or of the comparison
+     */
+    static LearnerConfig withOptions(LearnerConfig config, Cell cell) {
+        return learnerOptions(cell) ? config.toBuilder().updateWeighting(cell.get(ArmAxes.UPDATE_WEIGHTING))
+                .neighborhoodCap(cell.get(ArmAxes.NEIGHBORHOOD_CAP)).build() : config;
+    }
+
+    private static void checkExploitation(Cell cell) {
+        ArmExploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
+        String name = ArmAxes.EXPLOITATION.format(exploitation);
+        if (exploitation == ArmExploitation.ORIGINAL && !planar(cell)) {
+            throw new IllegalArgumentException("--exploitation " + name + " is for the planar arm only (--task planar)");
+        }
+        if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 0) {
+            throw new IllegalArgumentException("--attempts must be 0 with --exploitation " + name + " (its answer is"
+                    + " not executed; only jacobian executes, in a closed loop of k >= 1 attempts), got "
+                    + cell.get(ArmAxes.ATTEMPTS));
+        }
+    }
+
+    private static boolean planar(Cell cell) {
+        return cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR;
+    }
+
+    /**
+     * The task-generic experience of a sweep cell: for a planar cell
+     * {@link LearningExperience#experience} of its {@link #parameters}; for a spatial cell the
+     * {@link #spatialTask} with the same learner's values, protocol and seed; either with the cell's
+     * {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}.
+     *
+     * @param cell a cell of the sweep
+     * @param seed the experience's seed
+     * @return the experience
+     * @throws IllegalArgumentException if the cell's values do not make a valid experience (a
+     *     spatial arm of fewer than 3 joints, say)
+     */
+    public static Experience experience(Cell cell, long seed) {
+        ExperienceParameters p = parameters(cell, seed);
+        if (planar(cell)) {
+            Experience e = LearningExperience.experience(p);
+            return learnerOptions(cell) ? new Experience(withOptions(e.learner(), cell), e.task(), e.protocol(),
+                    e.seed()) : e;
+        }
+        ArmTask task = spatialTask(cell);
+        return new Experience(withOptions(LearningExperience.learnerConfig(p).toBuilder()
+                .perceptions(task.perceptions()).build(), cell), task, p.protocol(), seed);
+    }
+
+    /**
+     * The picture of one learnt planar arm of a sweep row: the row's experience run again, answered
+     * by the cell's exploitation, so that its subtitle's mean goal error is the row's.
+     *
+     * @param cell a planar cell of the sweep
+     * @param seed the row's seed
+     * @return the picture
+     * @throws IllegalArgumentException if the cell is not of the planar arm
+     */
+    public static ArmPictures.Picture picture(Cell cell, long seed) {
+        if (!planar(cell)) {
+            throw new IllegalArgumentException("the arm picture is of the planar arm, got --task "
+                    + ArmAxes.TASK.format(cell.get(ArmAxes.TASK)));
+        }
+        ArmExploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
+        String how = exploitation == ArmExploitation.PAPER ? "" : "; " + ArmAxes.EXPLOITATION.format(exploitation)
+                + " exploitation" + (cell.get(ArmAxes.ATTEMPTS) > 0 ? ", " + cell.get(ArmAxes.ATTEMPTS) + " attempts"
+                        : "");
+        DoubleFunction<String> subtitle = error -> ArmPictures.subtitle(cell.get(ArmAxes.JOINTS),
+                cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.TRAIN), error) + how;
+        if (jacobian(cell)) {
+            return JacobianSweepExperience.picture(cell, seed, subtitle);
+        }
+        if (exploitation == ArmExploitation.ORIGINAL) {
+            return OriginalSweepExperience.picture(cell, seed, subtitle);
+        }
+        ExperienceRun run = LearningExperience.runDetailed(experience(cell, seed), parameters(cell, seed));
+        return new ArmPictures.Picture(run.arm(), run.learner().snapshot(), run.trainingEndPoints(), run.goals(),
+                run.reachedPostures(), subtitle.apply(run.result().meanError()));
+    }
+
+    /**
+     * The spatial arm task of a cell: its joints and arm length, angles in centiradians, goals
+     * uniform in the reachable volume.
+     *
+     * @param cell a cell whose {@link ArmAxes#GOALS} is {@code area}
+     * @return the task
+     * @throws IllegalArgumentException if the joints are out of [3, 30] or the goals are not {@code area}
+     */
+    public static ArmTask spatialTask(Cell cell) {
+        if (cell.get(ArmAxes.GOALS) != GoalSampling.AREA) {
+            throw new IllegalArgumentException("--goals radius is for the planar arm only; the spatial arm's goals"
+                    + " are uniform in its reachable volume (--goals area)");
+        }
+        return ArmTask.spatial(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH), AngleUnit.CENTIRADIAN);
+    }
+
+    /**
+     * {@return the study of a name, or null for an unknown name (for {@link Merge})}
+     *
+     * @param runner runs one learning experience for the sweep
+     * @param chart draws the comparison's rows, or null
+     */
+    public static Function<String, Study> byName(ExperienceRunner runner, ResultWriter chart) {
+        return name -> switch (name) {
+            case SWEEP -> sweep(runner);
+            case COMPARE -> comparison(chart);
+            default -> null;
+        };
+    }
+
+    /**
+     * The parameters of one learning experience of a sweep cell.
+     *
+     * @param cell a cell of the sweep
+     * @param seed the experience's seed
+     * @return the parameters (validated by the arm package too)
+     * @throws IllegalArgumentException if the arm package rejects the configuration
+     */
+    public static ExperienceParameters parameters(Cell cell, long seed) {
+        return new ExperienceParameters(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH),
+                cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
+                cell.get(ArmAxes.ENDOGENOUS_WEIGHT), cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT),
+                cell.get(ArmAxes.GOALS), seed);
+    }
+
+    /**
+     * {@return its values under the sweep's metric names}
+     *
+     * @param r a learning experience's result
+     */
+    public static Measures measures(ExperienceResult r) {
+        double[] v = {r.meanError(), r.medianError(), r.stdError(), r.contexts(), r.endogenousKept(),
+            r.endogenousProposed(), r.meanNeighborhoodSize(), r.contextsCreated(), r.contextsDestroyed(),
+            r.extensions(), r.goodPredictions(), r.badPredictions(), r.failedFits(), r.learningSeconds(),
+            r.exploitationSeconds()};
+        Measures.Builder b = Measures.builder();
+        for (int i = 0; i < v.length; i++) {
+            b.put(SWEEP_METRICS.get(i).name(), v[i]);
+        }
+        return b.build();
+    }
+
+    /**
+     * {@return its values under the sweep's metric names, as {@link #measures(ExperienceResult)}}
+     *
+     * @param o an experience's outcome
+     */
+    public static Measures measures(ExperienceOutcome o) {
+        return measures(o.meanError(), o.medianError(), o.stdError(), o.learner(), o.learningSeconds(),
+                o.exploitationSeconds());
+    }
+
+    static Measures measures(double mean, double median, double std, LearnerStatistics s, double learningSeconds,
+            double exploitationSeconds) {
+        double[] v = {mean, median, std, s.contextsAlive(), s.endogenousKept(),
+            s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(), s.contextsDestroyed(),
+            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), learningSeconds,
+            exploitationSeconds};
+        Measures.Builder b = Measures.builder();
+        for (int i = 0; i < v.length; i++) {
+            b.put(SWEEP_METRICS.get(i).name(), v[i]);
+        }
+        return b.build();
+    }
+
+    /** {@return a grid builder of the sweep, every axis at its default (the paper's single values)} */
+    public static Grid.Builder sweepGrid() {
+        return Grid.builder(SWEEP_SCHEMA);
+    }
+
+    /**
+     * The paper's grid (§4): joints 2, 3, 6, 10, 20, 30; ρ 0.01 and 0.03; k_N 0, 2, ..., 16; the
+     * other axes at their defaults (ε 1, endogenous weight 0.1, 1000 learning and 200 exploitation
+     * cycles, goals uniform over the area).
+     *
+     * @return the grid of 108 cells
+     */
+    public static Grid paperGrid() {
+        return sweepGrid().values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+                .values(ArmAxes.PRECISION, List.of(0.01, 0.03))
+                .values(ArmAxes.NEIGHBORHOOD, Arrays.asList(0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0)).build();
+    }
+
+    /**
+     * {@return the paper's plan: its grid, {@value #PAPER_EPISODES} episodes per cell from seed 0}
+     *
+     * @param shard the part to run
+     */
+    public static Plan paperPlan(ShardSpec shard) {
+        return new Plan(paperGrid(), new SeedPlan(0, PAPER_EPISODES), shard);
+    }
+
+    /**
+     * {@return a grid builder of the comparison with its defaults: joints 2, 3, 6, 10, 20, 30, every
+     *     method, the other axes at their defaults}
+     */
+    public static Grid.Builder comparisonGrid() {
+        return Grid.builder(COMPARE_SCHEMA).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+                .values(ArmAxes.METHOD, DEFAULT_METHODS).values(ArmAxes.ATTEMPTS, COMPARE_ATTEMPT_COUNTS);
+    }
+}

@@ -1,0 +1,147 @@
+package io.github.cnl.studies;
+
+import io.github.cnl.core.SeededRandom;
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.MeanStd;
+import io.github.cnl.experiment.Measures;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.arm.GoalError;
+import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.InverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.ReachableZone;
+import io.github.cnl.tasks.arm.TrainingSet;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * The data of one experience of a comparison, the same for every method: the training postures and
+ * the goals. Both come from the experience seed by the streams of {@link LearningExperience}: the
+ * postures from {@code derive(seed, 1)} ({@link TrainingSet#forExperience}), the goals from
+ * {@code derive(seed, 2)}, drawn by {@link ReachableZone#sample} one after the other; so a learner
+ * trained on them scores exactly as {@code LearningExperience} with that seed.
+ *
+ * @param seed the experience's seed
+ * @param training the training postures and their end points
+ * @param goals the goals, at least one (an unmodifiable copy)
+ */
+record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals) {
+
+    /** The metric of the mean goal error, a fraction of the reachable diameter. */
+    public static final String MEAN_ERROR = "mean_error";
+    /** The metric of the median goal error. */
+    public static final String MEDIAN_ERROR = "median_error";
+    /** The metric of the goal errors' sample standard deviation within the experience. */
+    public static final String STD_ERROR = "std_error";
+    /** The metric of the training time, in seconds. */
+    public static final String TRAIN_S = "train_s";
+    /** The metric of the mean time of one answer, in milliseconds. */
+    public static final String QUERY_MS = "query_ms";
+
+    /**
+     * Checks and copies.
+     *
+     * @param seed the experience's seed
+     * @param training the training postures and their end points
+     * @param goals the goals, at least one (copied)
+     * @throws IllegalArgumentException if there is no goal
+     */
+    public ComparisonExperience {
+        Objects.requireNonNull(training, "training");
+        goals = List.copyOf(goals);
+        if (goals.isEmpty()) {
+            throw new IllegalArgumentException("goals must hold >= 1 goal, got 0");
+        }
+    }
+
+    /**
+     * The experience of the given seed.
+     *
+     * @param arm the arm
+     * @param seed the experience's seed
+     * @param trainingSize the number of training postures, &ge; 1
+     * @param goalCount the number of goals, &ge; 1
+     * @param sampling how goals are spread over the reachable zone
+     * @return the experience
+     * @throws IllegalArgumentException if a count is out of range
+     */
+    public static ComparisonExperience create(PlanarArm arm, long seed, int trainingSize, int goalCount,
+            GoalSampling sampling) {
+        Objects.requireNonNull(arm, "arm");
+        Objects.requireNonNull(sampling, "sampling");
+        if (goalCount < 1) {
+            throw new IllegalArgumentException("goalCount must be >= 1, got " + goalCount);
+        }
+        TrainingSet training = TrainingSet.forExperience(arm, trainingSize, seed);
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM));
+        ReachableZone zone = arm.reachableZone();
+        List<Point2> goals = new ArrayList<>(goalCount);
+        for (int i = 0; i < goalCount; i++) {
+            goals.add(zone.sample(sampling, rng));
+        }
+        return new ComparisonExperience(seed, training, goals);
+    }
+
+    /**
+     * The experience of a comparison's cell: its arm ({@link ArmAxes#JOINTS}, {@link ArmAxes#ARM_LENGTH}),
+     * {@link ArmAxes#TRAIN} postures and {@link ArmAxes#EXPLOIT} goals drawn by {@link ArmAxes#GOALS}.
+     *
+     * @param cell the cell
+     * @param seed the experience's seed
+     * @return the experience
+     */
+    public static ComparisonExperience of(Cell cell, long seed) {
+        PlanarArm arm = PlanarArm.equalSegments(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH));
+        return create(arm, seed, cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT), cell.get(ArmAxes.GOALS));
+    }
+
+    /** @return the arm of the experience */
+    public PlanarArm arm() {
+        return training.arm();
+    }
+
+    /**
+     * Trains a fresh model on the training set, asks it every goal and measures the goal errors E_T
+     * ({@link GoalError#normalized}) and the times.
+     *
+     * @param model an untrained model for this experience's arm
+     * @return {@value #MEAN_ERROR}, {@value #MEDIAN_ERROR}, {@value #STD_ERROR}, {@value #TRAIN_S} and
+     *     {@value #QUERY_MS}
+     * @throws IllegalStateException if the model answers a goal with the wrong number of angles
+     */
+    public Measures evaluate(InverseModel model) {
+        Objects.requireNonNull(model, "model");
+        PlanarArm arm = arm();
+        ReachableZone zone = arm.reachableZone();
+        long t0 = System.nanoTime();
+        model.train(training);
+        long t1 = System.nanoTime();
+        double[][] answers = new double[goals.size()][];
+        for (int i = 0; i < answers.length; i++) {
+            answers[i] = model.solve(goals.get(i));
+        }
+        long t2 = System.nanoTime();
+        double[] errors = new double[answers.length];
+        for (int i = 0; i < answers.length; i++) {
+            if (answers[i] == null || answers[i].length != arm.joints()) {
+                throw new IllegalStateException(model.name() + " must answer " + arm.joints()
+                        + " angles, got " + (answers[i] == null ? "null" : answers[i].length));
+            }
+            errors[i] = GoalError.normalized(goals.get(i), arm.endEffector(answers[i]), zone);
+        }
+        MeanStd summary = MeanStd.of(errors);
+        return Measures.builder().put(MEAN_ERROR, summary.mean()).put(MEDIAN_ERROR, median(errors))
+                .put(STD_ERROR, summary.std()).put(TRAIN_S, (t1 - t0) * 1e-9)
+                .put(QUERY_MS, (t2 - t1) * 1e-6 / answers.length).build();
+    }
+
+    private static double median(double[] values) {
+        double[] sorted = values.clone();
+        Arrays.sort(sorted);
+        int n = sorted.length;
+        return n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+    }
+}

@@ -1,0 +1,181 @@
+package io.github.cnl.studies;
+
+import io.github.cnl.core.SeededRandom;
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.MeanStd;
+import io.github.cnl.experiment.Measures;
+import io.github.cnl.reach.ClosedLoop;
+import io.github.cnl.reach.ForwardModel;
+import io.github.cnl.reach.JacobianExploitation;
+import io.github.cnl.reach.ReachResult;
+import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.ReachableSet;
+import io.github.cnl.reach.Reacher;
+import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.VectorSource;
+import io.github.cnl.tasks.arm.ArmKinematics;
+import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.LearnerInverseModel;
+import io.github.cnl.tasks.arm.PlanarArm;
+import io.github.cnl.tasks.arm.Point2;
+import io.github.cnl.tasks.arm.TrainingSet;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.function.DoubleFunction;
+
+/**
+ * A sweep experience exploited through learnt Jacobians ({@link ArmExploitation#JACOBIAN}), on the
+ * planar or the spatial arm: the postures and goals of the paper's experience of the same seed (for
+ * the planar arm {@link ComparisonExperience#of}, for the spatial arm the streams of
+ * {@link Experience}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
+ * learnt by a {@link Reacher} whose forward model is seeded from stream {@value #FORWARD_STREAM} of
+ * the experience seed and whose inverse learner is the paper's with the cell's parameters (seeded as
+ * the paper's learner of that experience); with {@link ArmAxes#ATTEMPTS} 0 each goal is answered by
+ * the open loop and nothing is executed, with k &ge; 1 it is reached by the closed loop in k
+ * executions, each learnt. The error is the answer's (the best landing's after the last attempt), over
+ * the reach diameter; the learner's counts are the inverse learner's.
+ */
+final class JacobianSweepExperience {
+
+    /** The stream of the experience seed the forward model's learner is seeded from. */
+    static final long FORWARD_STREAM = 4;
+
+    private JacobianSweepExperience() {
+    }
+
+    /**
+     * @param cell a sweep cell, planar or spatial
+     * @param seed the experience's seed
+     * @return its values under the sweep's metric names
+     * @throws IllegalArgumentException if the cell does not make a valid experience
+     */
+    static Measures run(Cell cell, long seed) {
+        return answer(cell, seed).measures;
+    }
+
+    /**
+     * The picture of a planar cell's experience: its inverse learner's contexts and the postures
+     * answered (the best executed posture of the closed loop).
+     *
+     * @param cell a planar sweep cell
+     * @param seed the experience's seed
+     * @param subtitle the picture's subtitle, given the experience's mean goal error
+     * @return the picture
+     */
+    static ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
+        Answered a = answer(cell, seed);
+        PlanarArm arm = (PlanarArm) a.data.arm;
+        List<Point2> ends = new ArrayList<>();
+        for (double[] p : a.data.postures) {
+            ends.add(arm.endEffector(p));
+        }
+        List<Point2> goals = new ArrayList<>();
+        for (double[] g : a.data.goals) {
+            goals.add(new Point2(g[0], g[1]));
+        }
+        return new ArmPictures.Picture(arm, a.reacher.inverseLearner().orElseThrow().snapshot(), ends, goals,
+                a.postures, subtitle.apply(a.measures.get("mean_error")));
+    }
+
+    private static Answered answer(Cell cell, long seed) {
+        Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
+        ArmKinematics arm = data.arm;
+        Reacher reacher = reacher(cell, arm, seed);
+        long t0 = System.nanoTime();
+        for (double[] p : data.postures) {
+            reacher.learn(p, arm.position(p));
+        }
+        long t1 = System.nanoTime();
+        ReachableSet reachable = ReachableSet.of(arm);
+        double[] errors = new double[data.goals.size()];
+        List<double[]> postures = new ArrayList<>(errors.length);
+        if (cell.get(ArmAxes.ATTEMPTS) == 0) {
+            JacobianExploitation open = reacher.openLoop();
+            for (int i = 0; i < errors.length; i++) {
+                double[] goal = data.goals.get(i);
+                double[] posture = open.solve(goal);
+                postures.add(posture);
+                errors[i] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / reachable.diameter();
+            }
+        } else {
+            ClosedLoop loop = reacher.closedLoop(arm::position, reachable);
+            for (int i = 0; i < errors.length; i++) {
+                ReachResult result = loop.reach(data.goals.get(i));
+                postures.add(result.posture());
+                errors[i] = result.finalError();
+            }
+        }
+        long t2 = System.nanoTime();
+        MeanStd summary = MeanStd.of(errors);
+        return new Answered(data, reacher, postures, ArmStudies.measures(summary.mean(), median(errors),
+                summary.std(), reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9,
+                (t2 - t1) * 1e-9));
+    }
+
+    /** A cell's experience answered: its data, its reacher, the postures answered and the measures. */
+    private record Answered(Data data, Reacher reacher, List<double[]> postures, Measures measures) {
+    }
+
+    /**
+     * @param cell a sweep cell
+     * @param arm its arm
+     * @param seed the experience's seed
+     * @return the cell's reacher: the forward model seeded from stream {@value #FORWARD_STREAM} with
+     *     the cell's k_N ({@link ArmAxes#NEIGHBORHOOD}: it is the answering learner's), the
+     *     paper's inverse learner with the cell's parameters, both with the cell's learner options
+     *     ({@link ArmAxes#UPDATE_WEIGHTING}, {@link ArmAxes#NEIGHBORHOOD_CAP}), and
+     *     {@link ArmAxes#ATTEMPTS} attempts (at least 1: the open loop reads none)
+     */
+    static Reacher reacher(Cell cell, ArmKinematics arm, long seed) {
+        LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
+                cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
+                LearnerInverseModel.learnerSeed(seed));
+        return ReachingInverseModel.builder(arm.joints(), arm.taskDimension(), seed, cell)
+                .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM))
+                        .withNeighborhoodMultiplier(cell.get(ArmAxes.NEIGHBORHOOD)))
+                .inverseLearner(inverse)
+                .reach(ReachSettings.builder().attempts(Math.max(1, cell.get(ArmAxes.ATTEMPTS))).build()).build();
+    }
+
+    private static Data planar(Cell cell, long seed) {
+        ComparisonExperience experience = ComparisonExperience.of(cell, seed);
+        TrainingSet training = experience.training();
+        List<double[]> postures = new ArrayList<>(training.size());
+        for (int i = 0; i < training.size(); i++) {
+            postures.add(training.posture(i));
+        }
+        List<double[]> goals = new ArrayList<>(experience.goals().size());
+        for (Point2 g : experience.goals()) {
+            goals.add(new double[] {g.x(), g.y()});
+        }
+        return new Data(experience.arm(), postures, goals);
+    }
+
+    private static Data spatial(Cell cell, long seed) {
+        ArmTask task = ArmStudies.spatialTask(cell);
+        VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
+                Experience.EXPLORATION_STREAM)));
+        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
+        List<double[]> postures = new ArrayList<>();
+        for (int i = 0; i < cell.get(ArmAxes.TRAIN); i++) {
+            postures.add(exploration.next());
+        }
+        List<double[]> goals = new ArrayList<>();
+        for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
+            goals.add(goalSource.next());
+        }
+        return new Data(task.arm(), postures, goals);
+    }
+
+    /** The arm, the training postures and the goals of one experience. */
+    private record Data(ArmKinematics arm, List<double[]> postures, List<double[]> goals) {
+    }
+
+    private static double median(double[] values) {
+        double[] s = values.clone();
+        Arrays.sort(s);
+        int n = s.length;
+        return n % 2 == 1 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+    }
+}

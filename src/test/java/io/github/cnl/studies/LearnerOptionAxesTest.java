@@ -1,0 +1,145 @@
+package io.github.cnl.studies;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.experiment.Cell;
+import io.github.cnl.experiment.Grid;
+import io.github.cnl.experiment.Measures;
+import io.github.cnl.experiment.Metric;
+import io.github.cnl.experiment.SeedPlan;
+import io.github.cnl.experiment.Study;
+import io.github.cnl.reach.Reacher;
+import io.github.cnl.tasks.arm.PlanarArm;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The update's weighting and the neighbourhood cap as settings of a sweep: out of the seed, into the learner. */
+class LearnerOptionAxesTest {
+
+    private static final SeedPlan SEEDS = new SeedPlan(21, 2);
+
+    private static Grid.Builder grid() {
+        return ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 2).value(ArmAxes.NEIGHBORHOOD, 8.0)
+                .value(ArmAxes.TRAIN, 150).value(ArmAxes.EXPLOIT, 20);
+    }
+
+    private static Cell cell(Grid.Builder grid) {
+        return grid.build().cells().get(0);
+    }
+
+    @Test
+    void theDefaults_areThePapersLearnerAndRunAsBefore() {
+        Cell c = cell(grid());
+        assertFalse(ArmStudies.learnerOptions(c));
+        long seed = SEEDS.seed(c, 0);
+        assertEquals(LearningExperience.learnerConfig(ArmStudies.parameters(c, seed)),
+                ArmStudies.experience(c, seed).learner());
+        assertEquals("artificial", grid().build().text(ArmAxes.UPDATE_WEIGHTING));
+    }
+
+    @Test
+    void thePlanarRunnerAndTheTaskGenericExperience_giveTheSameRow() {
+        // a cell with learner options runs the task-generic experience, a paper cell the planar
+        // runner: the same values at the defaults make their rows comparable, pair by pair
+        for (double kN : new double[] {0, 8}) {
+            Cell c = cell(grid().value(ArmAxes.JOINTS, 3).value(ArmAxes.NEIGHBORHOOD, kN));
+            long seed = SEEDS.seed(c, 1);
+            Measures planar = ArmStudies.measures(LearningExperience.run(ArmStudies.parameters(c, seed)));
+            Measures generic = ArmStudies.measures(ArmStudies.experience(c, seed).run());
+            for (Metric m : ArmStudies.SWEEP_METRICS) {
+                if (!m.name().endsWith("_s")) {
+                    assertEquals(planar.get(m.name()), generic.get(m.name()), m.name() + " at k_N " + kN);
+                }
+            }
+        }
+    }
+
+    @Test
+    void options_reachTheLearner_butNotTheSeed() {
+        Cell paper = cell(grid());
+        Cell options = cell(grid().value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
+                .value(ArmAxes.NEIGHBORHOOD_CAP, 5));
+        assertTrue(ArmStudies.learnerOptions(options));
+        long seed = SEEDS.seed(options, 1);
+        assertEquals(SEEDS.seed(paper, 1), seed, "a paired comparison: the same postures and goals");
+        var config = ArmStudies.experience(options, seed).learner();
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
+        assertEquals(5, config.neighborhoodCap());
+        Measures m = ArmStudies.sweep(p -> {
+            throw new AssertionError("a cell with learner options runs its own experience");
+        }).function().run(options, seed);
+        assertEquals(ArmStudies.experience(options, seed).run().meanError(), m.get("mean_error"));
+        assertNotEquals(ArmStudies.experience(paper, seed).run().meanError(), m.get("mean_error"));
+    }
+
+    @Test
+    void aComparisonsLearners_takeTheOptions() {
+        Cell c = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2)
+                .value(ArmAxes.METHOD, ComparisonMethod.LEARNER_WITHOUT_COOPERATION)
+                .value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS).value(ArmAxes.NEIGHBORHOOD_CAP, 7)
+                .build().cells().get(0);
+        var model = (io.github.cnl.tasks.arm.LearnerInverseModel) c.get(ArmAxes.METHOD)
+                .create(c, io.github.cnl.tasks.arm.PlanarArm.equalSegments(2, 50), 3);
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, model.config().updateWeighting());
+        assertEquals(7, model.config().neighborhoodCap());
+    }
+
+    @Test
+    void theWeightingIsWrittenArtificialOrRows() {
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, ArmAxes.UPDATE_WEIGHTING.parse("rows"));
+        assertEquals(UpdateWeighting.ARTIFICIAL_SITUATIONS, ArmAxes.UPDATE_WEIGHTING.parse("artificial"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ArmAxes.UPDATE_WEIGHTING.parse("weights"));
+        assertTrue(e.getMessage().contains("artificial or rows"), e.getMessage());
+    }
+
+    @Test
+    void aNegativeCap_isRefused() {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ArmAxes.NEIGHBORHOOD_CAP.parse("-1"));
+        assertTrue(e.getMessage().contains("neighborhood"), e.getMessage());
+    }
+
+    @Test
+    void jacobianExploitation_givesTheOptionsToBothOfItsLearners_andChangesItsRows() {
+        Grid.Builder jacobian = grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN);
+        Cell options = cell(jacobian.value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
+                .value(ArmAxes.NEIGHBORHOOD_CAP, 1));
+        Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN));
+        Study sweep = ArmStudies.sweep(ExperienceRunner.learning());
+        sweep.function().check(options);
+        Reacher reacher = JacobianSweepExperience.reacher(options, PlanarArm.equalSegments(2, 50), 5);
+        for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),
+                reacher.inverseLearner().orElseThrow().config())) {
+            assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
+            assertEquals(1, config.neighborhoodCap());
+        }
+        Reacher plain = JacobianSweepExperience.reacher(paper, PlanarArm.equalSegments(2, 50), 5);
+        assertEquals(LearnerConfig.NO_NEIGHBORHOOD_CAP, plain.forwardModel().orElseThrow().config().neighborhoodCap());
+        long seed = SEEDS.seed(options, 0);
+        assertEquals(SEEDS.seed(paper, 0), seed, "a paired comparison: the same postures and goals");
+        assertNotEquals(sweep.function().run(paper, seed).get("mean_error"),
+                sweep.function().run(options, seed).get("mean_error"));
+    }
+
+    @Test
+    void aComparisonsJacobianMethods_learnTheirForwardModelWithTheOptions() {
+        for (ComparisonMethod method : List.of(ComparisonMethod.JACOBIAN, ComparisonMethod.CLOSED_LOOP)) {
+            Grid.Builder grid = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2).value(ArmAxes.METHOD, method)
+                    .value(ArmAxes.NEIGHBORHOOD_CAP, 3);
+            if (method.executes()) {
+                grid.value(ArmAxes.ATTEMPTS, 2);
+            }
+            Cell c = grid.build().cells().get(0);
+            ArmStudies.comparison(null).function().check(c);
+            Reacher reacher = ReachingInverseModel.reacher(2, 2, c.get(ArmAxes.ATTEMPTS), 3, c);
+            assertEquals(3, reacher.forwardModel().orElseThrow().config().neighborhoodCap(), method.csvName());
+        }
+    }
+}
