@@ -14,7 +14,8 @@ import java.util.Objects;
  *   <li>the next attempt starts from the best observed posture so far (the start included: its
  *       position is data), with the start's Jacobian corrected by the least-change multi-secant
  *       update through every observation of this goal relative to that posture
- *       (exact through each), the same damped step, and the same shrink except that only the part
+ *       (exact through each in the limit of short steps, each weighed against its chord's
+ *       curvature: {@link SecantCorrection}), the same damped step, and the same shrink except that only the part
  *       of the step outside the span of the observed displacements is uncertain: along those the
  *       corrected Jacobian is fixed by the observations;</li>
  *   <li>the loop stops after A executions, or once a landing is within the tolerance.</li>
@@ -162,7 +163,8 @@ public final class ClosedLoop {
             double cap) {
         boolean exact = plan.jacobian().support() == 0;
         LocalJacobian prior = exact ? exploitation.jacobians().at(postures.get(base)) : plan.jacobian();
-        double[][] jacobian = exact ? prior.view() : SecantCorrection.corrected(prior.view(), postures, positions, base);
+        double[][] jacobian = exact ? prior.view() : SecantCorrection.corrected(prior.view(), postures, positions, base,
+                prior.support());
         double[] basePosition = positions.get(base);
         double[] error = new double[d];
         for (int c = 0; c < d; c++) {

@@ -9,17 +9,30 @@ import java.util.List;
  * of smallest Frobenius norm with (J + C) Δθ<sub>i</sub> = Δx<sub>i</sub> for every observation
  * (Δ relative to the base): C = (ΔX − J ΔΘ) ΔΘ⁺. The corrected linear model is exact through each
  * observation while they are at most n and independent, and their least-squares fit beyond.
- * A relative 1e-12 of the Gram matrix's trace is added to its diagonal, so that nearly repeated
- * steps do not blow it up.
+ *
+ * <p>With a prior of support s (the joint-space radius of the data it was made of), an observation
+ * is a chord, not a tangent: it misses the base's Jacobian by the curvature over its length
+ * ℓ<sub>i</sub> = |Δθ<sub>i</sub>|. The correction then minimises
+ * |C|² + Σ<sub>i</sub> |(J + C) Δθ<sub>i</sub> − Δx<sub>i</sub>|² s² / (κ² ℓ<sub>i</sub>⁴)
+ * (κ = {@value #CURVATURE}: the chord's error grows as ℓ², the prior's as s), that is
+ * C = R (ΔΘᵀΔΘ + D)⁻¹ ΔΘᵀ with D = diag(κ² ℓ<sub>i</sub>⁴ / s²): still exact in the limit of short
+ * steps, but steps that are nearly dependent (the damped steps of a d-dimensional task all lie near
+ * the d-dimensional row space of the Jacobian) can no longer blow the correction up by fitting
+ * their curvature through their tiny independent parts. A relative 1e-12 of the Gram matrix's
+ * trace is added to its diagonal too, so that nearly repeated steps stay solvable.
  */
 final class SecantCorrection {
 
     private static final double RELATIVE_REGULARISATION = 1e-12;
+    /** κ, per radian: how far a chord's slope is taken to be off the tangent's, relative to the prior's error. */
+    static final double CURVATURE = 0.01;
 
     private SecantCorrection() {
     }
 
     /**
+     * The correction of a prior of unbounded support: exact through every observation (D = 0).
+     *
      * @param prior J, d × n (not modified)
      * @param postures the observed postures (the base's own may be among them: it is skipped)
      * @param positions their observed positions, in the same order
@@ -27,11 +40,27 @@ final class SecantCorrection {
      * @return a new matrix J + C
      */
     static double[][] corrected(double[][] prior, List<double[]> postures, List<double[]> positions, int base) {
+        return corrected(prior, postures, positions, base, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * @param prior J, d × n (not modified)
+     * @param postures the observed postures (the base's own may be among them: it is skipped)
+     * @param positions their observed positions, in the same order
+     * @param base the index of the base among them
+     * @param support s &gt; 0, the prior's support in radians (+∞: exact through every observation)
+     * @return a new matrix J + C
+     */
+    static double[][] corrected(double[][] prior, List<double[]> postures, List<double[]> positions, int base,
+            double support) {
         int d = prior.length;
         int n = prior[0].length;
         double[] basePosture = postures.get(base);
         double[] basePosition = positions.get(base);
         int m = postures.size() - 1;
+        if (!(support > 0)) {
+            throw new IllegalArgumentException("support must be > 0, got " + support);
+        }
         double[][] result = new double[d][];
         for (int a = 0; a < d; a++) {
             result[a] = prior[a].clone();
@@ -57,8 +86,8 @@ final class SecantCorrection {
             }
             row++;
         }
-        if (m <= n) {
-            correctFromObservationSide(dt, residual, result);
+        if (m <= n || support < Double.POSITIVE_INFINITY) {
+            correctFromObservationSide(dt, residual, result, support);
         } else {
             correctFromJointSide(dt, residual, result);
         }
@@ -116,8 +145,9 @@ final class SecantCorrection {
         return u;
     }
 
-    /** C = R (ΔΘᵀΔΘ)⁻¹ ΔΘᵀ through the m × m Gram matrix. */
-    private static void correctFromObservationSide(double[][] dt, double[][] residual, double[][] result) {
+    /** C = R (ΔΘᵀΔΘ + D)⁻¹ ΔΘᵀ through the m × m Gram matrix. */
+    private static void correctFromObservationSide(double[][] dt, double[][] residual, double[][] result,
+            double support) {
         int m = dt.length;
         int n = dt[0].length;
         int d = result.length;
@@ -136,8 +166,10 @@ final class SecantCorrection {
         if (!(trace > 0)) {
             return;
         }
+        double chord = support < Double.POSITIVE_INFINITY ? CURVATURE * CURVATURE / (support * support) : 0;
         for (int i = 0; i < m; i++) {
-            gram[i][i] += RELATIVE_REGULARISATION * trace;
+            double squaredLength = gram[i][i];
+            gram[i][i] += RELATIVE_REGULARISATION * trace + chord * squaredLength * squaredLength;
         }
         double[][] y = new double[d][m];
         for (int a = 0; a < d; a++) {

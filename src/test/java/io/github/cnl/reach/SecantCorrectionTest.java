@@ -1,6 +1,7 @@
 package io.github.cnl.reach;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
 import java.util.ArrayList;
@@ -72,6 +73,61 @@ class SecantCorrectionTest {
                 }
             }
         }
+    }
+
+    @Property(tries = 40, seed = "918")
+    void aPriorsSupport_keepsNearlyDependentCurvedChordsFromBlowingTheCorrectionUp(
+            @ForAll @IntRange(min = 4, max = 8) int n, @ForAll long seed) {
+        // x = A θ + ½ θᵀ H θ per coordinate: steps along nearly one direction, each with a tiny
+        // independent part, whose chords disagree through the curvature.
+        SeededRandom rng = new SeededRandom(seed);
+        int d = 2;
+        double[][] a = random(rng, d, n);
+        double[][][] h = new double[d][][];
+        for (int c = 0; c < d; c++) {
+            h[c] = random(rng, n, n);
+        }
+        double[] direction = new double[n];
+        for (int j = 0; j < n; j++) {
+            direction[j] = rng.nextGaussian();
+        }
+        List<double[]> postures = new ArrayList<>();
+        List<double[]> positions = new ArrayList<>();
+        postures.add(new double[n]);
+        positions.add(new double[d]);
+        for (int i = 0; i < 4; i++) {
+            double length = 0.05 * (i + 1);
+            double[] t = new double[n];
+            for (int j = 0; j < n; j++) {
+                t[j] = length * direction[j] + 1e-6 * rng.nextGaussian();
+            }
+            double[] x = new double[d];
+            for (int c = 0; c < d; c++) {
+                for (int j = 0; j < n; j++) {
+                    x[c] += a[c][j] * t[j];
+                    for (int k = 0; k < n; k++) {
+                        x[c] += 0.5 * h[c][j][k] * t[j] * t[k];
+                    }
+                }
+            }
+            postures.add(t);
+            positions.add(x);
+        }
+        double[][] exact = SecantCorrection.corrected(a, postures, positions, 0);
+        double[][] weighed = SecantCorrection.corrected(a, postures, positions, 0, 1.0);
+        double scale = frobenius(a, new double[d][n]);
+        assertTrue(frobenius(exact, a) > 100 * scale, "without a support the chords' curvature blows the correction up");
+        assertTrue(frobenius(weighed, a) < scale, "with one it stays of the Jacobian's size: " + frobenius(weighed, a));
+    }
+
+    private static double frobenius(double[][] x, double[][] y) {
+        double s = 0;
+        for (int i = 0; i < x.length; i++) {
+            for (int j = 0; j < x[0].length; j++) {
+                s += (x[i][j] - y[i][j]) * (x[i][j] - y[i][j]);
+            }
+        }
+        return Math.sqrt(s);
     }
 
     private static double[][] random(SeededRandom rng, int rows, int cols) {
