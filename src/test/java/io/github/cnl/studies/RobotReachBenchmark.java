@@ -7,6 +7,7 @@ import io.github.cnl.reach.ReachResult;
 import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableShell;
 import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.TestChains;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.JointLimits;
@@ -17,12 +18,15 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * A plain benchmark harness (not a test), one thread, on the bundled robots: the forward kinematics'
+ * A plain benchmark harness (not a test), one thread, on the bundled robots (and the tests' own,
+ * {@link TestChains}, by name): the forward kinematics'
  * time per posture, the exact-model damped least squares within the joint limits
  * ({@link KinematicDampedLeastSquares}, started from the stored posture whose tip is nearest to the
  * goal), and the closed loop of learnt Jacobians within the limits from N stored postures (the share
  * of goals within 1 mm after 5, 10 and 20 executions). Postures are drawn uniformly within the limits,
- * goals are the tips of fresh postures drawn the same way.
+ * goals are the tips of fresh postures drawn the same way. The open loop's time per goal is measured
+ * on goals of their own, before the closed loop learns anything; the closed loop's includes its
+ * learning of every execution and stops at a goal once a landing is within 10 µm.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java
  * -Dexec.mainClass=io.github.cnl.studies.RobotReachBenchmark -Dexec.classpathScope=test}; options:
@@ -41,7 +45,7 @@ public final class RobotReachBenchmark {
         List<String> names = List.of(System.getProperty("robots.names", "iiwa14,panda,ur5e").split(","));
         List<String> parts = List.of(System.getProperty("robots.parts", "fk,dls,loop").split(","));
         for (String name : names) {
-            ChainTask task = ChainTask.bundled(name, null);
+            ChainTask task = TestChains.NAMES.contains(name) ? TestChains.task(name) : ChainTask.bundled(name, null);
             if (parts.contains("fk")) {
                 forwardKinematics(task);
             }
@@ -163,6 +167,19 @@ public final class RobotReachBenchmark {
             inside[0] &= limits.contains(q);
             return chain.position(q);
         }, new ReachableShell(3, 0, chain.totalLength()));
+        VectorSource openGoals = task.goals(new SeededRandom(SeededRandom.derive(seed, 3)));
+        double[][] open = new double[goals][];
+        for (int g = 0; g < goals; g++) {
+            open[g] = openGoals.next();
+        }
+        double openSink = 0;
+        long o0 = System.nanoTime();
+        for (int round = 0; round < 3; round++) {
+            for (double[] goal : open) {
+                openSink += reacher.openLoop().solve(goal)[0];
+            }
+        }
+        long o1 = System.nanoTime();
         VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, 2)));
         int[] ks = {1, 2, 3, 5, 10, 20};
         double[][] after = new double[ks.length][goals];
@@ -185,9 +202,11 @@ public final class RobotReachBenchmark {
                     100 * rates.solved1mm(), 100 * rates.solved5mm(), rates.medianErrorM()));
         }
         System.out.printf(Locale.ROOT, "%s: closed loop (%s Jacobians, lambda %.3g, r0 %.3g, K %d) from %d postures, %d goals,"
-                + " within 1 mm / 5 mm after k executions:%s; learning %.1f s, %.2f ms per goal, all within limits: %s%n",
+                + " within 1 mm / 5 mm after k executions:%s; learning %.1f s, open loop %.3f ms per goal (%s),"
+                + " closed loop %.2f ms per goal, all within limits: %s%n",
                 chain.robot(), provider, settings.damping(), settings.errorScale(), settings.candidates(), count, done, s,
-                (l1 - l0) / 1e9, (t1 - t0) / 1e6 / done, inside[0]);
+                (l1 - l0) / 1e9, (o1 - o0) / 1e6 / (3.0 * goals), Double.isFinite(openSink) ? "ok" : "-",
+                (t1 - t0) / 1e6 / done, inside[0]);
     }
 
     private static double share(double[] errors, double within) {
