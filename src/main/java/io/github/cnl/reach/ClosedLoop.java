@@ -37,6 +37,11 @@ public final class ClosedLoop {
     private final int d;
     private final DampedStep damped;
 
+    /** The factor the damping of a learnt Jacobian's step is divided by after a step that improved, multiplied by after one that did not. */
+    static final double DAMPING_FACTOR = 3;
+    /** The smallest fraction of λ the damping of a learnt Jacobian's step is brought down to. */
+    static final double DAMPING_FLOOR = 1e-3;
+
     /**
      * @param exploitation the open loop, whose store, provider and settings (attempts included) the
      *     loop uses
@@ -103,15 +108,21 @@ public final class ClosedLoop {
         int bestIndex = -1;
         int executions = 0;
         boolean exact = plan.jacobian().support() == 0;
+        double nu = 1;
         for (int k = 0; k < attempts; k++) {
             int base = k == 0 ? 0 : nearest(goal, positions);
-            double[] posture = k == 0 ? plan.posture() : nextPosture(plan, goal, postures, positions, base, caps.get(base));
+            double[] posture = k == 0 ? plan.posture()
+                    : nextPosture(plan, goal, postures, positions, base, caps.get(base), nu * settings.damping());
             double[] landed = observe(posture);
             executions++;
             postures.add(posture);
             positions.add(landed);
             caps.add(Double.POSITIVE_INFINITY);
             double distance = Vectors.distance(goal, landed);
+            if (k > 0 && !exact) {
+                nu = distance < Vectors.distance(goal, positions.get(base)) ? Math.max(DAMPING_FLOOR, nu / DAMPING_FACTOR)
+                        : Math.min(1, nu * DAMPING_FACTOR);
+            }
             if (exact && distance >= Vectors.distance(goal, positions.get(base))) {
                 double[] step = new double[n];
                 JointSpace.difference(posture, postures.get(base), step);
@@ -160,7 +171,7 @@ public final class ClosedLoop {
     }
 
     private double[] nextPosture(ReachPlan plan, double[] goal, List<double[]> postures, List<double[]> positions, int base,
-            double cap) {
+            double cap, double damping) {
         boolean exact = plan.jacobian().support() == 0;
         LocalJacobian prior = exact ? exploitation.jacobians().at(postures.get(base)) : plan.jacobian();
         double[][] jacobian = exact ? prior.view() : SecantCorrection.corrected(prior.view(), postures, positions, base,
@@ -171,7 +182,7 @@ public final class ClosedLoop {
             error[c] = goal[c] - basePosition[c];
         }
         double[] step = new double[n];
-        exploitation.dampedStep(damped, jacobian, error, postures.get(base), step);
+        exploitation.dampedStep(damped, jacobian, error, exact ? settings.damping() : damping, postures.get(base), step);
         double[] uncertain = SecantCorrection.unobserved(step, postures, base);
         DampedStep.shrink(jacobian, error, prior.support() / settings.errorScale(), step, uncertain);
         double length = Vectors.norm(step);

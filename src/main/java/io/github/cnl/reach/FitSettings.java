@@ -19,6 +19,13 @@ public record FitSettings(int neighbours, double bandwidth, double ridge) {
     public static final FitSettings DEFAULT = new FitSettings(16, 0.5, 1e-3);
 
     /**
+     * The default of a fit over the stored situations ({@link Reacher.JacobianSource#SAMPLES}): 64
+     * points, the same width and ridge (docs/SPECIFICATION.md §14 says why more points than over
+     * contexts).
+     */
+    public static final FitSettings SAMPLES_DEFAULT = new FitSettings(64, 0.5, 1e-3);
+
+    /**
      * Validates the values.
      *
      * @param neighbours how many of the nearest take part, &ge; 2

@@ -39,14 +39,17 @@ public final class Reacher implements ObservationLearner {
         this.forward = b.source == JacobianSource.CONTEXTS
                 ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null;
         this.inverse = b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options);
-        this.jacobians = forward != null ? new ContextJacobian(forward, b.fit, ContextJacobian.Pooling.CENTRES)
-                : new SampleJacobian(store, b.fit);
+        FitSettings fit = b.fit != null ? b.fit
+                : b.source == JacobianSource.SAMPLES ? FitSettings.SAMPLES_DEFAULT : FitSettings.DEFAULT;
+        this.jacobians = forward != null ? new ContextJacobian(forward, fit, ContextJacobian.Pooling.CENTRES)
+                : new SampleJacobian(store, fit);
         this.exploitation = new JacobianExploitation(store, jacobians, b.reach, b.limits);
     }
 
     /**
      * {@return a builder with the defaults: Jacobians from the contexts of a forward model with {@link
-     * ForwardModel.Settings#defaults(long) its defaults} (seed 0), {@link FitSettings#DEFAULT}, {@link
+     * ForwardModel.Settings#defaults(long) its defaults} (seed 0), {@link FitSettings#DEFAULT} (with {@link
+     * JacobianSource#SAMPLES}: {@link FitSettings#SAMPLES_DEFAULT}), {@link
      * ReachSettings}' defaults and no inverse learner}
      *
      * @param joints the number of joints n, &ge; 1 (&ge; 2 with an inverse learner)
@@ -131,7 +134,7 @@ public final class Reacher implements ObservationLearner {
         private JacobianSource source = JacobianSource.CONTEXTS;
         private ForwardModel.Settings forward = ForwardModel.Settings.defaults(0);
         private LearnerInverseModel.Parameters inverse;
-        private FitSettings fit = FitSettings.DEFAULT;
+        private FitSettings fit;
         private ReachSettings reach = ReachSettings.builder().build();
         private UnaryOperator<LearnerConfig> options = UnaryOperator.identity();
         private JointLimits limits;
@@ -199,7 +202,8 @@ public final class Reacher implements ObservationLearner {
         /**
          * {@return this builder}
          *
-         * @param settings how the local Jacobians are fitted
+         * @param settings how the local Jacobians are fitted (default: {@link FitSettings#DEFAULT} over the
+         *     contexts, {@link FitSettings#SAMPLES_DEFAULT} over the stored situations)
          */
         public Builder fit(FitSettings settings) {
             this.fit = Objects.requireNonNull(settings, "settings");
