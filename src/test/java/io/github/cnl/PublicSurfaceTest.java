@@ -62,7 +62,7 @@ class PublicSurfaceTest {
             "tasks.arm.TrainingSet", "tasks.arm.InverseModel", "tasks.arm.LearnerInverseModel",
             "tasks.arm.LearnerInverseModel$Parameters", "tasks.arm.AnswerRule",
             "tasks.arm.NearestNeighborInverseModel", "tasks.arm.DampedLeastSquaresInverseModel",
-            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.JointLimits",
+            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.JointLimits", "tasks.arm.KinematicTask",
             // robots read from URDF descriptions
             "tasks.chain.UrdfRobot", "tasks.chain.KinematicChain", "tasks.chain.JointType", "tasks.chain.UrdfException",
             "tasks.chain.ChainTask", "tasks.chain.SolveRates",
@@ -94,7 +94,7 @@ class PublicSurfaceTest {
     private static final Set<String> APPLICATION = Set.of(
            "cli.Cli", "cli.DemoCommand", "cli.ExecutionOptions", "cli.SweepExecution", "experiment.Axis",
             "experiment.Cell", "experiment.CellSummary", "experiment.Columns", "experiment.CsvTable",
-            "experiment.DirectoryLock", "experiment.ExperienceFunction", "experiment.ExperienceKey",
+            "experiment.DirectoryLock", "experiment.FileErrors", "experiment.ExperienceFunction", "experiment.ExperienceKey",
             "experiment.Grid", "experiment.Grid$Builder", "experiment.ListOption", "experiment.MeanStd",
             "experiment.Measures", "experiment.Measures$Builder", "experiment.Merge", "experiment.Merge$Outcome",
             "experiment.Metric", "experiment.Metric$Kind", "experiment.OutputDirectory", "experiment.OutputPaths",
@@ -108,7 +108,7 @@ class PublicSurfaceTest {
             "figures.ComparisonRow", "figures.ConfidenceRange", "figures.ContextProjectionFigure",
             "figures.FigureWriter", "figures.PaperFigures", "figures.SnapshotCsv", "figures.SpatialArmFigure",
             "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmExploitation", "studies.ArmPictures",
-            "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.ArmTaskKind", "studies.BestNeighborhoods",
+            "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.RobotFiles", "studies.ArmTaskKind", "studies.BestNeighborhoods",
             "studies.ComparisonMethod", "studies.ExperienceBudget", "studies.ExperienceParameters",
             "studies.ExperienceParameters$Builder", "studies.ExperienceResult", "studies.ExperienceRun",
             "studies.ExperienceRunner", "studies.LearningExperience");

@@ -4,7 +4,9 @@ import io.github.cnl.experiment.Axis;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Schema;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Model.OptionSpec;
 
@@ -38,6 +40,17 @@ final class AxisOptions {
         /** @return whether each option takes one value only (a single configuration) */
         default boolean single() {
             return false;
+        }
+
+        /**
+         * The grid read from the options, completed with what depends on other values: none by default.
+         *
+         * @param grid the grid read
+         * @param given the options given on the command line, by their axis's name
+         * @return the grid to run
+         */
+        default Grid.Builder completed(Grid.Builder grid, Set<String> given) {
+            return grid;
         }
     }
 
@@ -99,14 +112,16 @@ final class AxisOptions {
      */
     static Grid.Builder read(CommandSpec spec, Command command) {
         Grid.Builder grid = command.defaults();
+        Set<String> given = new HashSet<>();
         for (Axis<?> axis : command.schema().axes()) {
             OptionSpec option = spec.findOption(axis.option());
             String text = option == null ? null : option.getValue();
             if (text != null) {
                 parse(grid, axis, text, command.single());
+                given.add(axis.name());
             }
         }
-        return grid;
+        return command.completed(grid, given);
     }
 
     private static <T> void parse(Grid.Builder grid, Axis<T> axis, String text, boolean single) {

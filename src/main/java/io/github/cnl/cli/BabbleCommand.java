@@ -4,6 +4,7 @@ import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.OutputPaths;
 import io.github.cnl.persist.AtomicFile;
+import io.github.cnl.studies.RobotFiles;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.VectorSource;
@@ -150,26 +151,7 @@ final class BabbleCommand implements Callable<Integer> {
                 throw new IllegalArgumentException("--joints is for --task planar or spatial; a URDF robot's joints"
                         + " are its own");
             }
-            if (urdf == null) {
-                throw new IllegalArgumentException("--task urdf needs --urdf NAME|PATH (a bundled robot: "
-                        + String.join(", ", UrdfRobot.BUNDLED) + ", or a URDF file)");
-            }
-            if (UrdfRobot.BUNDLED.contains(urdf)) {
-                return ChainTask.bundled(urdf, tip);
-            }
-            Path file = Path.of(urdf);
-            String text;
-            try {
-                text = Files.readString(file);
-            } catch (IOException e) {
-                throw new IllegalArgumentException(UserFiles.unreadable("--urdf", file, e)
-                        + " (nor is it a bundled robot: " + String.join(", ", UrdfRobot.BUNDLED) + ")", e);
-            }
-            try {
-                return ChainTask.fromUrdf(text, tip);
-            } catch (IllegalArgumentException e) {
-                throw new IllegalArgumentException("--urdf " + file + ": " + e.getMessage(), e);
-            }
+            return RobotFiles.chainTask(urdf, tip);
         }
         if (urdf != null || tip != null) {
             throw new IllegalArgumentException("--urdf and --tip are for --task urdf, got --task " + kind);

@@ -15,6 +15,7 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -82,6 +83,11 @@ final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
     @Override
     public Grid.Builder defaults() {
         return ArmStudies.comparisonGrid();
+    }
+
+    @Override
+    public Grid.Builder completed(Grid.Builder grid, Set<String> given) {
+        return ArmStudies.withRobotValues(grid, given);
     }
 
     /** @return the comparison study with its chart */

@@ -37,6 +37,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -86,6 +87,11 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     @Override
     public Grid.Builder defaults() {
         return ArmStudies.sweepGrid();
+    }
+
+    @Override
+    public Grid.Builder completed(Grid.Builder grid, Set<String> given) {
+        return ArmStudies.withRobotValues(grid, given);
     }
 
     @Override

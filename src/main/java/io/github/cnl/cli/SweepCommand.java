@@ -8,6 +8,7 @@ import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ExperienceRunner;
 import java.nio.file.Path;
 import java.util.Objects;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -67,6 +68,11 @@ final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
     @Override
     public Grid.Builder defaults() {
         return ArmStudies.sweepGrid();
+    }
+
+    @Override
+    public Grid.Builder completed(Grid.Builder grid, Set<String> given) {
+        return ArmStudies.withRobotValues(grid, given);
     }
 
     /** Runs the sweep; returns 0 when done. */

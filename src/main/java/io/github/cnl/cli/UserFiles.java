@@ -1,10 +1,7 @@
 package io.github.cnl.cli;
 
+import io.github.cnl.experiment.FileErrors;
 import java.io.IOException;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.FileSystemException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import picocli.CommandLine.Model.CommandSpec;
 
@@ -24,18 +21,8 @@ final class UserFiles {
         return CnlCommand.USAGE;
     }
 
-    /** Why a file named by {@code what} cannot be read, in one sentence. */
+    /** Why a file named by {@code what} cannot be read, in one sentence ({@link FileErrors#unreadable}). */
     static String unreadable(String what, Path file, IOException e) {
-        if (e instanceof NoSuchFileException) {
-            return what + " " + file + " does not exist";
-        }
-        if (e instanceof AccessDeniedException) {
-            return "cannot read " + what + " " + file + ": permission denied";
-        }
-        if (Files.isDirectory(file)) {
-            return what + " " + file + " is a directory, not a file";
-        }
-        String reason = e instanceof FileSystemException f && f.getReason() != null ? f.getReason() : e.getMessage();
-        return "cannot read " + what + " " + file + ": " + reason;
+        return FileErrors.unreadable(what, file, e);
     }
 }

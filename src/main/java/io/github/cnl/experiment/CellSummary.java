@@ -70,7 +70,7 @@ public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
         List<MeanStd> metrics = new ArrayList<>();
         for (int i = 0; i < cell.schema().metrics().size(); i++) {
             int m = i;
-            metrics.add(MeanStd.of(rows.stream().mapToDouble(r -> r.values().get(m)).toArray()));
+            metrics.add(MeanStd.ofMeasured(rows.stream().mapToDouble(r -> r.values().get(m)).toArray()));
         }
         return new CellSummary(cell, rows.size(), metrics);
     }

@@ -1,5 +1,7 @@
 package io.github.cnl.experiment;
 
+import java.util.Arrays;
+
 /**
  * The mean and sample standard deviation of some values.
  *
@@ -16,6 +18,29 @@ public record MeanStd(double mean, double std) {
      * @throws IllegalArgumentException if there is no value
      */
     public static MeanStd of(double[] values) {
+        return compute(values);
+    }
+
+    /**
+     * The mean and deviation of the values measured, the NaN of an optional metric left unmeasured
+     * aside: {@link #of} when every value is a number, both NaN when none is.
+     *
+     * @param values at least one value
+     * @return their mean and standard deviation
+     * @throws IllegalArgumentException if there is no value
+     */
+    public static MeanStd ofMeasured(double[] values) {
+        if (values.length == 0) {
+            throw new IllegalArgumentException("values must hold at least one value, got 0");
+        }
+        double[] measured = Arrays.stream(values).filter(v -> !Double.isNaN(v)).toArray();
+        if (measured.length == 0) {
+            return new MeanStd(Double.NaN, Double.NaN);
+        }
+        return compute(measured);
+    }
+
+    private static MeanStd compute(double[] values) {
         if (values.length == 0) {
             throw new IllegalArgumentException("values must hold at least one value, got 0");
         }

@@ -8,14 +8,18 @@ import java.util.Objects;
  * which differs from run to run and is left out when two results are compared. Every value, of a
  * row just measured or of one read back from a file, is finite, at least 0 and at most its
  * {@code max}: a value no experience can give (an edited file's NaN, -7 or 1e308) is refused, so
- * that a summary never holds NaN or an infinite deviation.
+ * that a summary never holds NaN or an infinite deviation. A metric that only some experiences
+ * measure (the solve rates in millimetres, for a robot's chain only) is {@code optional}: an
+ * experience that does not measure it gives NaN, written as an empty field, and summaries are
+ * over the experiences that measured it.
  *
  * @param name the column's name: lower case letters, digits and underscores
  * @param kind how its values are written
  * @param wallTime whether it measures time, so that equal experiences may differ in it
  * @param max the largest value an experience can give
+ * @param optional whether an experience may leave it unmeasured (NaN, an empty field)
  */
-public record Metric(String name, Kind kind, boolean wallTime, double max) {
+public record Metric(String name, Kind kind, boolean wallTime, double max, boolean optional) {
 
     /** The most a count can be: every whole number up to it is a double. */
     public static final double MAX_COUNT = 0x1p53;
@@ -42,6 +46,7 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @param kind how its values are written
      * @param wallTime whether it measures time
      * @param max the largest value an experience can give, finite and &gt; 0
+     * @param optional whether an experience may leave it unmeasured
      * @throws IllegalArgumentException if the name is malformed or the bound not positive
      */
     public Metric {
@@ -62,7 +67,7 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @param name the name
      */
     public static Metric count(String name) {
-        return new Metric(name, Kind.COUNT, false, MAX_COUNT);
+        return new Metric(name, Kind.COUNT, false, MAX_COUNT, false);
     }
 
     /**
@@ -71,7 +76,7 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @param name the name
      */
     public static Metric real(String name) {
-        return new Metric(name, Kind.REAL, false, MAX_REAL);
+        return new Metric(name, Kind.REAL, false, MAX_REAL, false);
     }
 
     /**
@@ -82,7 +87,7 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @return a real number in [0, 1] that is not a time
      */
     public static Metric fraction(String name) {
-        return new Metric(name, Kind.REAL, false, 1);
+        return new Metric(name, Kind.REAL, false, 1, false);
     }
 
     /**
@@ -91,15 +96,25 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @param name the name
      */
     public static Metric wallTime(String name) {
-        return new Metric(name, Kind.REAL, true, MAX_REAL);
+        return new Metric(name, Kind.REAL, true, MAX_REAL, false);
     }
 
     /**
-     * {@return its text in a CSV file}
+     * {@return this metric, left unmeasured (NaN, an empty field) by the experiences it does not concern}
+     */
+    public Metric optionally() {
+        return new Metric(name, kind, wallTime, max, true);
+    }
+
+    /**
+     * {@return its text in a CSV file: empty for an optional metric left unmeasured}
      *
      * @param value a value of this metric
      */
     public String format(double value) {
+        if (optional && Double.isNaN(value)) {
+            return "";
+        }
         return kind == Kind.COUNT ? Long.toString((long) value) : Double.toString(value);
     }
 
@@ -111,6 +126,9 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      * @throws IllegalArgumentException naming the column if the text is not of its kind
      */
     public double parse(String field) {
+        if (optional && field.isEmpty()) {
+            return Double.NaN;
+        }
         String[] f = {field};
         return kind == Kind.COUNT ? Csv.parseLong(f, 0, name) : Csv.parseDouble(f, 0, name);
     }
@@ -123,6 +141,9 @@ public record Metric(String name, Kind kind, boolean wallTime, double max) {
      *     count is not a whole number
      */
     double check(double value) {
+        if (optional && Double.isNaN(value)) {
+            return value;
+        }
         if (kind == Kind.COUNT && value != Math.rint(value)) {
             throw new IllegalArgumentException(name + " must be a whole number, got " + value);
         }

@@ -46,8 +46,8 @@ public final class SummaryCsv implements ResultWriter {
         List<String> fields = new ArrayList<>(summary.cell().csvFields());
         fields.add(Integer.toString(summary.episodes()));
         for (MeanStd m : summary.metrics()) {
-            fields.add(Double.toString(m.mean()));
-            fields.add(Double.toString(m.std()));
+            fields.add(Double.isNaN(m.mean()) ? "" : Double.toString(m.mean()));
+            fields.add(Double.isNaN(m.std()) ? "" : Double.toString(m.std()));
         }
         return String.join(",", fields);
     }

@@ -40,12 +40,13 @@ public interface ReachableSet {
 
     /**
      * The reachable set of an arm: {@link ReachableShell#of(PlanarArm)} for a planar arm,
-     * {@link SpatialReachableSet#of(SpatialReach)} for a spatial one.
+     * {@link SpatialReachableSet#of(SpatialReach)} for a spatial one, and for any other arm (a robot's
+     * chain) the ball of its {@link ArmKinematics#totalLength()} around the base, the bound its
+     * description gives (its goals are where its postures put the tip, reachable by construction).
      *
-     * @param arm a {@link PlanarArm} or a {@link SpatialArm} (of 3 to 30 joints)
+     * @param arm an arm (a spatial arm of 3 to 30 joints)
      * @return its reachable set
-     * @throws IllegalArgumentException if the arm is of another kind, or a spatial arm whose volume
-     *     is not characterised
+     * @throws IllegalArgumentException if the arm is a spatial arm whose volume is not characterised
      */
     static ReachableSet of(ArmKinematics arm) {
         Objects.requireNonNull(arm, "arm");
@@ -55,6 +56,6 @@ public interface ReachableSet {
         if (arm instanceof SpatialArm spatial) {
             return SpatialReachableSet.of(SpatialReach.of(spatial));
         }
-        throw new IllegalArgumentException("arm must be a PlanarArm or a SpatialArm, got " + arm.getClass().getName());
+        return new ReachableShell(arm.taskDimension(), 0, arm.totalLength());
     }
 }

@@ -5,6 +5,7 @@ import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Axis;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.chain.UrdfRobot;
 import java.util.Comparator;
 
 /**
@@ -18,7 +19,18 @@ public final class ArmAxes {
 
     /** The arm learnt: planar (default) or spatial; enters the seed when spatial. */
     public static final Axis<ArmTaskKind> TASK = Axis.enums("task", ArmTaskKind.class, ArmTaskKind.PLANAR, true)
-            .describedAs("Task: planar (the paper's arm in the plane) or spatial (the 3-D arm, joints >= 3)");
+            .describedAs("Task: planar (the paper's arm in the plane), spatial (the 3-D arm, joints >= 3) or urdf"
+                    + " (a robot's chain, --urdf)");
+    /**
+     * The robot of {@code --task urdf}: a bundled robot's name or a URDF file's path, empty for none;
+     * not in the seed (two robots of one plan see the same draws).
+     */
+    public static final Axis<String> URDF = Axis.whole("urdf", String.class, "", false, String::strip, s -> s)
+            .describedAs("With --task urdf: a bundled robot (" + String.join(", ", UrdfRobot.BUNDLED)
+                    + ") or a URDF file");
+    /** The tip link of {@code --task urdf}'s chain, empty for the robot's single leaf; not in the seed. */
+    public static final Axis<String> TIP = Axis.whole("tip", String.class, "", false, String::strip, s -> s)
+            .describedAs("With --task urdf: the chain's tip link (empty: the robot's single leaf link)");
     /** Number of joints of an arm of equal segments, in [2, {@value ArmTask#MAX_PLANAR_JOINTS}]; enters the seed. */
     public static final Axis<Integer> JOINTS = Axis.ints("joints", 3, true,
             v -> v >= 2 && v <= ArmTask.MAX_PLANAR_JOINTS, "in [2, " + ArmTask.MAX_PLANAR_JOINTS + "]")

@@ -20,12 +20,18 @@ import io.github.cnl.experiment.SummaryCsv;
 import io.github.cnl.experiment.Sweep;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
+import io.github.cnl.tasks.arm.KinematicTask;
+import io.github.cnl.tasks.chain.ChainTask;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import java.util.Set;
 import java.util.function.DoubleFunction;
 import java.util.function.Function;
 
@@ -41,17 +47,21 @@ public final class ArmStudies {
     /** The comparison study's name in plan files. */
     public static final String COMPARE = "compare";
 
-    /** The sweep's metrics, in the columns' order; the two wall times last. */
-    public static final List<Metric> SWEEP_METRICS = List.of(Metric.fraction("mean_error"),
-            Metric.fraction("median_error"), Metric.fraction("std_error"), Metric.count("contexts"),
-            Metric.count("endogenous_kept"), Metric.count("endogenous_proposed"), Metric.real("mean_neighborhood"),
-            Metric.count("created"), Metric.count("destroyed"), Metric.count("extensions"), Metric.count("good"), Metric.count("bad"),
-            Metric.count("failed_fits"), Metric.wallTime("learning_s"), Metric.wallTime("exploitation_s"));
+    /**
+     * The sweep's metrics, in the columns' order: the goal error's statistics
+     * ({@link GoalErrorMetrics}), the learner's counters, the two wall times last.
+     */
+    public static final List<Metric> SWEEP_METRICS = sweepMetrics();
+
+    /** The learner's counters of a sweep row, in their columns' order. */
+    private static final List<String> COUNTERS = List.of("contexts", "endogenous_kept", "endogenous_proposed",
+            "mean_neighborhood", "created", "destroyed", "extensions", "good", "bad", "failed_fits");
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
             ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK,
-            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP), SWEEP_METRICS,
+            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
+            ArmAxes.TIP), SWEEP_METRICS,
             Schema.EVERY_CELL, List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION),
                     Provenance.of(ArmAxes.ATTEMPTS), Provenance.of(ArmAxes.UPDATE_WEIGHTING),
                     Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
@@ -63,11 +73,8 @@ public final class ArmStudies {
             List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.ATTEMPTS, ArmAxes.TRAIN),
             List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT,
                     ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION,
-                    ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP),
-            List.of(Metric.fraction(ComparisonExperience.MEAN_ERROR),
-                    Metric.fraction(ComparisonExperience.MEDIAN_ERROR), Metric.fraction(ComparisonExperience.STD_ERROR),
-                    Metric.wallTime(ComparisonExperience.TRAIN_S),
-                    Metric.wallTime(ComparisonExperience.QUERY_MS)), ArmStudies::attemptsOfMethod,
+                    ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF, ArmAxes.TIP),
+            comparisonMetrics(), ArmStudies::attemptsOfMethod,
             List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
                     Provenance.derived(LEARNER_NEIGHBORHOOD, c -> c.get(ArmAxes.METHOD).neighborhood(c)),
                     Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT),
@@ -85,6 +92,25 @@ public final class ArmStudies {
     public static final int PAPER_EPISODES = 15;
 
     private ArmStudies() {
+    }
+
+    private static List<Metric> sweepMetrics() {
+        List<Metric> m = new ArrayList<>(List.of(Metric.fraction("mean_error"), Metric.fraction("median_error"),
+                Metric.fraction("std_error")));
+        m.addAll(GoalErrorMetrics.METRICS);
+        m.addAll(List.of(Metric.count("contexts"), Metric.count("endogenous_kept"), Metric.count("endogenous_proposed"),
+                Metric.real("mean_neighborhood"), Metric.count("created"), Metric.count("destroyed"),
+                Metric.count("extensions"), Metric.count("good"), Metric.count("bad"), Metric.count("failed_fits"),
+                Metric.wallTime("learning_s"), Metric.wallTime("exploitation_s")));
+        return List.copyOf(m);
+    }
+
+    private static List<Metric> comparisonMetrics() {
+        List<Metric> m = new ArrayList<>(List.of(Metric.fraction(ComparisonExperience.MEAN_ERROR),
+                Metric.fraction(ComparisonExperience.MEDIAN_ERROR), Metric.fraction(ComparisonExperience.STD_ERROR)));
+        m.addAll(GoalErrorMetrics.METRICS);
+        m.addAll(List.of(Metric.wallTime(ComparisonExperience.TRAIN_S), Metric.wallTime(ComparisonExperience.QUERY_MS)));
+        return List.copyOf(m);
     }
 
     /** {@return the sweep's schema: the nine axes of a learning experience as columns, and its metrics} */
@@ -124,7 +150,7 @@ public final class ArmStudies {
                     return OriginalSweepExperience.run(cell, seed);
                 }
                 return planar(cell) && !learnerOptions(cell) ? measures(runner.run(parameters(cell, seed)))
-                        : measures(experience(cell, seed).run());
+                        : measuresOf(experience(cell, seed));
             }
 
             @Override
@@ -162,7 +188,7 @@ public final class ArmStudies {
                             + " planar)");
                 }
                 if (!planar(cell)) {
-                    spatialTask(cell);
+                    kinematicTask(cell);
                 }
             }
         };
@@ -183,6 +209,21 @@ public final class ArmStudies {
             return cell.get(ArmAxes.ATTEMPTS) == 0 ? cell : cell.with(ArmAxes.ATTEMPTS, 0);
         }
         return cell.get(ArmAxes.ATTEMPTS) > 0 ? cell : null;
+    }
+
+    /**
+     * {@return the sweep's measures of a task-generic experience: for a task in metres, from every goal's
+     *     error (the solve rates in millimetres need them all)}
+     *
+     * @param experience the experience of a sweep cell
+     */
+    static Measures measuresOf(Experience experience) {
+        if (!(experience.task() instanceof KinematicTask task) || !task.lengthsInMetres()) {
+            return measures(experience.run());
+        }
+        ExperienceTrace trace = experience.trace();
+        ExperienceOutcome o = trace.outcome();
+        return measures(trace.errors(), metresPerShare(task), o.learner(), o.learningSeconds(), o.exploitationSeconds());
     }
 
     private static boolean jacobian(Cell cell) {
@@ -231,7 +272,7 @@ public final class ArmStudies {
     /**
      * The task-generic experience of a sweep cell: for a planar cell
      * {@link LearningExperience#experience} of its {@link #parameters}; for a spatial cell the
-     * {@link #spatialTask} with the same learner's values, protocol and seed; either with the cell's
+     * {@link #kinematicTask} with the same learner's values, protocol and seed; either with the cell's
      * {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}.
      *
      * @param cell a cell of the sweep
@@ -247,9 +288,10 @@ public final class ArmStudies {
             return learnerOptions(cell) ? new Experience(withOptions(e.learner(), cell), e.task(), e.protocol(),
                     e.seed()) : e;
         }
-        ArmTask task = spatialTask(cell);
-        return new Experience(withOptions(LearningExperience.learnerConfig(p).toBuilder()
-                .perceptions(task.perceptions()).build(), cell), task, p.protocol(), seed);
+        KinematicTask task = kinematicTask(cell);
+        LearnerConfig config = LearningExperience.learnerConfig(p).toBuilder().perceptions(task.perceptions())
+                .errorMargin(errorMargin(cell, task)).build();
+        return new Experience(withOptions(config, cell), task, p.protocol(), seed);
     }
 
     /**
@@ -284,19 +326,85 @@ public final class ArmStudies {
     }
 
     /**
-     * The spatial arm task of a cell: its joints and arm length, angles in centiradians, goals
-     * uniform in the reachable volume.
+     * The task of a cell that is not the planar arm's: the spatial arm of its joints and arm length
+     * (angles in centiradians, goals uniform in the reachable volume), or the chain of its
+     * {@link ArmAxes#URDF} robot to its {@link ArmAxes#TIP} (angles in radians, postures and goals
+     * within the joint limits), whose number of movable joints must be the cell's
+     * {@link ArmAxes#JOINTS}.
      *
      * @param cell a cell whose {@link ArmAxes#GOALS} is {@code area}
      * @return the task
-     * @throws IllegalArgumentException if the joints are out of [3, 30] or the goals are not {@code area}
+     * @throws IllegalArgumentException if the cell is of the planar arm, the goals are not
+     *     {@code area}, the spatial arm's joints are out of [3, 30], or the robot cannot be read, or
+     *     its joints are not the cell's
      */
-    public static ArmTask spatialTask(Cell cell) {
-        if (cell.get(ArmAxes.GOALS) != GoalSampling.AREA) {
-            throw new IllegalArgumentException("--goals radius is for the planar arm only; the spatial arm's goals"
-                    + " are uniform in its reachable volume (--goals area)");
+    public static KinematicTask kinematicTask(Cell cell) {
+        ArmTaskKind kind = cell.get(ArmAxes.TASK);
+        if (kind == ArmTaskKind.PLANAR) {
+            throw new IllegalArgumentException("the planar arm's experiences are the paper's (--task spatial or urdf"
+                    + " here)");
         }
-        return ArmTask.spatial(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH), AngleUnit.CENTIRADIAN);
+        if (cell.get(ArmAxes.GOALS) != GoalSampling.AREA) {
+            throw new IllegalArgumentException("--goals radius is for the planar arm only; the goals of --task "
+                    + ArmAxes.TASK.format(kind) + " are positions it can reach (--goals area)");
+        }
+        if (kind == ArmTaskKind.SPATIAL) {
+            if (!cell.get(ArmAxes.URDF).isEmpty() || !cell.get(ArmAxes.TIP).isEmpty()) {
+                throw new IllegalArgumentException("--urdf and --tip are for --task urdf, got --task spatial");
+            }
+            return ArmTask.spatial(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH), AngleUnit.CENTIRADIAN);
+        }
+        ChainTask chain = RobotFiles.chainTask(cell.get(ArmAxes.URDF), cell.get(ArmAxes.TIP));
+        if (chain.chain().joints() != cell.get(ArmAxes.JOINTS)) {
+            throw new IllegalArgumentException("--joints must be " + chain.chain().joints() + " with --urdf "
+                    + cell.get(ArmAxes.URDF) + " (its movable joints " + chain.chain().jointNames() + "), got "
+                    + cell.get(ArmAxes.JOINTS));
+        }
+        return chain;
+    }
+
+    /**
+     * {@return the grid with, for {@code --task urdf}, the robot's own number of movable joints and
+     *     total length (metres) as its joints and arm length, unless the joints were given (they are then
+     *     checked against the robot's by {@link #kinematicTask})}
+     *
+     * @param grid a grid of the sweep or of the comparison
+     * @param given the names of the axes given on the command line
+     * @throws IllegalArgumentException if the grid lists the robot with other tasks and no joints,
+     *     an arm length is given for the robot, or the robot cannot be read
+     *     ({@link RobotFiles#chainTask})
+     */
+    public static Grid.Builder withRobotValues(Grid.Builder grid, Set<String> given) {
+        Grid g = grid.build();
+        List<Object> tasks = g.values(ArmAxes.TASK);
+        if (!tasks.contains(ArmTaskKind.URDF)) {
+            return grid;
+        }
+        if (tasks.size() > 1) {
+            throw new IllegalArgumentException("--task urdf takes no other task in the same run (a robot's joints and"
+                    + " length are its own, the arms' are not)");
+        }
+        if (given.contains(ArmAxes.ARM_LENGTH.name())) {
+            throw new IllegalArgumentException("--arm-length is for the arms of equal segments; a robot's length is its"
+                    + " own, read from --urdf");
+        }
+        ChainTask chain = RobotFiles.chainTask((String) g.values(ArmAxes.URDF).get(0),
+                (String) g.values(ArmAxes.TIP).get(0));
+        grid.values(ArmAxes.ARM_LENGTH, List.of(chain.chain().totalLength()));
+        return given.contains(ArmAxes.JOINTS.name()) ? grid : grid.values(ArmAxes.JOINTS,
+                List.of(chain.chain().joints()));
+    }
+
+    /**
+     * {@return the cell's error margin ε in the unit of the task's output: the axis is in
+     *     centiradians, the spatial arm learns centiradians, a robot's chain radians (ε / 100)}
+     *
+     * @param cell a cell of a task that is not the planar arm's
+     * @param task its {@link #kinematicTask}
+     */
+    static double errorMargin(Cell cell, KinematicTask task) {
+        double margin = cell.get(ArmAxes.ERROR_MARGIN);
+        return task instanceof ChainTask ? margin / AngleUnit.CENTIRADIAN.perRadian() : margin;
     }
 
     /**
@@ -334,15 +442,21 @@ public final class ArmStudies {
      * @param r a learning experience's result
      */
     public static Measures measures(ExperienceResult r) {
-        double[] v = {r.meanError(), r.medianError(), r.stdError(), r.contexts(), r.endogenousKept(),
-            r.endogenousProposed(), r.meanNeighborhoodSize(), r.contextsCreated(), r.contextsDestroyed(),
-            r.extensions(), r.goodPredictions(), r.badPredictions(), r.failedFits(), r.learningSeconds(),
-            r.exploitationSeconds()};
-        Measures.Builder b = Measures.builder();
-        for (int i = 0; i < v.length; i++) {
-            b.put(SWEEP_METRICS.get(i).name(), v[i]);
+        double[] counters = {r.contexts(), r.endogenousKept(), r.endogenousProposed(), r.meanNeighborhoodSize(),
+            r.contextsCreated(), r.contextsDestroyed(), r.extensions(), r.goodPredictions(), r.badPredictions(),
+            r.failedFits()};
+        Measures.Builder b = Measures.builder().put("mean_error", r.meanError()).put("median_error", r.medianError())
+                .put("std_error", r.stdError());
+        GoalErrorMetrics.put(b, r.p95Error());
+        return counters(b, counters).put("learning_s", r.learningSeconds()).put("exploitation_s",
+                r.exploitationSeconds()).build();
+    }
+
+    private static Measures.Builder counters(Measures.Builder b, double[] counters) {
+        for (int i = 0; i < counters.length; i++) {
+            b.put(COUNTERS.get(i), counters[i]);
         }
-        return b.build();
+        return b;
     }
 
     /**
@@ -351,21 +465,47 @@ public final class ArmStudies {
      * @param o an experience's outcome
      */
     public static Measures measures(ExperienceOutcome o) {
-        return measures(o.meanError(), o.medianError(), o.stdError(), o.learner(), o.learningSeconds(),
-                o.exploitationSeconds());
+        Measures.Builder b = Measures.builder().put("mean_error", o.meanError()).put("median_error", o.medianError())
+                .put("std_error", o.stdError());
+        GoalErrorMetrics.put(b, o.p95Error());
+        return learner(b, o.learner(), o.learningSeconds(), o.exploitationSeconds());
     }
 
-    static Measures measures(double mean, double median, double std, LearnerStatistics s, double learningSeconds,
+    /**
+     * {@return the sweep's measures of an experience whose every goal error is known}
+     *
+     * @param errors every goal's error, a share of 2L
+     * @param metresPerShare the task's 2L in metres for a robot's chain, NaN otherwise
+     * @param s the learner's counters
+     * @param learningSeconds the learning's wall time
+     * @param exploitationSeconds the exploitation's wall time
+     */
+    static Measures measures(double[] errors, double metresPerShare, LearnerStatistics s, double learningSeconds,
             double exploitationSeconds) {
-        double[] v = {mean, median, std, s.contextsAlive(), s.endogenousKept(),
-            s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(), s.contextsDestroyed(),
-            s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(), learningSeconds,
-            exploitationSeconds};
-        Measures.Builder b = Measures.builder();
-        for (int i = 0; i < v.length; i++) {
-            b.put(SWEEP_METRICS.get(i).name(), v[i]);
-        }
-        return b.build();
+        SampleSummary summary = SampleSummary.of(errors);
+        Measures.Builder b = Measures.builder().put("mean_error", summary.mean()).put("median_error", summary.median())
+                .put("std_error", summary.std());
+        GoalErrorMetrics.put(b, errors, metresPerShare);
+        return learner(b, s, learningSeconds, exploitationSeconds);
+    }
+
+    private static Measures learner(Measures.Builder b, LearnerStatistics s, double learningSeconds,
+            double exploitationSeconds) {
+        double[] counters = {s.contextsAlive(), s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(),
+            s.contextsCreated(), s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(),
+            s.failedFits()};
+        return counters(b, counters).put("learning_s", learningSeconds).put("exploitation_s", exploitationSeconds)
+                .build();
+    }
+
+    /**
+     * {@return the task's 2L in metres for a robot's chain (its errors can be told in millimetres),
+     *     NaN for a task in length units}
+     *
+     * @param task a task
+     */
+    static double metresPerShare(KinematicTask task) {
+        return task.lengthsInMetres() ? task.errorScale() : Double.NaN;
     }
 
     /** {@return a grid builder of the sweep, every axis at its default (the paper's single values)} */

@@ -2,9 +2,9 @@ package io.github.cnl.studies;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.MeanStd;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.InverseModel;
@@ -13,7 +13,6 @@ import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.ReachableZone;
 import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 
@@ -132,16 +131,23 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
             }
             errors[i] = GoalError.normalized(goals.get(i), arm.endEffector(answers[i]), zone);
         }
-        MeanStd summary = MeanStd.of(errors);
-        return Measures.builder().put(MEAN_ERROR, summary.mean()).put(MEDIAN_ERROR, median(errors))
-                .put(STD_ERROR, summary.std()).put(TRAIN_S, (t1 - t0) * 1e-9)
-                .put(QUERY_MS, (t2 - t1) * 1e-6 / answers.length).build();
+        return measures(errors, Double.NaN, (t1 - t0) * 1e-9, (t2 - t1) * 1e-6 / answers.length);
     }
 
-    private static double median(double[] values) {
-        double[] sorted = values.clone();
-        Arrays.sort(sorted);
-        int n = sorted.length;
-        return n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+    /**
+     * {@return a comparison row's measures: the goal errors' mean, median, deviation and
+     *     {@link GoalErrorMetrics}, and the two times}
+     *
+     * @param errors every goal's error, a share of 2L
+     * @param metresPerShare the task's 2L in metres for a robot's chain, NaN for a task in length units
+     * @param trainSeconds the training's wall time
+     * @param queryMillis the mean wall time of a query
+     */
+    static Measures measures(double[] errors, double metresPerShare, double trainSeconds, double queryMillis) {
+        SampleSummary summary = SampleSummary.of(errors);
+        Measures.Builder b = Measures.builder().put(MEAN_ERROR, summary.mean()).put(MEDIAN_ERROR, summary.median())
+                .put(STD_ERROR, summary.std());
+        return GoalErrorMetrics.put(b, errors, metresPerShare).put(TRAIN_S, trainSeconds).put(QUERY_MS, queryMillis)
+                .build();
     }
 }

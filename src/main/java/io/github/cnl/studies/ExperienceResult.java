@@ -11,6 +11,7 @@ import java.util.Objects;
  * @param meanError the mean of E<sub>T</sub> over the goals
  * @param medianError the median of E<sub>T</sub> over the goals
  * @param stdError the sample standard deviation of E<sub>T</sub> over the goals (0 for one goal)
+ * @param p95Error the 95th percentile of E<sub>T</sub> over the goals
  * @param contexts contexts alive at the end
  * @param endogenousKept endogenous learning situations kept
  * @param endogenousProposed endogenous learning situations proposed
@@ -30,6 +31,7 @@ public record ExperienceResult(
         double meanError,
         double medianError,
         double stdError,
+        double p95Error,
         int contexts,
         long endogenousKept,
         long endogenousProposed,
@@ -50,6 +52,7 @@ public record ExperienceResult(
      * @param meanError the mean of E<sub>T</sub> over the goals
      * @param medianError the median of E<sub>T</sub> over the goals
      * @param stdError the sample standard deviation of E<sub>T</sub> over the goals (0 for one goal)
+     * @param p95Error the 95th percentile of E<sub>T</sub> over the goals
      * @param contexts contexts alive at the end
      * @param endogenousKept endogenous learning situations kept
      * @param endogenousProposed endogenous learning situations proposed
@@ -73,7 +76,7 @@ public record ExperienceResult(
      *     equal}
      */
     public ExperienceResult withoutTimes() {
-        return new ExperienceResult(parameters, meanError, medianError, stdError, contexts, endogenousKept,
+        return new ExperienceResult(parameters, meanError, medianError, stdError, p95Error, contexts, endogenousKept,
                 endogenousProposed, meanNeighborhoodSize, contextsCreated, contextsDestroyed, extensions,
                 goodPredictions, badPredictions, failedFits, 0, 0);
     }

@@ -2,7 +2,6 @@ package io.github.cnl.studies;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.MeanStd;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.reach.ClosedLoop;
 import io.github.cnl.reach.ForwardModel;
@@ -15,12 +14,12 @@ import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.function.DoubleFunction;
 
@@ -81,7 +80,7 @@ final class JacobianSweepExperience {
     private static Answered answer(Cell cell, long seed) {
         Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
         ArmKinematics arm = data.arm;
-        Reacher reacher = reacher(cell, arm, seed);
+        Reacher reacher = reacher(cell, arm, data.lengthScale, seed);
         long t0 = System.nanoTime();
         for (double[] p : data.postures) {
             reacher.learn(p, arm.position(p));
@@ -107,10 +106,8 @@ final class JacobianSweepExperience {
             }
         }
         long t2 = System.nanoTime();
-        MeanStd summary = MeanStd.of(errors);
-        return new Answered(data, reacher, postures, ArmStudies.measures(summary.mean(), median(errors),
-                summary.std(), reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9,
-                (t2 - t1) * 1e-9));
+        return new Answered(data, reacher, postures, ArmStudies.measures(errors, data.metresPerShare,
+                reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
     /** A cell's experience answered: its data, its reacher, the postures answered and the measures. */
@@ -125,17 +122,21 @@ final class JacobianSweepExperience {
      *     the cell's k_N ({@link ArmAxes#NEIGHBORHOOD}: it is the answering learner's), the
      *     paper's inverse learner with the cell's parameters, both with the cell's learner options
      *     ({@link ArmAxes#UPDATE_WEIGHTING}, {@link ArmAxes#NEIGHBORHOOD_CAP}), and
-     *     {@link ArmAxes#ATTEMPTS} attempts (at least 1: the open loop reads none)
+     *     {@link ArmAxes#ATTEMPTS} attempts (at least 1: the open loop reads none), within the arm's
+     *     joint limits where it has some
      */
-    static Reacher reacher(Cell cell, ArmKinematics arm, long seed) {
+    static Reacher reacher(Cell cell, ArmKinematics arm, double lengthScale, long seed) {
         LearnerInverseModel.Parameters inverse = new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
                 cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
                 LearnerInverseModel.learnerSeed(seed));
-        return ReachingInverseModel.builder(arm.joints(), arm.taskDimension(), seed, cell)
-                .forwardModel(ForwardModel.Settings.defaults(SeededRandom.derive(seed, FORWARD_STREAM))
+        Reacher.Builder b = ReachingInverseModel.builder(arm, lengthScale, seed, cell)
+                .forwardModel(ReachingInverseModel.forwardModel(lengthScale, seed)
                         .withNeighborhoodMultiplier(cell.get(ArmAxes.NEIGHBORHOOD)))
                 .inverseLearner(inverse)
-                .reach(ReachSettings.builder().attempts(Math.max(1, cell.get(ArmAxes.ATTEMPTS))).build()).build();
+                .reach(ReachingInverseModel.reachSettings(lengthScale).attempts(Math.max(1, cell.get(ArmAxes.ATTEMPTS)))
+                        .build());
+        arm.limits().ifPresent(b::limits);
+        return b.build();
     }
 
     private static Data planar(Cell cell, long seed) {
@@ -149,11 +150,12 @@ final class JacobianSweepExperience {
         for (Point2 g : experience.goals()) {
             goals.add(new double[] {g.x(), g.y()});
         }
-        return new Data(experience.arm(), postures, goals);
+        return new Data(experience.arm(), cell.get(ArmAxes.ARM_LENGTH) / ReachingInverseModel.PAPER_LENGTH,
+                Double.NaN, postures, goals);
     }
 
     private static Data spatial(Cell cell, long seed) {
-        ArmTask task = ArmStudies.spatialTask(cell);
+        KinematicTask task = ArmStudies.kinematicTask(cell);
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
                 Experience.EXPLORATION_STREAM)));
         VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
@@ -165,17 +167,15 @@ final class JacobianSweepExperience {
         for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
             goals.add(goalSource.next());
         }
-        return new Data(task.arm(), postures, goals);
+        return new Data(task.arm(), ReachingInverseModel.lengthScale(cell, task), ArmStudies.metresPerShare(task),
+                postures, goals);
     }
 
-    /** The arm, the training postures and the goals of one experience. */
-    private record Data(ArmKinematics arm, List<double[]> postures, List<double[]> goals) {
-    }
-
-    private static double median(double[] values) {
-        double[] s = values.clone();
-        Arrays.sort(s);
-        int n = s.length;
-        return n % 2 == 1 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+    /**
+     * The arm, its length over the paper's, its 2L in metres (NaN in length units), the training
+     * postures and the goals of one experience.
+     */
+    private record Data(ArmKinematics arm, double lengthScale, double metresPerShare, List<double[]> postures,
+            List<double[]> goals) {
     }
 }

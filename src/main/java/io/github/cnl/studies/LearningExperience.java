@@ -123,7 +123,7 @@ public final class LearningExperience {
 
     private static ExperienceResult result(ExperienceParameters p, ExperienceOutcome o) {
         LearnerStatistics s = o.learner();
-        return new ExperienceResult(p, o.meanError(), o.medianError(), o.stdError(), s.contextsAlive(),
+        return new ExperienceResult(p, o.meanError(), o.medianError(), o.stdError(), o.p95Error(), s.contextsAlive(),
                 s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(),
                 s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(),
                 o.learningSeconds(), o.exploitationSeconds());

@@ -2,7 +2,6 @@ package io.github.cnl.studies;
 
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.Measures;
-import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.AnswerRule;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
@@ -83,9 +82,8 @@ final class OriginalSweepExperience {
             errors[i] = GoalError.normalized(goal, arm.endEffector(posture), arm.reachableZone());
         }
         long t2 = System.nanoTime();
-        SampleSummary summary = SampleSummary.of(errors);
-        return new Answered(data, model, postures, ArmStudies.measures(summary.mean(), summary.median(), summary.std(),
-                model.statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
+        return new Answered(data, model, postures, ArmStudies.measures(errors, Double.NaN, model.statistics(),
+                (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
     /** A cell's experience answered: its data, its trained model, the postures answered and the measures. */

@@ -7,7 +7,9 @@ import io.github.cnl.reach.ForwardModel;
 import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableShell;
 import io.github.cnl.reach.Reacher;
+import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.InverseModel;
+import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
@@ -21,6 +23,9 @@ import java.util.Objects;
  */
 final class ReachingInverseModel implements InverseModel {
 
+    /** The paper's arm length L, length units: the arm the reaching defaults were chosen on. */
+    static final double PAPER_LENGTH = 50;
+
     private final String name;
     private final PlanarArm arm;
     private final int attempts;
@@ -30,6 +35,8 @@ final class ReachingInverseModel implements InverseModel {
     /**
      * @param name the method's name
      * @param arm the arm
+     * @param lengthScale its length over the paper's {@value #PAPER_LENGTH} length units
+     *     ({@link #lengthScale}): the forward model's error margin and the damping scale with it
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
      * @param experienceSeed the experience's seed
      * @param cell the comparison's cell, whose learner options the forward model's learner takes
@@ -42,14 +49,14 @@ final class ReachingInverseModel implements InverseModel {
         this.name = Objects.requireNonNull(name, "name");
         this.arm = Objects.requireNonNull(arm, "arm");
         this.attempts = attempts;
-        this.reacher = reacher(arm.joints(), 2, attempts, experienceSeed, cell);
+        this.reacher = reacher(arm, 1, attempts, experienceSeed, cell);
     }
 
     /**
-     * The reacher of a comparison's Jacobian methods, planar or spatial.
+     * The reacher of a comparison's Jacobian methods, on any arm: within the arm's joint limits
+     * where it has some.
      *
-     * @param joints the arm's joints n
-     * @param taskDimension its task coordinates d
+     * @param arm the arm
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
      * @param experienceSeed the experience's seed
      * @param cell the comparison's cell: its {@link ArmAxes#UPDATE_WEIGHTING} and
@@ -58,14 +65,41 @@ final class ReachingInverseModel implements InverseModel {
      *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, with the default
      *     reach settings and max(1, attempts) attempts
      */
-    static Reacher reacher(int joints, int taskDimension, int attempts, long experienceSeed, Cell cell) {
-        return builder(joints, taskDimension, experienceSeed, cell)
-                .reach(ReachSettings.builder().attempts(Math.max(1, attempts)).build()).build();
+    static Reacher reacher(ArmKinematics arm, double lengthScale, int attempts, long experienceSeed, Cell cell) {
+        Reacher.Builder b = builder(arm, lengthScale, experienceSeed, cell)
+                .reach(reachSettings(lengthScale).attempts(Math.max(1, attempts)).build());
+        arm.limits().ifPresent(b::limits);
+        return b.build();
     }
 
     /**
-     * @param joints the arm's joints n
-     * @param taskDimension its task coordinates d
+     * {@return the reach settings' defaults for an arm {@code lengthScale} times the paper's: the
+     *     damping λ scaled, the rest as they are}
+     *
+     * @param lengthScale the arm's length over {@value #PAPER_LENGTH}
+     */
+    static ReachSettings.Builder reachSettings(double lengthScale) {
+        ReachSettings.Builder b = ReachSettings.builder();
+        return lengthScale == 1 ? b : b.damping(ReachSettings.DEFAULT_DAMPING * lengthScale);
+    }
+
+    /**
+     * {@return how many times the paper's arm the task's arm is long: the cell's arm length over
+     *     {@value #PAPER_LENGTH} for the arms of equal segments (1 for the paper's), a robot's chain's
+     *     total length (metres) over {@value #PAPER_LENGTH}, so that the defaults tuned on the paper's
+     *     arm (the damping, the forward model's error margin, both lengths) keep their share of the reach}
+     *
+     * @param cell the cell
+     * @param task its task, not the planar arm's
+     */
+    static double lengthScale(Cell cell, KinematicTask task) {
+        return task.lengthsInMetres() ? task.arm().totalLength() / PAPER_LENGTH : cell.get(ArmAxes.ARM_LENGTH)
+                / PAPER_LENGTH;
+    }
+
+    /**
+     * @param arm the arm
+     * @param lengthScale its length over {@value #PAPER_LENGTH}
      * @param experienceSeed the experience's seed
      * @param cell the cell whose {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}
      *     the learners take
@@ -73,10 +107,25 @@ final class ReachingInverseModel implements InverseModel {
      *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the cell's learner
      *     options
      */
-    static Reacher.Builder builder(int joints, int taskDimension, long experienceSeed, Cell cell) {
-        return Reacher.builder(joints, taskDimension).learnerOptions(config -> ArmStudies.withOptions(config, cell))
-                .forwardModel(ForwardModel.Settings.defaults(
-                        SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM)));
+    static Reacher.Builder builder(ArmKinematics arm, double lengthScale, long experienceSeed, Cell cell) {
+        return Reacher.builder(arm.joints(), arm.taskDimension())
+                .learnerOptions(config -> ArmStudies.withOptions(config, cell))
+                .forwardModel(forwardModel(lengthScale, experienceSeed));
+    }
+
+    /**
+     * {@return the forward model's settings: the defaults, seeded from stream
+     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the error margin
+     *     scaled by {@code lengthScale}}
+     *
+     * @param lengthScale the arm's length over {@value #PAPER_LENGTH}
+     * @param experienceSeed the experience's seed
+     */
+    static ForwardModel.Settings forwardModel(double lengthScale, long experienceSeed) {
+        ForwardModel.Settings d = ForwardModel.Settings.defaults(
+                SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM));
+        return lengthScale == 1 ? d : new ForwardModel.Settings(d.precisionRange(), d.neighborhoodMultiplier(),
+                d.errorMargin() * lengthScale, d.unit(), d.seed());
     }
 
     /** @return the k_N of the comparison's forward model, as {@code compare.csv} writes it */

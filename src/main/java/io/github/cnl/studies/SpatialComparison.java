@@ -3,18 +3,17 @@ package io.github.cnl.studies;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.MeanStd;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.reach.ClosedLoop;
 import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.ExperienceTrace;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
-import io.github.cnl.tasks.arm.ArmTask;
-import java.util.Arrays;
+import io.github.cnl.tasks.arm.KinematicTask;
 import java.util.Objects;
 
 /**
@@ -45,12 +44,12 @@ final class SpatialComparison {
      * @throws IllegalArgumentException if the cell does not make a spatial arm task
      */
     static Measures evaluate(Cell cell, long seed) {
-        ArmTask task = ArmStudies.spatialTask(cell);
+        KinematicTask task = ArmStudies.kinematicTask(cell);
         ComparisonMethod method = cell.get(ArmAxes.METHOD);
         return switch (method) {
             case LEARNER_WITHOUT_COOPERATION -> learner(cell, task, seed, 0);
             case LEARNER_BEST_NEIGHBORHOOD -> learner(cell, task, seed,
-                    cell.get(ArmAxes.BEST_NEIGHBORHOOD).of(task.joints()));
+                    cell.get(ArmAxes.BEST_NEIGHBORHOOD).of(task.arm().joints()));
             case NEAREST_NEIGHBOUR, DAMPED_LEAST_SQUARES -> baseline(cell, task, seed,
                     method == ComparisonMethod.DAMPED_LEAST_SQUARES);
             case JACOBIAN -> reaching(cell, task, seed, 0);
@@ -64,22 +63,23 @@ final class SpatialComparison {
      * @param neighborhood the learner's k_N
      * @return the learner's configuration (its seed is set by {@link Experience})
      */
-    static LearnerConfig learnerConfig(Cell cell, ArmTask task, double neighborhood) {
+    static LearnerConfig learnerConfig(Cell cell, KinematicTask task, double neighborhood) {
         return ArmStudies.withOptions(LearnerConfig.builder().perceptions(task.perceptions())
-                .errorMargin(cell.get(ArmAxes.ERROR_MARGIN)).precisionRange(cell.get(ArmAxes.PRECISION))
+                .errorMargin(ArmStudies.errorMargin(cell, task)).precisionRange(cell.get(ArmAxes.PRECISION))
                 .neighborhoodMultiplier(neighborhood).endogenousWeight(cell.get(ArmAxes.ENDOGENOUS_WEIGHT))
                 .learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT).build(), cell);
     }
 
-    private static Measures learner(Cell cell, ArmTask task, long seed, double neighborhood) {
+    private static Measures learner(Cell cell, KinematicTask task, long seed, double neighborhood) {
         int goals = cell.get(ArmAxes.EXPLOIT);
-        ExperienceOutcome o = new Experience(learnerConfig(cell, task, neighborhood), task,
-                new Protocol(cell.get(ArmAxes.TRAIN), goals, 1), seed).run();
-        return measures(o.meanError(), o.medianError(), o.stdError(), o.learningSeconds(),
+        ExperienceTrace trace = new Experience(learnerConfig(cell, task, neighborhood), task,
+                new Protocol(cell.get(ArmAxes.TRAIN), goals, 1), seed).trace();
+        ExperienceOutcome o = trace.outcome();
+        return ComparisonExperience.measures(trace.errors(), ArmStudies.metresPerShare(task), o.learningSeconds(),
                 o.exploitationSeconds() * 1e3 / goals);
     }
 
-    private static Measures baseline(Cell cell, ArmTask task, long seed, boolean refine) {
+    private static Measures baseline(Cell cell, KinematicTask task, long seed, boolean refine) {
         ArmKinematics arm = task.arm();
         int n = cell.get(ArmAxes.TRAIN);
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
@@ -92,7 +92,7 @@ final class SpatialComparison {
             ends[i] = arm.position(postures[i]);
         }
         long t1 = System.nanoTime();
-        double diameter = task.reach().diameter();
+        double diameter = task.errorScale();
         KinematicDampedLeastSquares dls = new KinematicDampedLeastSquares(arm, diameter);
         VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
         double[] errors = new double[cell.get(ArmAxes.EXPLOIT)];
@@ -107,14 +107,14 @@ final class SpatialComparison {
             queryNanos += System.nanoTime() - q0;
             errors[g] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / diameter;
         }
-        MeanStd summary = MeanStd.of(errors);
-        return measures(summary.mean(), median(errors), summary.std(), (t1 - t0) / NANOS_PER_SECOND,
+        return ComparisonExperience.measures(errors, ArmStudies.metresPerShare(task), (t1 - t0) / NANOS_PER_SECOND,
                 queryNanos / NANOS_PER_MILLI / errors.length);
     }
 
-    private static Measures reaching(Cell cell, ArmTask task, long seed, int attempts) {
+    private static Measures reaching(Cell cell, KinematicTask task, long seed, int attempts) {
         ArmKinematics arm = task.arm();
-        Reacher reacher = ReachingInverseModel.reacher(arm.joints(), arm.taskDimension(), attempts, seed, cell);
+        Reacher reacher = ReachingInverseModel.reacher(arm, ReachingInverseModel.lengthScale(cell, task), attempts,
+                seed, cell);
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
                 Experience.EXPLORATION_STREAM)));
         long t0 = System.nanoTime();
@@ -124,7 +124,7 @@ final class SpatialComparison {
         }
         long t1 = System.nanoTime();
         ClosedLoop loop = attempts == 0 ? null : reacher.closedLoop(arm::position, ReachableSet.of(arm));
-        double diameter = task.reach().diameter();
+        double diameter = task.errorScale();
         VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
         double[] errors = new double[cell.get(ArmAxes.EXPLOIT)];
         long queryNanos = 0;
@@ -135,8 +135,7 @@ final class SpatialComparison {
             queryNanos += System.nanoTime() - q0;
             errors[g] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / diameter;
         }
-        MeanStd summary = MeanStd.of(errors);
-        return measures(summary.mean(), median(errors), summary.std(), (t1 - t0) / NANOS_PER_SECOND,
+        return ComparisonExperience.measures(errors, ArmStudies.metresPerShare(task), (t1 - t0) / NANOS_PER_SECOND,
                 queryNanos / NANOS_PER_MILLI / errors.length);
     }
 
@@ -157,18 +156,5 @@ final class SpatialComparison {
             }
         }
         return best;
-    }
-
-    private static Measures measures(double mean, double median, double std, double trainSeconds, double queryMs) {
-        return Measures.builder().put(ComparisonExperience.MEAN_ERROR, mean)
-                .put(ComparisonExperience.MEDIAN_ERROR, median).put(ComparisonExperience.STD_ERROR, std)
-                .put(ComparisonExperience.TRAIN_S, trainSeconds).put(ComparisonExperience.QUERY_MS, queryMs).build();
-    }
-
-    private static double median(double[] values) {
-        double[] sorted = values.clone();
-        Arrays.sort(sorted);
-        int n = sorted.length;
-        return n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
     }
 }

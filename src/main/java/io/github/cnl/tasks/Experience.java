@@ -143,7 +143,8 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
         long exploited = System.nanoTime();
 
         SampleSummary summary = SampleSummary.of(errors);
-        ExperienceOutcome outcome = new ExperienceOutcome(summary.mean(), summary.median(), summary.std(), statistics,
+        ExperienceOutcome outcome = new ExperienceOutcome(summary.mean(), summary.median(), summary.std(), summary.p95(),
+                statistics,
                 (learnt - start) / NANOS_PER_SECOND, (exploited - exploitStart) / NANOS_PER_SECOND);
         return new ExperienceTrace(outcome, taskLearner, samples, goals, answers, detailed ? errors : new double[0]);
     }

@@ -10,6 +10,7 @@ import java.util.Objects;
  * @param meanError the mean of the error over the goals
  * @param medianError the median of the error over the goals
  * @param stdError the sample standard deviation of the error over the goals (0 for one goal)
+ * @param p95Error the 95th percentile of the error over the goals ({@link SampleSummary#p95()})
  * @param learner the learner's counters at the end of the learning phase
  * @param learningSeconds wall time of the learning phase, in seconds
  * @param exploitationSeconds wall time of the exploitation phase, in seconds
@@ -18,6 +19,7 @@ public record ExperienceOutcome(
         double meanError,
         double medianError,
         double stdError,
+        double p95Error,
         LearnerStatistics learner,
         double learningSeconds,
         double exploitationSeconds) {
@@ -28,6 +30,7 @@ public record ExperienceOutcome(
      * @param meanError the mean of the error over the goals
      * @param medianError the median of the error over the goals
      * @param stdError the sample standard deviation of the error over the goals (0 for one goal)
+     * @param p95Error the 95th percentile of the error over the goals
      * @param learner the learner's counters at the end of the learning phase
      * @param learningSeconds wall time of the learning phase, in seconds
      * @param exploitationSeconds wall time of the exploitation phase, in seconds
@@ -38,6 +41,6 @@ public record ExperienceOutcome(
 
     /** {@return this outcome with both wall times set to 0, so that outcomes of the same seed compare equal} */
     public ExperienceOutcome withoutTimes() {
-        return new ExperienceOutcome(meanError, medianError, stdError, learner, 0, 0);
+        return new ExperienceOutcome(meanError, medianError, stdError, p95Error, learner, 0, 0);
     }
 }

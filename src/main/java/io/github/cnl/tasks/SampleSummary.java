@@ -3,13 +3,15 @@ package io.github.cnl.tasks;
 import java.util.Arrays;
 
 /**
- * Mean, median and sample standard deviation of a non-empty sample.
+ * Mean, median, sample standard deviation and 95th percentile of a non-empty sample.
  *
  * @param mean the arithmetic mean
  * @param median the middle value, or the mean of the two middle values
  * @param std the sample standard deviation (divisor n − 1), 0 for a single value
+ * @param p95 the 95th percentile: the sorted values interpolated linearly at rank 0.95 (n − 1),
+ *     counted from 0, and never below the median
  */
-public record SampleSummary(double mean, double median, double std) {
+public record SampleSummary(double mean, double median, double std, double p95) {
 
     /**
      * {@return its summary}
@@ -35,6 +37,18 @@ public record SampleSummary(double mean, double median, double std) {
         double[] sorted = values.clone();
         Arrays.sort(sorted);
         double median = n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
-        return new SampleSummary(mean, median, std);
+        return new SampleSummary(mean, median, std, Math.max(median, percentile95(sorted)));
+    }
+
+    /**
+     * {@return the sorted values interpolated linearly at rank 0.95 (n − 1), counted from 0}
+     *
+     * @param sorted at least one value, in ascending order
+     */
+    static double percentile95(double[] sorted) {
+        int n = sorted.length;
+        double h = 0.95 * (n - 1);
+        int lo = (int) Math.floor(h);
+        return lo + 1 < n ? sorted[lo] + (h - lo) * (sorted[lo + 1] - sorted[lo]) : sorted[lo];
     }
 }

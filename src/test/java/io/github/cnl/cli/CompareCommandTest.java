@@ -63,7 +63,8 @@ class CompareCommandTest {
         assertEquals(0, run("--joints", "2,3", "--episodes", "2", "--train", "20,80", "--exploit", "10", "--methods",
                 "nearest-neighbour", "--seed", "11", "-q", "--out", target.toString()), err.toString());
         List<String> lines = Files.readAllLines(target.resolve("compare.csv"));
-        assertEquals("method,joints,attempts,train,episode,seed,mean_error,median_error,std_error,train_s,query_ms,task,exploitation,"
+        assertEquals("method,joints,attempts,train,episode,seed,mean_error,median_error,std_error,p95_error,solved_1mm,"
+                + "solved_5mm,median_error_m,p95_error_m,train_s,query_ms,task,exploitation,"
                 + "precision,neighborhood,error_margin,endogenous_weight,update_weighting,neighborhood_cap",
                 lines.get(0));
         assertEquals(1 + 2 * 2 * 2, lines.size());

@@ -63,7 +63,7 @@ class OptionWordingTest {
     void anUnknownTask_getsTheAcceptedNames_notMalformedList() {
         Result r = cnl("run", "--task", "spherical");
         assertEquals(CnlCommand.USAGE, r.code());
-        assertEquals("cnl run: --task: 'spherical' is not one of planar, spatial (see 'cnl run --help')",
+        assertEquals("cnl run: --task: 'spherical' is not one of planar, spatial, urdf (see 'cnl run --help')",
                 r.err().strip());
     }
 }

@@ -50,7 +50,7 @@ class PresetsTest {
             synchronized (planned) {
                 planned.add(p);
             }
-            return new ExperienceResult(p, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
+            return new ExperienceResult(p, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
         };
         CommandLine cl = CnlCommand.commandLine(recording, Optional.empty());
         cl.setOut(new PrintWriter(new StringWriter()));

@@ -85,7 +85,7 @@ class ListOptionTest {
 
     @Test
     void aSingleValueRefused_isNotCalledAList_andGetsTheAcceptedNames() {
-        assertEquals("--task: 'spherical' is not one of planar, spatial", assertThrows(IllegalArgumentException.class,
+        assertEquals("--task: 'spherical' is not one of planar, spatial, urdf", assertThrows(IllegalArgumentException.class,
                 () -> ListOption.enums("--task", "spherical", ArmTaskKind.class)).getMessage());
         assertEquals("--joints: 'two' is not an integer", assertThrows(IllegalArgumentException.class,
                 () -> ListOption.ints("--joints", "two")).getMessage());

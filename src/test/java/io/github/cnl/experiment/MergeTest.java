@@ -20,7 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
 class MergeTest {
 
     /** An experience whose mean error is a function of its seed: fast and deterministic. */
-    private static final ExperienceRunner FAKE = p -> new ExperienceResult(p, Math.abs(p.seed() % 1000) / 1e4, 0, 0,
+    private static final ExperienceRunner FAKE = p -> new ExperienceResult(p, Math.abs(p.seed() % 1000) / 1e4, 0, 0, 0,
             1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
     private static final Function<String, Study> STUDIES = ArmStudies.byName(FAKE, null);
     private static final Study STUDY = ArmStudies.sweep(FAKE);

@@ -20,7 +20,7 @@ class RowTest {
         Row row = TinySweeps.row(CELL, 1, -7361010890332911541L, 0.08244007733484365);
         String line = row.toCsvLine();
         assertEquals("2,50.0,0.03,0.0,1.0,0.1,50,20,area,1,-7361010890332911541,0.08244007733484365,"
-                + "0.04122003866742183,0.005,11,5,9,1.5,12,2,3,40,6,0,0.25,0.01,planar,paper,0,artificial,0", line);
+                + "0.04122003866742183,0.005,0.01,,,,,11,5,9,1.5,12,2,3,40,6,0,0.25,0.01,planar,paper,0,artificial,0", line);
         assertEquals(row, PLAN.parseRow(line));
         assertEquals(ArmStudies.sweepSchema().header().size(), line.split(",").length);
     }
@@ -43,7 +43,7 @@ class RowTest {
     @Test
     void badRows_throw() {
         List<Double> v = new ArrayList<>(TinySweeps.row(CELL, 0, 5, 0.1).values());
-        v.set(3, 10.5);
+        v.set(8, 10.5);
         assertEquals("contexts must be a whole number, got 10.5",
                 assertThrows(IllegalArgumentException.class, () -> new Row(CELL, 0, 5, v)).getMessage());
         assertThrows(IllegalArgumentException.class, () -> new Row(CELL, -1, 5, TinySweeps.row(CELL, 0, 5, 0.1)

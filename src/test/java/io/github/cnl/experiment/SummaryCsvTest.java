@@ -19,7 +19,8 @@ class SummaryCsvTest {
     void header_isCellColumnsEpisodesThenMeanAndStdOfEachMetric() {
         assertEquals("joints,arm_length,precision,neighborhood,error_margin,endogenous_weight,train,exploit,goals,"
                 + "episodes,mean_error_mean,mean_error_std,median_error_mean,median_error_std,std_error_mean,"
-                + "std_error_std,contexts_mean,contexts_std,endogenous_kept_mean,endogenous_kept_std,"
+                + "std_error_std,p95_error_mean,p95_error_std,solved_1mm_mean,solved_1mm_std,solved_5mm_mean,"
+                + "solved_5mm_std,median_error_m_mean,median_error_m_std,p95_error_m_mean,p95_error_m_std,contexts_mean,contexts_std,endogenous_kept_mean,endogenous_kept_std,"
                 + "endogenous_proposed_mean,endogenous_proposed_std,mean_neighborhood_mean,mean_neighborhood_std,"
                 + "created_mean,created_std,destroyed_mean,destroyed_std,extensions_mean,extensions_std,good_mean,"
                 + "good_std,bad_mean,bad_std,failed_fits_mean,failed_fits_std,learning_s_mean,learning_s_std,"
@@ -39,5 +40,6 @@ class SummaryCsvTest {
         assertEquals(SummaryCsv.columns(ArmStudies.sweepSchema()).size(), f.length);
         assertEquals("2", f[9]);
         assertEquals(0.03, Double.parseDouble(f[10]), 1e-15);
+        assertEquals("", f[18], "solved_1mm is not measured on the planar arm: its summary is empty too");
     }
 }

@@ -93,8 +93,9 @@ public final class TinySweeps {
 
     /** A hand-made row of the sweep, for tests that need no learner. */
     static Row row(Cell cell, int episode, long seed, double meanError) {
-        List<Double> values = new ArrayList<>(List.of(meanError, meanError / 2, 0.005, 10.0 + episode, 5.0, 9.0, 1.5,
-                12.0, 2.0, 3.0, 40.0, 6.0, 0.0, 0.25, 0.01));
+        double none = Double.NaN;
+        List<Double> values = new ArrayList<>(List.of(meanError, meanError / 2, 0.005, 0.01, none, none, none, none,
+                10.0 + episode, 5.0, 9.0, 1.5, 12.0, 2.0, 3.0, 40.0, 6.0, 0.0, 0.25, 0.01));
         return new Row(cell, episode, seed, values);
     }
 }

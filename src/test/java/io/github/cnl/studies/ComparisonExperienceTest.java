@@ -58,7 +58,8 @@ class ComparisonExperienceTest {
         Measures m = new ComparisonExperience(4, data, data.endPoints()).evaluate(new NearestNeighborInverseModel());
         assertEquals(0.0, m.get("mean_error"));
         assertEquals(0.0, m.get("std_error"));
-        assertEquals(List.of("mean_error", "median_error", "std_error", "train_s", "query_ms"),
+        assertEquals(List.of("mean_error", "median_error", "std_error", "p95_error", "solved_1mm", "solved_5mm",
+                "median_error_m", "p95_error_m", "train_s", "query_ms"),
                 List.copyOf(m.values().keySet()));
     }
 

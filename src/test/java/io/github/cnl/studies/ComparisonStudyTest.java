@@ -42,7 +42,8 @@ class ComparisonStudyTest {
     @Test
     void rows_oneSortedRowPerMethodArmAndEpisode() throws Exception {
         List<String> lines = Files.readAllLines(shared.resolve("one").resolve("compare.csv"));
-        assertEquals("method,joints,attempts,train,episode,seed,mean_error,median_error,std_error,train_s,query_ms,task,exploitation,"
+        assertEquals("method,joints,attempts,train,episode,seed,mean_error,median_error,std_error,p95_error,solved_1mm,"
+                + "solved_5mm,median_error_m,p95_error_m,train_s,query_ms,task,exploitation,"
                 + "precision,neighborhood,error_margin,endogenous_weight,update_weighting,neighborhood_cap",
                 lines.get(0));
         assertEquals(1 + 4 * 2 * 2, lines.size());

@@ -114,13 +114,13 @@ class LearnerOptionAxesTest {
         Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN));
         Study sweep = ArmStudies.sweep(ExperienceRunner.learning());
         sweep.function().check(options);
-        Reacher reacher = JacobianSweepExperience.reacher(options, PlanarArm.equalSegments(2, 50), 5);
+        Reacher reacher = JacobianSweepExperience.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
         for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),
                 reacher.inverseLearner().orElseThrow().config())) {
             assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
             assertEquals(1, config.neighborhoodCap());
         }
-        Reacher plain = JacobianSweepExperience.reacher(paper, PlanarArm.equalSegments(2, 50), 5);
+        Reacher plain = JacobianSweepExperience.reacher(paper, PlanarArm.equalSegments(2, 50), 1, 5);
         assertEquals(LearnerConfig.NO_NEIGHBORHOOD_CAP, plain.forwardModel().orElseThrow().config().neighborhoodCap());
         long seed = SEEDS.seed(options, 0);
         assertEquals(SEEDS.seed(paper, 0), seed, "a paired comparison: the same postures and goals");
@@ -138,7 +138,7 @@ class LearnerOptionAxesTest {
             }
             Cell c = grid.build().cells().get(0);
             ArmStudies.comparison(null).function().check(c);
-            Reacher reacher = ReachingInverseModel.reacher(2, 2, c.get(ArmAxes.ATTEMPTS), 3, c);
+            Reacher reacher = ReachingInverseModel.reacher(PlanarArm.equalSegments(2, 50), 1, c.get(ArmAxes.ATTEMPTS), 3, c);
             assertEquals(3, reacher.forwardModel().orElseThrow().config().neighborhoodCap(), method.csvName());
         }
     }

@@ -54,7 +54,7 @@ class ProvenanceColumnsTest {
         assertTrue(lines.get(0).endsWith(",train_s,query_ms,task,exploitation,precision,neighborhood,error_margin,"
                 + "endogenous_weight,update_weighting,neighborhood_cap"), lines.get(0));
         List<String> kN = lines.stream().skip(1).map(l -> l.split(",", -1)[0] + "/" + l.split(",", -1)[1] + "="
-                + l.split(",", -1)[14]).toList();
+                + l.split(",", -1)[19]).toList();
         assertEquals(List.of("learner-kN-best/2=4.0", "learner-kN-best/3=8.0", "learner-kN0/2=0.0", "learner-kN0/3=0.0",
                 "nearest-neighbour/2=", "nearest-neighbour/3="), kN);
         String tampered = lines.get(1).replace(",4.0,1.0,", ",6.0,1.0,");

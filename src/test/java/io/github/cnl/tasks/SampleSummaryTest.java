@@ -27,7 +27,7 @@ class SampleSummaryTest {
     @Test
     void singleValue_hasZeroStd() {
         SampleSummary s = SampleSummary.of(new double[] {0.7});
-        assertEquals(new SampleSummary(0.7, 0.7, 0), s);
+        assertEquals(new SampleSummary(0.7, 0.7, 0, 0.7), s);
     }
 
     @Test
@@ -41,5 +41,22 @@ class SampleSummaryTest {
     void emptySample_throws() {
         assertEquals("values must hold >= 1 value, got 0",
                 assertThrows(IllegalArgumentException.class, () -> SampleSummary.of(new double[0])).getMessage());
+    }
+
+    @Test
+    void p95_interpolatesAtRankNineteenTwentiethsOfTheLast() {
+        double[] values = new double[21];
+        for (int i = 0; i < values.length; i++) {
+            values[20 - i] = i;
+        }
+        assertEquals(19.0, SampleSummary.of(values).p95(), 1e-12);
+        assertEquals(1.9, SampleSummary.of(new double[] {0, 1, 2}).p95(), 1e-12);
+    }
+
+    @Test
+    void p95_isNeverBelowTheMedian() {
+        SampleSummary s = SampleSummary.of(new double[] {5, 5, 5, 5});
+        assertEquals(5, s.p95());
+        assertEquals(s.median(), s.p95());
     }
 }

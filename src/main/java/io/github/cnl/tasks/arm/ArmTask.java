@@ -2,7 +2,6 @@ package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.DescriptionReader;
 import io.github.cnl.tasks.LearningTask;
@@ -34,7 +33,7 @@ import java.util.random.RandomGenerator;
  * {@code radian}), and for the planar arm {@code goals} ({@code area}, the default, or
  * {@code radius}).
  */
-public final class ArmTask implements LearningTask {
+public final class ArmTask implements KinematicTask {
 
     /** The {@code task} value of a planar arm. */
     public static final String PLANAR = "planar";
@@ -173,6 +172,7 @@ public final class ArmTask implements LearningTask {
     }
 
     /** {@return the arm: a {@link PlanarArm} or a {@link SpatialArm}} */
+    @Override
     public ArmKinematics arm() {
         return arm;
     }
@@ -180,6 +180,18 @@ public final class ArmTask implements LearningTask {
     /** {@return the region the end effector reaches, where goals are drawn} */
     public ReachableRegion reach() {
         return reach;
+    }
+
+    /** {@return the reach's diameter, 2L} */
+    @Override
+    public double errorScale() {
+        return reach.diameter();
+    }
+
+    /** {@return false: the arms of equal segments are in length units} */
+    @Override
+    public boolean lengthsInMetres() {
+        return false;
     }
 
     /** {@return the unit of the angles the learner sees} */

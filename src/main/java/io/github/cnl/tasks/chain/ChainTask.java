@@ -6,7 +6,9 @@ import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.VectorSource;
+import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.JointLimits;
+import io.github.cnl.tasks.arm.KinematicTask;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -31,7 +33,7 @@ import java.util.random.RandomGenerator;
  * {@link UrdfRobot#BUNDLED}) or {@code urdf} (the URDF document's whole text), and {@code tip} (the
  * tip link; absent, the robot's single leaf).
  */
-public final class ChainTask implements LearningTask {
+public final class ChainTask implements KinematicTask {
 
     /** The {@code task} value of a chain read from a URDF description. */
     public static final String URDF = "urdf";
@@ -108,6 +110,18 @@ public final class ChainTask implements LearningTask {
     /** {@return the chain} */
     public KinematicChain chain() {
         return chain;
+    }
+
+    /** {@return the chain, the arm of this task} */
+    @Override
+    public ArmKinematics arm() {
+        return chain;
+    }
+
+    /** {@return true: a robot's description is in metres} */
+    @Override
+    public boolean lengthsInMetres() {
+        return true;
     }
 
     /** {@return the joint limits the samples and goals are drawn within} */
@@ -232,7 +246,8 @@ public final class ChainTask implements LearningTask {
 
     /**
      * The posture an answer stands for: q<sub>1</sub>..q<sub>n−1</sub> from its completed
-     * perceptions 3..n+1 and q<sub>n</sub> from its output, as they are.
+     * perceptions 3..n+1 and q<sub>n</sub> from its output, each brought within its joint's limits
+     * (a learnt answer may fall just outside: the robot cannot take it).
      *
      * @param answer the learner's answer to a query of this task
      * @return a new posture
@@ -257,7 +272,7 @@ public final class ChainTask implements LearningTask {
                         + q[k]);
             }
         }
-        return q;
+        return chain.jointLimits().clamp(q);
     }
 
     private static void checkGoal(double[] goal) {
