@@ -91,7 +91,7 @@ class NullArgumentsTest {
         for (Executable e : members) {
             Class<?>[] params = e.getParameterTypes();
             for (int i = 0; i < params.length; i++) {
-                if (params[i].isPrimitive()) {
+                if (params[i].isPrimitive() || documentedNull(e, i)) {
                     continue;
                 }
                 Object[] args = arguments(params, i);
@@ -107,6 +107,15 @@ class NullArgumentsTest {
             }
         }
         return found;
+    }
+
+    /**
+     * The null arguments the javadoc allows: the learner of a learner file's contents of a kind other
+     * than "learner" (a composite holding its learners by name only; the sample kind is "x").
+     */
+    private static boolean documentedNull(Executable e, int i) {
+        return e instanceof Constructor<?> && e.getDeclaringClass() == LearnerFile.Contents.class
+                && e.getParameterCount() == 6 && i == 1;
     }
 
     private Object[] arguments(Class<?>[] params, int nullAt) {

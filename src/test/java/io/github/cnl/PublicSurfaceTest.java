@@ -72,7 +72,7 @@ class PublicSurfaceTest {
             "reach.ForwardModel", "reach.ForwardModel$Settings", "reach.InverseLearner",
             "reach.JacobianProvider", "reach.LocalJacobian", "reach.ExactJacobian",
             "reach.JacobianExploitation", "reach.ClosedLoop", "reach.ReachResult",
-            "reach.World", "reach.ReachableSet", "reach.ReachableShell",
+            "reach.World", "reach.ReachableSet", "reach.ReachableShell", "reach.ReacherModel", "reach.ReacherFile",
             // a user's own table
             "tasks.table.DataTable", "tasks.table.CsvTables", "tasks.table.InvalidTableException",
             "tasks.table.TableColumns", "tasks.table.TableTask", "tasks.table.RowOrder", "tasks.table.TableScore",

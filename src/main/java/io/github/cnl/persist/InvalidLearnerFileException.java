@@ -29,7 +29,12 @@ public final class InvalidLearnerFileException extends IOException {
          * The file describes no task (a learner alone) or another kind of task than the caller
          * expects, such as a model of a table given where an arm model is needed.
          */
-        WRONG_TASK
+        WRONG_TASK,
+        /**
+         * The file holds another kind of content than the caller reads ({@link LearnerFile.Contents#kind()}),
+         * such as a saved reacher given where a learner is needed.
+         */
+        WRONG_KIND
     }
 
     /** Why the file is refused. */

@@ -23,7 +23,10 @@ import java.util.TreeMap;
  * version {@value #VERSION}, described in the {@linkplain io.github.cnl.persist package
  * documentation}. A file holds one learner, and may also carry what a task needs to answer from it
  * ({@link Contents}): a description of the task as string entries, other named learners and named
- * numeric tables, so that a saved model is one file. A learner restored from a file continues
+ * numeric tables, so that a saved model is one file. A file of another {@linkplain Contents#kind()
+ * kind} holds a composite that another part of cnl saves with these parts (settings as string
+ * entries, its learners by name); {@link #read} and {@link #load} refuse it, {@link #readContents}
+ * gives it. A learner restored from a file continues
  * exactly as the saved one would have ({@link io.github.cnl.core.ContextLearner#fromState}).
  *
  * <pre>{@code
@@ -47,6 +50,8 @@ public final class LearnerFile {
     public static final String FORMAT = "cnl-learner";
     /** The format version this cnl writes. */
     public static final int VERSION = 2;
+    /** The kind of a file that holds a learner, alone or with what its task needs: the default. */
+    public static final String LEARNER = "learner";
 
     private LearnerFile() {
     }
@@ -157,21 +162,56 @@ public final class LearnerFile {
     }
 
     /**
-     * Everything a learner file holds: the learner, and what a task needs besides it. The maps are
-     * sorted by name, which is the order they are written in.
+     * Everything a learner file holds: what kind of content it is, its learner, and what a task
+     * needs besides it. The maps are sorted by name, which is the order they are written in.
      *
-     * @param learner the learner's state
+     * @param kind what the file holds: {@value #LEARNER} (the default) for a learner, alone or with
+     *     what its task needs; another name for a composite saved by another part of cnl (such as
+     *     {@code reacher}), whose reader checks it; a non-empty word of lowercase letters, digits
+     *     and '-'
+     * @param learner the learner's state; required for kind {@value #LEARNER}, null when a file of
+     *     another kind holds its learners by name only
      * @param task a description of the task as string entries, such as {@code task=planar} (empty
      *     if none)
+     * @param settings settings of what the file holds as string entries, such as
+     *     {@code reach.damping=3} (empty if none)
      * @param learners other learners by name, such as a forward model beside an inverse model (empty
      *     if none)
      * @param tables numeric tables by name, such as the training situations (empty if none)
      */
-    public record Contents(LearnerState learner, Map<String, String> task, Map<String, LearnerState> learners,
-            Map<String, Table> tables) {
+    public record Contents(String kind, LearnerState learner, Map<String, String> task, Map<String, String> settings,
+            Map<String, LearnerState> learners, Map<String, Table> tables) {
 
         /**
          * Copies the maps, sorted by name and unmodifiable.
+         *
+         * @param kind what the file holds, {@value #LEARNER} for a learner
+         * @param learner the learner's state (null only for a kind other than {@value #LEARNER})
+         * @param task the task's entries (copied)
+         * @param settings the settings' entries (copied)
+         * @param learners other learners by name (copied)
+         * @param tables numeric tables by name (copied)
+         * @throws IllegalArgumentException if the kind is not a word of lowercase letters, digits and
+         *     '-', a learner file of kind {@value #LEARNER} has no learner, a map, a name, a key or a
+         *     value is null, or a name or key is empty
+         */
+        public Contents {
+            notNull(kind, "kind");
+            if (!kind.matches("[a-z0-9][a-z0-9-]*")) {
+                throw new IllegalArgumentException("kind must be a word of lowercase letters, digits and '-', got \""
+                        + kind + "\"");
+            }
+            if (kind.equals(LEARNER)) {
+                notNull(learner, "learner");
+            }
+            task = sorted(task, "task");
+            settings = sorted(settings, "settings");
+            learners = sorted(learners, "learners");
+            tables = sorted(tables, "tables");
+        }
+
+        /**
+         * Contents of kind {@value #LEARNER}, without settings.
          *
          * @param learner the learner's state
          * @param task the task's entries (copied)
@@ -179,11 +219,9 @@ public final class LearnerFile {
          * @param tables numeric tables by name (copied)
          * @throws IllegalArgumentException if anything is null, or a name or key is empty
          */
-        public Contents {
-            notNull(learner, "learner");
-            task = sorted(task, "task");
-            learners = sorted(learners, "learners");
-            tables = sorted(tables, "tables");
+        public Contents(LearnerState learner, Map<String, String> task, Map<String, LearnerState> learners,
+                Map<String, Table> tables) {
+            this(LEARNER, learner, task, Map.of(), learners, tables);
         }
 
         /**
@@ -193,6 +231,26 @@ public final class LearnerFile {
          */
         public static Contents of(LearnerState learner) {
             return new Contents(learner, Map.of(), Map.of(), Map.of());
+        }
+
+        /**
+         * Checks that these contents are of a kind.
+         *
+         * @param file the file they were read from, for the message
+         * @param expected the kind the caller reads
+         * @param what what the caller reads, for the message, such as "an arm model"
+         * @throws InvalidLearnerFileException with {@link InvalidLearnerFileException.Reason#WRONG_KIND}
+         *     if they are of another kind; the message names the file, both kinds and {@code what}
+         */
+        public void requireKind(Path file, String expected, String what) throws InvalidLearnerFileException {
+            notNull(file, "file");
+            notNull(expected, "expected");
+            notNull(what, "what");
+            if (!kind.equals(expected)) {
+                throw new InvalidLearnerFileException(InvalidLearnerFileException.Reason.WRONG_KIND, file
+                        + " is a learner file of kind \"" + kind + "\", not " + what + " (kind \"" + expected + "\")",
+                        null);
+            }
         }
 
         private static <V> Map<String, V> sorted(Map<String, V> map, String what) {
@@ -283,7 +341,7 @@ public final class LearnerFile {
     /**
      * Reads a learner's state, whatever its number of perceptions.
      *
-     * @param file a learner file
+     * @param file a learner file of kind {@value #LEARNER}
      * @return the state, for {@link io.github.cnl.core.ContextLearner#fromState}
      * @throws InvalidLearnerFileException if the file is refused; {@link InvalidLearnerFileException#reason()}
      *     and the message say why
@@ -291,13 +349,13 @@ public final class LearnerFile {
      */
     public static LearnerState read(Path file) throws IOException {
         notNull(file, "file");
-        return decode(file, 0).learner();
+        return learnerOf(file, decode(file, 0));
     }
 
     /**
      * Reads a learner's state and requires a number of perceptions.
      *
-     * @param file a learner file
+     * @param file a learner file of kind {@value #LEARNER}
      * @param expectedPerceptions the number of perceptions the learner must have, at least 1
      * @return the state, for {@link io.github.cnl.core.ContextLearner#fromState}
      * @throws InvalidLearnerFileException if the file is refused, in particular with
@@ -311,7 +369,12 @@ public final class LearnerFile {
         if (expectedPerceptions < 1) {
             throw new IllegalArgumentException("expectedPerceptions must be >= 1, got " + expectedPerceptions);
         }
-        return decode(file, expectedPerceptions).learner();
+        return learnerOf(file, decode(file, expectedPerceptions));
+    }
+
+    private static LearnerState learnerOf(Path file, Contents contents) throws InvalidLearnerFileException {
+        contents.requireKind(file, LEARNER, "a learner");
+        return contents.learner();
     }
 
     private static Contents decode(Path file, int expectedPerceptions) throws IOException {

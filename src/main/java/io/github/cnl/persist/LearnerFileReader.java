@@ -7,8 +7,9 @@ import java.util.Map;
 
 /**
  * Reads the root object of a learner file into {@link LearnerFile.Contents}, checking in this
- * order: the format name, the version, the checksum, the learner, the task's entries, the other
- * learners, the tables, and that no other field is present.
+ * order: the format name, the version, the checksum, the kind, the learner (required for kind
+ * {@value LearnerFile#LEARNER}), the task's entries, the settings' entries, the other learners, the
+ * tables, and that no other field is present.
  */
 final class LearnerFileReader {
 
@@ -24,14 +25,11 @@ final class LearnerFileReader {
     static LearnerFile.Contents read(JsonObject root, int expectedPerceptions) throws InvalidLearnerFileException {
         LearnerJsonDecoder.checkFormat(root, LearnerFile.FORMAT, LearnerFile.VERSION);
         JsonChecksum.verify(root);
-        LearnerState learner = LearnerJsonDecoder.learner(root.object("learner"), expectedPerceptions);
-        Map<String, String> task = new LinkedHashMap<>();
-        if (root.has("task")) {
-            JsonObject t = root.object("task");
-            for (String name : t.names()) {
-                task.put(name, t.string(name));
-            }
-        }
+        String kind = root.has("kind") ? root.string("kind") : LearnerFile.LEARNER;
+        LearnerState learner = kind.equals(LearnerFile.LEARNER) || root.has("learner")
+                ? LearnerJsonDecoder.learner(root.object("learner"), expectedPerceptions) : null;
+        Map<String, String> task = strings(root, "task");
+        Map<String, String> settings = strings(root, "settings");
         Map<String, LearnerState> learners = new LinkedHashMap<>();
         if (root.has("learners")) {
             JsonObject l = root.object("learners");
@@ -48,10 +46,21 @@ final class LearnerFileReader {
         }
         root.requireNoOtherFields();
         try {
-            return new LearnerFile.Contents(learner, task, learners, tables);
+            return new LearnerFile.Contents(kind, learner, task, settings, learners, tables);
         } catch (IllegalArgumentException e) {
             throw root.corrupted(e.getMessage(), e);
         }
+    }
+
+    private static Map<String, String> strings(JsonObject root, String field) throws InvalidLearnerFileException {
+        Map<String, String> entries = new LinkedHashMap<>();
+        if (root.has(field)) {
+            JsonObject t = root.object(field);
+            for (String name : t.names()) {
+                entries.put(name, t.string(name));
+            }
+        }
+        return entries;
     }
 
     private static LearnerFile.Table table(JsonObject t) throws InvalidLearnerFileException {

@@ -12,7 +12,8 @@ import java.util.Map;
 /**
  * Writes a learner file of version {@link LearnerFile#VERSION}: builds the document's tree, computes
  * its {@link JsonChecksum} and writes it, the checksum third after the format and the version, then
- * the learner, and the task, the other learners and the tables when there are any.
+ * the kind when it is not {@value LearnerFile#LEARNER}, the learner when there is one, and the task,
+ * the settings, the other learners and the tables when there are any.
  */
 final class LearnerFileWriter {
 
@@ -41,9 +42,17 @@ final class LearnerFileWriter {
         root.put("format", LearnerFile.FORMAT);
         root.put("version", JsonOutput.integer(LearnerFile.VERSION));
         root.put(JsonChecksum.FIELD, "");
-        root.put("learner", LearnerJsonWriter.learner(contents.learner()));
+        if (!contents.kind().equals(LearnerFile.LEARNER)) {
+            root.put("kind", contents.kind());
+        }
+        if (contents.learner() != null) {
+            root.put("learner", LearnerJsonWriter.learner(contents.learner()));
+        }
         if (!contents.task().isEmpty()) {
             root.put("task", new LinkedHashMap<String, Object>(contents.task()));
+        }
+        if (!contents.settings().isEmpty()) {
+            root.put("settings", new LinkedHashMap<String, Object>(contents.settings()));
         }
         if (!contents.learners().isEmpty()) {
             Map<String, Object> learners = new LinkedHashMap<>();

@@ -125,6 +125,28 @@ public final class ForwardModel implements ObservationLearner {
         this.perceptions = new double[joints];
     }
 
+    /**
+     * A forward model of a learner restored from its state (a reacher's file), which continues as
+     * the saved one would have.
+     *
+     * @param settings the learner's parameters it was made with (its angle unit is read)
+     * @param learner the restored learner: n perceptions (the joint angles), d outputs
+     * @throws IllegalArgumentException if the learner has fewer than 1 perception or output
+     */
+    ForwardModel(Settings settings, ContextLearner learner) {
+        this.settings = Objects.requireNonNull(settings, "settings");
+        this.learner = Objects.requireNonNull(learner, "learner");
+        this.joints = learner.perceptions();
+        this.dimension = learner.outputs();
+        this.mirror = new ContextMirror(learner, settings.unit());
+        this.perceptions = new double[joints];
+    }
+
+    /** @return the learner's complete state, for its file */
+    io.github.cnl.core.LearnerState exportState() {
+        return learner.exportState();
+    }
+
     /** {@return the number of joints n} */
     public int joints() {
         return joints;

@@ -78,6 +78,51 @@ public final class InverseLearner implements ObservationLearner {
         this.perceptions = new double[taskDimension + joints - 1];
     }
 
+    /**
+     * A learner restored from its state (a reacher's file), which continues as the saved one would
+     * have.
+     *
+     * @param joints the number of joints n, &ge; 2
+     * @param learner the restored learner: d + n − 1 perceptions, one output
+     * @throws IllegalArgumentException if n &lt; 2, or the learner has not one output and at least n
+     *     perceptions
+     */
+    InverseLearner(int joints, ContextLearner learner) {
+        Objects.requireNonNull(learner, "learner");
+        if (joints < 2) {
+            throw new IllegalArgumentException("joints must be >= 2 for an inverse model (the last angle is the"
+                    + " oracle), got " + joints);
+        }
+        int taskDimension = learner.perceptions() - (joints - 1);
+        if (taskDimension < 1 || learner.outputs() != 1) {
+            throw new IllegalArgumentException("an inverse learner of " + joints + " joints needs d + " + (joints - 1)
+                    + " perceptions (d >= 1) and 1 output, got " + learner.perceptions() + " and " + learner.outputs());
+        }
+        this.joints = joints;
+        this.dimension = taskDimension;
+        this.learner = learner;
+        this.goalIndices = new int[taskDimension];
+        for (int i = 0; i < taskDimension; i++) {
+            goalIndices[i] = i;
+        }
+        this.perceptions = new double[taskDimension + joints - 1];
+    }
+
+    /** {@return the number of joints n} */
+    public int joints() {
+        return joints;
+    }
+
+    /** {@return the number of task coordinates d} */
+    public int taskDimension() {
+        return dimension;
+    }
+
+    /** @return the learner's complete state, for its file */
+    io.github.cnl.core.LearnerState exportState() {
+        return learner.exportState();
+    }
+
     /** Learns the situation: one learning cycle. */
     @Override
     public void learn(double[] posture, double[] position) {

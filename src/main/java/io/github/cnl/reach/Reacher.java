@@ -31,19 +31,51 @@ public final class Reacher implements ObservationLearner {
     private final SampleStore store;
     private final ForwardModel forward;
     private final InverseLearner inverse;
+    private final FitSettings fit;
+    private final JointLimits limits;
     private final JacobianProvider jacobians;
     private final JacobianExploitation exploitation;
 
     private Reacher(Builder b) {
-        this.store = new SampleStore(b.joints, b.dimension);
-        this.forward = b.source == JacobianSource.CONTEXTS
-                ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null;
-        this.inverse = b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options);
-        FitSettings fit = b.fit != null ? b.fit
-                : b.source == JacobianSource.SAMPLES ? FitSettings.SAMPLES_DEFAULT : FitSettings.DEFAULT;
+        this(new SampleStore(b.joints, b.dimension), b.source == JacobianSource.CONTEXTS
+                ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null,
+                b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options),
+                b.fit != null ? b.fit : b.source == JacobianSource.SAMPLES ? FitSettings.SAMPLES_DEFAULT
+                        : FitSettings.DEFAULT, b.reach, b.limits);
+    }
+
+    /**
+     * A reacher of these parts, such as those read back from its file ({@link ReacherFile}).
+     *
+     * @param store the stored situations
+     * @param forward the forward model (the Jacobians then come from its contexts), or null (they
+     *     come from the samples)
+     * @param inverse the paper's inverse learner, or null
+     * @param fit how the local Jacobians are fitted
+     * @param reach the reach settings
+     * @param limits the joints' ranges, or null when the joints turn freely
+     * @throws IllegalArgumentException if the parts differ in joints or task coordinates
+     */
+    Reacher(SampleStore store, ForwardModel forward, InverseLearner inverse, FitSettings fit, ReachSettings reach,
+            JointLimits limits) {
+        this.store = Objects.requireNonNull(store, "store");
+        if (forward != null && (forward.joints() != store.joints() || forward.taskDimension() != store.taskDimension())) {
+            throw new IllegalArgumentException("the forward model has " + forward.joints() + " joints and "
+                    + forward.taskDimension() + " coordinates, the samples " + store.joints() + " and "
+                    + store.taskDimension());
+        }
+        if (inverse != null && (inverse.joints() != store.joints() || inverse.taskDimension() != store.taskDimension())) {
+            throw new IllegalArgumentException("the inverse learner has " + inverse.joints() + " joints and "
+                    + inverse.taskDimension() + " coordinates, the samples " + store.joints() + " and "
+                    + store.taskDimension());
+        }
+        this.forward = forward;
+        this.inverse = inverse;
+        this.fit = Objects.requireNonNull(fit, "fit");
+        this.limits = limits;
         this.jacobians = forward != null ? new ContextJacobian(forward, fit, ContextJacobian.Pooling.CENTRES)
                 : new SampleJacobian(store, fit);
-        this.exploitation = new JacobianExploitation(store, jacobians, b.reach, b.limits);
+        this.exploitation = new JacobianExploitation(store, jacobians, Objects.requireNonNull(reach, "reach"), limits);
     }
 
     /**
@@ -75,6 +107,41 @@ public final class Reacher implements ObservationLearner {
         return store;
     }
 
+    /** {@return the number of joints n} */
+    public int joints() {
+        return store.joints();
+    }
+
+    /** {@return the number of task coordinates d} */
+    public int taskDimension() {
+        return store.taskDimension();
+    }
+
+    /** {@return the number of situations learnt: the training data, then every execution of its closed loops} */
+    public int situations() {
+        return store.size();
+    }
+
+    /** {@return where the Jacobian comes from} */
+    public JacobianSource jacobianSource() {
+        return forward != null ? JacobianSource.CONTEXTS : JacobianSource.SAMPLES;
+    }
+
+    /** {@return how the local Jacobians are fitted} */
+    public FitSettings fitSettings() {
+        return fit;
+    }
+
+    /** {@return the reach settings of its open loop and of {@link #closedLoop(World, ReachableSet)}} */
+    public ReachSettings reachSettings() {
+        return exploitation.settings();
+    }
+
+    /** {@return the joints' ranges every proposed posture lies within, if it has limits} */
+    public Optional<JointLimits> limits() {
+        return Optional.ofNullable(limits);
+    }
+
     /** {@return the forward model, if the Jacobian comes from its contexts} */
     public Optional<ForwardModel> forwardModel() {
         return Optional.ofNullable(forward);
@@ -103,6 +170,25 @@ public final class Reacher implements ObservationLearner {
      * @param reachable the reachable set (what a goal outside it is replaced by)
      */
     public ClosedLoop closedLoop(World world, ReachableSet reachable) {
+        return new ClosedLoop(exploitation, world, reachable, learners());
+    }
+
+    /**
+     * {@return a closed loop over these parts with other reach settings (such as more attempts):
+     * every execution is stored and learnt by the forward model and the inverse learner, as by
+     * {@link #closedLoop(World, ReachableSet)}; the reacher's own settings are unchanged}
+     *
+     * @param world where executed postures land
+     * @param reachable the reachable set (what a goal outside it is replaced by)
+     * @param settings the loop's damping, starts, error scale, attempts and tolerance
+     */
+    public ClosedLoop closedLoop(World world, ReachableSet reachable, ReachSettings settings) {
+        Objects.requireNonNull(settings, "settings");
+        return new ClosedLoop(new JacobianExploitation(store, jacobians, settings, limits), world, reachable,
+                learners());
+    }
+
+    private List<ObservationLearner> learners() {
         List<ObservationLearner> learners = new ArrayList<>();
         if (forward != null) {
             learners.add(forward);
@@ -110,7 +196,7 @@ public final class Reacher implements ObservationLearner {
         if (inverse != null) {
             learners.add(inverse);
         }
-        return new ClosedLoop(exploitation, world, reachable, learners);
+        return learners;
     }
 
     private List<ObservationLearner> all() {

@@ -199,4 +199,53 @@ class LearnerFileContentsTest {
         assertArrayEquals(new double[] {1, 2}, t.rows()[0], "copied in and out");
         assertThrows(IllegalArgumentException.class, () -> t.column("c"));
     }
+
+    @Test
+    void aFileOfAnotherKind_keepsItsSettingsAndNamedLearners_andIsNoLearner() throws IOException {
+        ContextLearner forward = twoOutputs(7, 40);
+        LearnerFile.Contents composite = new LearnerFile.Contents("composite-2", null, Map.of("task", "planar"),
+                Map.of("reach.damping", "3.0", "b", ""), Map.of("forward", forward.exportState()), Map.of());
+        Path file = dir.resolve("composite.json");
+        LearnerFile.write(composite, file);
+        String text = Files.readString(file);
+        assertTrue(text.contains("\"kind\" : \"composite-2\"") && !text.contains("\"learner\" :"), text);
+        LearnerFile.Contents back = LearnerFile.readContents(file);
+        assertEquals("composite-2", back.kind());
+        assertEquals(null, back.learner());
+        assertEquals(composite.settings(), back.settings());
+        assertSameLearner(forward.exportState(), back.learners().get("forward"));
+        for (org.junit.jupiter.api.function.Executable read : List.<org.junit.jupiter.api.function.Executable>of(
+                () -> LearnerFile.read(file), () -> LearnerFile.read(file, 3), () -> LearnerFile.load(file))) {
+            InvalidLearnerFileException e = assertThrows(InvalidLearnerFileException.class, read);
+            assertEquals(Reason.WRONG_KIND, e.reason());
+            assertEquals(file + " is a learner file of kind \"composite-2\", not a learner (kind \"learner\")",
+                    e.getMessage());
+        }
+    }
+
+    @Test
+    void aLearnersFile_hasNoKindField_andItsKindIsLearner() throws IOException {
+        Path file = dir.resolve("plain.json");
+        LearnerFile.save(twoOutputs(3, 20), file);
+        assertTrue(!Files.readString(file).contains("\"kind\"") && !Files.readString(file).contains("\"settings\""));
+        assertEquals(LearnerFile.LEARNER, LearnerFile.readContents(file).kind());
+        Map<String, Object> root = JsonEdit.load(file);
+        root.remove("learner");
+        JsonEdit.save(root, file);
+        assertCorrupted(file, "field learner is missing");
+    }
+
+    @Test
+    void kinds_mustBeWords_andALearnersContentsNeedALearner() {
+        LearnerState state = twoOutputs(3, 5).exportState();
+        for (String bad : new String[] {"", "Reacher", "a b", "-x"}) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> new LearnerFile.Contents(bad, state, Map.of(), Map.of(), Map.of(), Map.of()));
+            assertTrue(e.getMessage().startsWith("kind must be a word"), e.getMessage());
+        }
+        assertThrows(IllegalArgumentException.class,
+                () -> new LearnerFile.Contents(LearnerFile.LEARNER, null, Map.of(), Map.of(), Map.of(), Map.of()));
+        assertThrows(IllegalArgumentException.class,
+                () -> new LearnerFile.Contents("x", null, Map.of(), Map.of("", "v"), Map.of(), Map.of()));
+    }
 }

@@ -55,13 +55,15 @@ public final class ArmModelFile {
      * @param model the file the contents were read from, for messages
      * @param contents what it holds
      * @return the learner and its arm task
-     * @throws InvalidLearnerFileException with {@link InvalidLearnerFileException.Reason#WRONG_TASK}
-     *     if the contents describe no arm task, or {@code CORRUPTED} if the description or the
+     * @throws InvalidLearnerFileException with {@link InvalidLearnerFileException.Reason#WRONG_KIND}
+     *     if the file holds another kind of content than a learner (a saved reacher), with
+     *     {@link InvalidLearnerFileException.Reason#WRONG_TASK} if the contents describe no arm task, or {@code CORRUPTED} if the description or the
      *     learner is malformed or they do not fit
      */
     public static ArmModel of(Path model, LearnerFile.Contents contents) throws InvalidLearnerFileException {
         notNull(model, "model");
         notNull(contents, "contents");
+        contents.requireKind(model, LearnerFile.LEARNER, "an arm model");
         if (contents.task().isEmpty()) {
             throw new InvalidLearnerFileException(Reason.WRONG_TASK, model + " holds a learner but no task"
                     + " description, so not the arm it learnt; save the model with 'cnl run --save-model'"

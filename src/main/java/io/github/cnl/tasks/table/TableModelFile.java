@@ -73,13 +73,15 @@ public final class TableModelFile {
      * @param file the file the contents were read from, for messages
      * @param contents what it holds
      * @return the learner, its columns and its training rows if kept
-     * @throws InvalidLearnerFileException with {@link Reason#WRONG_TASK} if the contents describe
-     *     no table task, or {@link Reason#CORRUPTED} if the description, the learner or the training
+     * @throws InvalidLearnerFileException with {@link Reason#WRONG_KIND} if the file holds no
+     *     learner but another kind of content (a saved reacher), {@link Reason#WRONG_TASK} if the
+     *     contents describe no table task, or {@link Reason#CORRUPTED} if the description, the learner or the training
      *     rows are malformed or do not fit
      */
     public static TableModel of(Path file, LearnerFile.Contents contents) throws InvalidLearnerFileException {
         Objects.requireNonNull(file, "file");
         Objects.requireNonNull(contents, "contents");
+        contents.requireKind(file, LearnerFile.LEARNER, "a table model");
         if (contents.task().isEmpty()) {
             throw new InvalidLearnerFileException(Reason.WRONG_TASK, file + " holds a learner but no task"
                     + " description, so not the columns it learnt; save the model with 'cnl learn --save-model'"
