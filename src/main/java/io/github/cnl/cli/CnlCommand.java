@@ -82,6 +82,7 @@ public final class CnlCommand implements Callable<Integer> {
         commands.add(new CompareCommand());
         commands.add(new LearnCommand());
         commands.add(new PredictCommand());
+        commands.add(new ReachCommand());
         commands.add(new ScoreCommand());
         commands.add(new BabbleCommand());
         commands.add(new DemoCommand(runner, figures));

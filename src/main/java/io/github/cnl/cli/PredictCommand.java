@@ -12,6 +12,11 @@ import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.catalog.TaskCatalog;
 import io.github.cnl.tasks.table.TableTask;
+import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.ReacherFile;
+import io.github.cnl.reach.ReacherModel;
+import io.github.cnl.reach.ReachableSet;
+import io.github.cnl.tasks.chain.ChainTask;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -32,7 +37,10 @@ import picocli.CommandLine.Spec;
  * its task's description. For an arm model ({@code cnl run --save-model}, {@link ArmModelFile}),
  * {@code --goal x,y} ({@code x,y,z} for a spatial arm), repeatable: for each goal it prints the joint
  * angles proposed (radians), the point the arm reaches with them and the distance to the goal, also
- * as a percentage of the reach diameter. For a table model ({@code cnl learn}),
+ * as a percentage of the reach diameter. For a saved reacher ({@code cnl run --exploitation jacobian
+ * --save-model}, {@link ReacherFile}: an arm or a URDF chain), {@code --goal} of the task's
+ * coordinates: the posture its open loop proposes (the Jacobian method, nothing executed), the point
+ * reached and the error (metres for a chain). For a table model ({@code cnl learn}),
  * {@code --data QUERY.csv --out PREDICTIONS.csv} ({@link TablePredict}): the query's input columns
  * are read by name (other columns are ignored, and may hold text) and the output file repeats the
  * columns of {@code --keep}, then the inputs, then adds one column per output, named as the outputs.
@@ -51,7 +59,8 @@ final class PredictCommand implements Callable<Integer> {
     private CommandSpec spec;
 
     @Option(names = "--model", required = true, paramLabel = "FILE",
-            description = "a model saved by 'cnl run --save-model' or 'cnl learn --save-model'")
+            description = "a model saved by 'cnl run --save-model' or 'cnl learn --save-model' (with 'cnl run"
+                    + " --exploitation jacobian', a reacher: goals answered by the Jacobian method)")
     private Path model;
 
     @Option(names = "--goal", paramLabel = "X,Y[,Z]",
@@ -61,7 +70,7 @@ final class PredictCommand implements Callable<Integer> {
     @Option(names = "--data", paramLabel = "QUERY.csv", description = "table model: the inputs to predict from")
     private Path data;
 
-    @Option(names = "--task", paramLabel = "planar|spatial|table",
+    @Option(names = "--task", paramLabel = "planar|spatial|urdf|table",
             description = "the kind of model expected (optional): refused if the model file holds another task")
     private String task;
 
@@ -101,6 +110,17 @@ final class PredictCommand implements Callable<Integer> {
         } catch (IllegalStateException e) {
             return UserFiles.refuse(spec, e.getMessage());
         }
+        if (ReacherFile.KIND.equals(contents.kind())) {
+            try {
+                return reacher(ReacherFile.of(model, contents));
+            } catch (InvalidLearnerFileException e) {
+                return UserFiles.refuse(spec, e.getMessage());
+            }
+        }
+        if (!LearnerFile.LEARNER.equals(contents.kind())) {
+            return UserFiles.refuse(spec, model + " is a learner file of kind \"" + contents.kind() + "\", which"
+                    + " 'cnl predict' does not answer (it answers models and saved reachers)");
+        }
         if (contents.task().isEmpty()) {
             return UserFiles.refuse(spec, model + " holds a learner alone, without the description of its task"
                     + " (which inputs and outputs it learnt): save models with 'cnl learn --save-model' or"
@@ -124,6 +144,64 @@ final class PredictCommand implements Callable<Integer> {
         }
         return UserFiles.refuse(spec, model + " is a model of task \"" + kind + "\", which 'cnl predict' does not"
                 + " answer (it answers " + String.join(", ", TaskCatalog.standard().kinds()) + ")");
+    }
+
+    /** A saved reacher: each goal answered by its open loop (the Jacobian method), nothing executed. */
+    private int reacher(ReacherModel saved) {
+        String kind = saved.task().description().task();
+        if (task != null && !task.equals(kind)) {
+            return UserFiles.refuse(spec, "--task " + task + " was given, but " + model + " is a reacher of task \""
+                    + kind + "\"");
+        }
+        Reacher reacher = saved.reacher();
+        if (data != null || out != null || answer != null || !keep.isEmpty()) {
+            return UserFiles.refuse(spec, model + " is a saved reacher of " + reacher.joints() + " joints (task " + kind
+                    + "): give --goal; --data, --out, --answer and --keep are for table models");
+        }
+        int d = reacher.taskDimension();
+        if (goals.isEmpty()) {
+            throw new ParameterException(spec.commandLine(), model + " is a saved reacher: give at least one --goal "
+                    + (d == 2 ? "X,Y" : "X,Y,Z"));
+        }
+        List<double[]> points = new ArrayList<>(goals.size());
+        for (String goal : goals) {
+            points.add(parseGoal(goal, d));
+        }
+        if (reacher.situations() == 0) {
+            return UserFiles.refuse(spec, model + " holds a reacher that has learnt nothing yet");
+        }
+        boolean chain = saved.task() instanceof ChainTask;
+        ReachableSet reachable = saved.reachable();
+        PrintWriter printer = spec.commandLine().getOut();
+        for (double[] goal : points) {
+            double[] posture = reacher.openLoop().solve(goal);
+            double[] reached = saved.kinematics().position(posture);
+            double s = 0;
+            for (int i = 0; i < d; i++) {
+                s += (goal[i] - reached[i]) * (goal[i] - reached[i]);
+            }
+            double error = Math.sqrt(s);
+            StringBuilder line = new StringBuilder("goal (");
+            for (int i = 0; i < d; i++) {
+                line.append(i == 0 ? "" : ", ").append(goal[i]);
+            }
+            line.append(chain ? "): joints [" : "): angles [");
+            for (int k = 0; k < posture.length; k++) {
+                line.append(k == 0 ? "" : ", ").append(number(posture[k], 6));
+            }
+            line.append(chain ? "] (" + String.join(", ", saved.jointNames()) + "), reached (" : "] rad, reached (");
+            for (int i = 0; i < d; i++) {
+                line.append(i == 0 ? "" : ", ").append(number(reached[i], 6));
+            }
+            line.append("), error ").append(number(error, 6)).append(chain ? " m (" : " (")
+                    .append(number(100 * error / reachable.diameter(), 4)).append("% of the reachable diameter)");
+            if (!reachable.contains(goal)) {
+                line.append(", goal outside the reachable zone");
+            }
+            printer.println(line);
+        }
+        printer.flush();
+        return 0;
     }
 
     private int arm(ArmModel armModel) {

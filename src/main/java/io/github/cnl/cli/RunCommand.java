@@ -27,6 +27,8 @@ import io.github.cnl.tasks.ExperienceTrace;
 import io.github.cnl.tasks.arm.ArmModel;
 import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.reach.ReacherFile;
+import io.github.cnl.reach.ReacherModel;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -66,7 +68,8 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
             description = "A directory (unlike 'cnl learn --save-model', not a file; created if its parent exists)"
                     + " where each experience's learnt arm model is saved as model-<joints>j-e<episode>.json"
                     + " (model-<joints>j-spatial-e<episode>.json for --task spatial; one file: the learner and its"
-                    + " arm), for 'cnl predict --model'.")
+                    + " arm; with --exploitation jacobian the reacher: its learners, samples, settings and task), for"
+                    + " 'cnl predict --model' and, for a reacher, 'cnl reach --model'.")
     Path saveModel;
 
     @Mixin
@@ -107,9 +110,9 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
                     ShardSpec.WHOLE).experiences();
             ArmStudies.sweep(runner).function().check(planned.get(0).cell());
-            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) != ArmExploitation.PAPER) {
-                throw new IllegalArgumentException("--save-model saves the paper's learner: it takes"
-                        + " --exploitation paper only");
+            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
+                throw new IllegalArgumentException("--save-model saves the paper's learner (--exploitation paper) or"
+                        + " the reacher (--exploitation jacobian), not --exploitation original");
             }
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
@@ -155,7 +158,8 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     /**
      * The sweep's experiences that also save each learner with its arm task, named by its episode: a
      * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
-     * on the trace of its experience (the same outcome as its run, wall times aside).
+     * on the trace of its experience (the same outcome as its run, wall times aside), a cell of
+     * {@link ArmExploitation#JACOBIAN} as its reacher once every goal is answered.
      */
     private ExperienceFunction savingModels(List<PlannedExperience> planned) {
         Map<Long, PlannedExperience> experienceOfSeed = new HashMap<>();
@@ -170,6 +174,10 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         return new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
+                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN) {
+                    return ArmStudies.jacobian(cell, seed, reacher -> saveReacher(experienceOfSeed.get(seed),
+                            reacher));
+                }
                 if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
                     return planar.run(cell, seed);
                 }
@@ -182,20 +190,36 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
             @Override
             public void check(Cell cell) {
                 planar.check(cell);
+                if (cell.get(ArmAxes.TASK) == ArmTaskKind.URDF
+                        && cell.get(ArmAxes.EXPLOITATION) != ArmExploitation.JACOBIAN) {
+                    throw new IllegalArgumentException("--save-model with --task urdf saves the reacher of"
+                            + " --exploitation jacobian (a robot's model answers through its learnt Jacobians); got"
+                            + " --exploitation " + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
+                }
             }
         };
     }
 
     /**
      * The model file of an experience: {@code model-<joints>j-e<episode>.json} for the planar arm,
-     * {@code model-<joints>j-spatial-e<episode>.json} for the spatial one, so that the models of
-     * two tasks never replace each other.
+     * {@code model-<joints>j-spatial-e<episode>.json} for the spatial one and
+     * {@code model-<joints>j-urdf-e<episode>.json} for a robot's chain, so that the models of two
+     * tasks never replace each other.
      */
     static String modelName(PlannedExperience experience) {
         Cell cell = experience.cell();
         ArmTaskKind kind = cell.get(ArmAxes.TASK);
         String task = kind == ArmTaskKind.PLANAR ? "" : "-" + ArmAxes.TASK.format(kind);
         return "model-" + cell.get(ArmAxes.JOINTS) + "j" + task + "-e" + experience.episode() + ".json";
+    }
+
+    private void saveReacher(PlannedExperience experience, ReacherModel model) {
+        Path file = saveModel.resolve(modelName(experience));
+        try {
+            ReacherFile.write(file, model);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
+        }
     }
 
     private void save(PlannedExperience experience, ArmModel model) {

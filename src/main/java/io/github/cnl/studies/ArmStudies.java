@@ -18,6 +18,7 @@ import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.SummaryCsv;
 import io.github.cnl.experiment.Sweep;
+import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
 import io.github.cnl.tasks.ExperienceTrace;
@@ -32,6 +33,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.Set;
+import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 import java.util.function.Function;
 
@@ -292,6 +294,26 @@ public final class ArmStudies {
         LearnerConfig config = LearningExperience.learnerConfig(p).toBuilder().perceptions(task.perceptions())
                 .errorMargin(errorMargin(cell, task)).build();
         return new Experience(withOptions(config, cell), task, p.protocol(), seed);
+    }
+
+    /**
+     * Runs a sweep cell of {@link ArmExploitation#JACOBIAN} and gives its reacher, with the task it
+     * learnt, once every goal is answered: what {@code cnl run --save-model} saves.
+     *
+     * @param cell a sweep cell of {@link ArmExploitation#JACOBIAN}, planar or spatial
+     * @param seed the experience's seed
+     * @param learnt receives the reacher and its task
+     * @return the experience's values, the same as the sweep's run of the cell
+     * @throws IllegalArgumentException if the cell is not of {@link ArmExploitation#JACOBIAN} or does
+     *     not make a valid experience
+     */
+    public static Measures jacobian(Cell cell, long seed, Consumer<ReacherModel> learnt) {
+        Objects.requireNonNull(learnt, "learnt");
+        if (!jacobian(cell)) {
+            throw new IllegalArgumentException("the cell's exploitation must be jacobian, got "
+                    + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
+        }
+        return JacobianSweepExperience.run(cell, seed, learnt);
     }
 
     /**

@@ -19,6 +19,9 @@ import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
+import io.github.cnl.reach.ReacherModel;
+import io.github.cnl.tasks.LearningTask;
+import java.util.function.Consumer;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.DoubleFunction;
@@ -51,6 +54,21 @@ final class JacobianSweepExperience {
      */
     static Measures run(Cell cell, long seed) {
         return answer(cell, seed).measures;
+    }
+
+    /**
+     * Runs the experience and gives its reacher, with the task it learnt, once every goal is answered
+     * (for k &ge; 1 attempts it has learnt every execution too).
+     *
+     * @param cell a sweep cell, planar or spatial
+     * @param seed the experience's seed
+     * @param learnt receives the reacher and its task
+     * @return the experience's values, as {@link #run(Cell, long)}
+     */
+    static Measures run(Cell cell, long seed, Consumer<ReacherModel> learnt) {
+        Answered a = answer(cell, seed);
+        learnt.accept(new ReacherModel(a.reacher, a.data.task));
+        return a.measures;
     }
 
     /**
@@ -150,8 +168,8 @@ final class JacobianSweepExperience {
         for (Point2 g : experience.goals()) {
             goals.add(new double[] {g.x(), g.y()});
         }
-        return new Data(experience.arm(), cell.get(ArmAxes.ARM_LENGTH) / ReachingInverseModel.PAPER_LENGTH,
-                Double.NaN, postures, goals);
+        return new Data(ArmStudies.parameters(cell, seed).task(), experience.arm(),
+                cell.get(ArmAxes.ARM_LENGTH) / ReachingInverseModel.PAPER_LENGTH, Double.NaN, postures, goals);
     }
 
     private static Data spatial(Cell cell, long seed) {
@@ -167,15 +185,15 @@ final class JacobianSweepExperience {
         for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
             goals.add(goalSource.next());
         }
-        return new Data(task.arm(), ReachingInverseModel.lengthScale(cell, task), ArmStudies.metresPerShare(task),
-                postures, goals);
+        return new Data(task, task.arm(), ReachingInverseModel.lengthScale(cell, task),
+                ArmStudies.metresPerShare(task), postures, goals);
     }
 
     /**
-     * The arm, its length over the paper's, its 2L in metres (NaN in length units), the training
-     * postures and the goals of one experience.
+     * The task, its arm, its length over the paper's, its 2L in metres (NaN in length units), the
+     * training postures and the goals of one experience.
      */
-    private record Data(ArmKinematics arm, double lengthScale, double metresPerShare, List<double[]> postures,
-            List<double[]> goals) {
+    private record Data(LearningTask task, ArmKinematics arm, double lengthScale, double metresPerShare,
+            List<double[]> postures, List<double[]> goals) {
     }
 }
