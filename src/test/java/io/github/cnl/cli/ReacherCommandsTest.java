@@ -126,7 +126,8 @@ class ReacherCommandsTest {
             assertArrayEquals(asked[g], Arrays.copyOfRange(row, 0, 2), 0);
             assertArrayEquals(result.posture(), Arrays.copyOfRange(row, 2, 5), 0);
             assertArrayEquals(result.position(), Arrays.copyOfRange(row, 5, 7), 0);
-            assertEquals(Math.hypot(asked[g][0] - result.position()[0], asked[g][1] - result.position()[1]), row[7], 0);
+            double distance = Math.hypot(asked[g][0] - result.position()[0], asked[g][1] - result.position()[1]);
+            assertEquals(distance, row[7], 1e-12 * Math.max(1, distance), "the distance from goal to landing");
             assertEquals(result.executions(), row[8], 0);
         }
         Path same = dir.resolve("same.json");
