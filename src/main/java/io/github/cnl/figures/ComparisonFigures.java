@@ -16,7 +16,10 @@ import java.util.Objects;
  *   <li>{@code attempts.png} ({@link AttemptsFigure}), when the rows at that count hold the
  *       closed loop at two or more attempt counts: the error against attempts per arm;</li>
  *   <li>{@code train.png} ({@link TrainFigure}), when the rows hold two or more
- *       learning-situation counts: the error against learning situations per method and arm.</li>
+ *       learning-situation counts: the error against learning situations per method and arm;</li>
+ *   <li>{@code solved.png} ({@link SolvedFigure}), when the rows hold a measured share of goals
+ *       solved within 1 mm (a robot's chain: the arms in length units leave {@code solved_1mm}
+ *       empty): that share against attempts, one closed-loop line per learning-situation count.</li>
  * </ul>
  * The subtitles name the task and the goals when a {@code plan.txt} lies beside the CSV file.
  */
@@ -28,6 +31,8 @@ public final class ComparisonFigures {
     public static final String ATTEMPTS_FILE = AttemptsFigure.FILE;
     /** The figure of the error against learning situations. */
     public static final String TRAIN_FILE = TrainFigure.FILE;
+    /** The figure of the share of goals solved within 1 mm against attempts (a robot's chain). */
+    public static final String SOLVED_FILE = SolvedFigure.FILE;
 
     private ComparisonFigures() {
     }
@@ -37,7 +42,8 @@ public final class ComparisonFigures {
      *
      * @param compareCsv a comparison's rows file
      * @throws IllegalArgumentException if the file does not exist, has no row, lacks a column or
-     *     holds a field that is not a number where one is needed
+     *     holds a field that is not a number where one is needed (or a {@code solved_1mm} outside
+     *     [0, 1])
      * @throws IOException if reading fails
      */
     public static List<String> fileNames(Path compareCsv) throws IOException {
@@ -58,6 +64,9 @@ public final class ComparisonFigures {
         if (TrainFigure.applies(rows)) {
             names.add(TRAIN_FILE);
         }
+        if (SolvedFigure.applies(rows)) {
+            names.add(SOLVED_FILE);
+        }
         return List.copyOf(names);
     }
 
@@ -70,7 +79,8 @@ public final class ComparisonFigures {
      * @return the files written, in order
      * @throws IllegalStateException if JFreeChart is not on the class path (the message names the artifact)
      * @throws IllegalArgumentException if the file does not exist, has no row, lacks a column or
-     *     holds a field that is not a number where one is needed
+     *     holds a field that is not a number where one is needed (or a {@code solved_1mm} outside
+     *     [0, 1])
      * @throws IOException if reading or writing fails
      */
     public static List<Path> writeAll(Path compareCsv, Path outDir) throws IOException {
@@ -87,7 +97,9 @@ public final class ComparisonFigures {
                         ComparisonFigure.HEIGHT, png);
                 case ATTEMPTS_FILE -> PngFiles.save(AttemptsFigure.chart(rows, protocol), AttemptsFigure.WIDTH,
                         AttemptsFigure.HEIGHT, png);
-                default -> PngFiles.save(TrainFigure.chart(rows, protocol), TrainFigure.width(rows), TrainFigure.HEIGHT,
+                case TRAIN_FILE -> PngFiles.save(TrainFigure.chart(rows, protocol), TrainFigure.width(rows),
+                        TrainFigure.HEIGHT, png);
+                default -> PngFiles.save(SolvedFigure.chart(rows, protocol), SolvedFigure.WIDTH, SolvedFigure.HEIGHT,
                         png);
             });
         }

@@ -68,6 +68,7 @@ public record ComparisonProtocol(Map<String, String> settings) {
             parts.add(switch (task) {
                 case "planar" -> "planar arm";
                 case "spatial" -> "3-D arm";
+                case "urdf" -> robot();
                 default -> task + " task";
             });
         }
@@ -76,7 +77,8 @@ public record ComparisonProtocol(Map<String, String> settings) {
         }
         String goals = settings.get("goals");
         String count = settings.getOrDefault("exploit", "");
-        String spread = goals == null ? "" : switch (goals) {
+        String spread = goals == null ? "" : "urdf".equals(task) ? " from postures uniform in the joint limits"
+                : switch (goals) {
             case "area" -> "spatial".equals(task) ? " uniform in the reachable volume"
                     : " uniform over the reachable area";
             case "radius" -> " uniform in radius";
@@ -86,5 +88,23 @@ public record ComparisonProtocol(Map<String, String> settings) {
             parts.add((count.isEmpty() ? "" : count + " ") + "goals" + spread);
         }
         return String.join(", ", parts);
+    }
+
+    /**
+     * @return "panda robot" for {@code urdf=panda}, the file's name without {@code .urdf} for a
+     *     path, with "(tip LINK)" after it when the plan names a tip; "robot" when it names no robot
+     */
+    private String robot() {
+        String urdf = settings.getOrDefault("urdf", "").trim();
+        String name = urdf;
+        int slash = Math.max(urdf.lastIndexOf('/'), urdf.lastIndexOf('\\'));
+        if (slash >= 0) {
+            name = urdf.substring(slash + 1);
+        }
+        if (name.toLowerCase(java.util.Locale.ROOT).endsWith(".urdf")) {
+            name = name.substring(0, name.length() - ".urdf".length());
+        }
+        String tip = settings.getOrDefault("tip", "").trim();
+        return (name.isEmpty() ? "robot" : name + " robot") + (tip.isEmpty() ? "" : " (tip " + tip + ")");
     }
 }

@@ -15,8 +15,12 @@ import java.util.TreeSet;
  *     without an {@code attempts} column), k &ge; 1 for the closed loop after k attempts
  * @param train the learning situations, or 0 for a file without a {@code train} column
  * @param errorPercent the experience's mean goal error, in % of the reach diameter
+ * @param solved1mm the experience's share of goals solved within 1 mm, in [0, 1], or NaN when it
+ *     was not measured (an arm in length units: an empty field, or a file without a
+ *     {@code solved_1mm} column)
  */
-public record ComparisonRow(String method, double joints, int attempts, double train, double errorPercent) {
+public record ComparisonRow(String method, double joints, int attempts, double train, double errorPercent,
+        double solved1mm) {
 
     /** The learning situations of the paper's protocol, drawn by default when a file holds several. */
     static final double DEFAULT_TRAIN = 1000;
@@ -24,12 +28,16 @@ public record ComparisonRow(String method, double joints, int attempts, double t
     /** The columns every comparison figure needs. */
     static final List<String> REQUIRED = List.of("method", "joints", "episode", "mean_error");
 
+    /** The optional column of the share of goals solved within 1 mm (a robot's chain only). */
+    static final String SOLVED_1MM = "solved_1mm";
+
     /**
      * {@return its rows, in file order}
      *
      * @param table a comparison's rows
-     * @throws IllegalArgumentException if a required column is missing, there is no row, or a
-     *     field that must be a number is not
+     * @throws IllegalArgumentException if a required column is missing, there is no row, a field
+     *     that must be a number is not, or a non-empty {@code solved_1mm} is not a share in [0, 1]
+     *     (the message names the column and the line)
      */
     public static List<ComparisonRow> read(CsvTable table) {
         Objects.requireNonNull(table, "table");
@@ -39,13 +47,39 @@ public record ComparisonRow(String method, double joints, int attempts, double t
         }
         boolean withAttempts = table.has("attempts");
         boolean withTrain = table.has("train");
+        boolean withSolved = table.has(SOLVED_1MM);
         List<ComparisonRow> rows = new ArrayList<>(table.size());
         for (int r = 0; r < table.size(); r++) {
             rows.add(new ComparisonRow(table.text(r, "method"), table.number(r, "joints"),
                     withAttempts ? (int) table.number(r, "attempts") : 0, withTrain ? table.number(r, "train") : 0,
-                    100 * table.number(r, "mean_error")));
+                    100 * table.number(r, "mean_error"), withSolved ? share(table, r, SOLVED_1MM) : Double.NaN));
         }
         return List.copyOf(rows);
+    }
+
+    /**
+     * @return the field as a share in [0, 1], or NaN when it is empty
+     * @throws IllegalArgumentException naming the column and the line if it is neither
+     */
+    private static double share(CsvTable table, int row, String column) {
+        if (table.text(row, column).isBlank()) {
+            return Double.NaN;
+        }
+        double value = table.number(row, column);
+        if (!(value >= 0 && value <= 1)) {
+            throw new IllegalArgumentException(table.name() + " line " + table.line(row) + ", column " + column
+                    + ": expected a share in [0, 1] or an empty field, got '" + table.text(row, column) + "'");
+        }
+        return value;
+    }
+
+    /**
+     * {@return the rows whose share of goals solved within 1 mm was measured, in order}
+     *
+     * @param rows rows of a comparison
+     */
+    public static List<ComparisonRow> measured(List<ComparisonRow> rows) {
+        return rows.stream().filter(r -> !Double.isNaN(r.solved1mm())).toList();
     }
 
     /**

@@ -88,6 +88,15 @@ class ComparisonFiguresTest {
     }
 
     @Test
+    void armRowsWithEmptySolveRates_keepTheirFigures_aRobotsRowsAddTheSolvedFigure() throws IOException {
+        String arms = rows(List.of("nearest-neighbour", "closed-loop"), List.of(2, 3), List.of(1000), List.of(1, 3))
+                .replace("\n", ",\n");
+        assertEquals(List.of("compare.png", "attempts.png"), names(SolvedFigureTest.HEADER, arms));
+        assertEquals(List.of("compare.png", "solved.png"), names(SolvedFigureTest.HEADER,
+                SolvedFigureTest.robotRows(List.of("nearest-neighbour", "closed-loop"), List.of(1000), List.of(5))));
+    }
+
+    @Test
     void fileWithoutTrainOrAttemptsColumns_getsTheComparisonOnly() throws IOException {
         assertEquals(List.of("compare.png"), names("method,joints,episode,mean_error\n",
                 "nearest-neighbour,2,0,0.015\nnearest-neighbour,3,0,0.014\nlearner-kN-best,2,0,0.012\n"));
