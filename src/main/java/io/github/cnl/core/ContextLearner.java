@@ -93,7 +93,7 @@ public final class ContextLearner {
     private final PooledAnswer pooled;
     private final NearestContexts nearest;
     private final List<ContextAgent> valid = new ArrayList<>();
-    private final List<ContextAgent> neighbours = new ArrayList<>();
+    private final List<ContextAgent> neighbors = new ArrayList<>();
     private final double[] lo;
     private final double[] hi;
     private final double[][] oneX = new double[1][];
@@ -717,18 +717,18 @@ public final class ContextLearner {
         if (first || pass || index.outgrown(agentCount())) {
             index.rebuild(contexts(), scales.maxLength(), scales.span(), scales.min());
         }
-        neighbours.clear();
+        neighbors.clear();
         valid.clear();
         double[] radius = scales.neighborhoodRadius();
         for (int i = 0; i < n; i++) {
             lo[i] = p[i] - radius[i];
             hi[i] = p[i] + radius[i];
         }
-        index.query(lo, hi, neighbours);
+        index.query(lo, hi, neighbors);
         if (neighborhoodCap != null) {
-            neighborhoodCap.apply(neighbours, p, scales.span());
+            neighborhoodCap.apply(neighbors, p, scales.span());
         }
-        for (ContextAgent c : neighbours) {
+        for (ContextAgent c : neighbors) {
             if (c.box().contains(p)) {
                 valid.add(c);
             }
@@ -737,7 +737,7 @@ public final class ContextLearner {
 
     /** @return the contexts the cycle activates: the neighbourhood, in id order */
     List<ContextAgent> agentsToActivate() {
-        return neighbours;
+        return neighbors;
     }
 
     /** Steps 4-6: the best context, the unproductive situation and cooperation. */
@@ -759,14 +759,14 @@ public final class ContextLearner {
             best = unproductive.extend(p, oracle);
         }
         if (best == null) {
-            best = unproductive.create(p, oracle, neighbours);
+            best = unproductive.create(p, oracle, neighbors);
         }
-        boolean bestIsNeighbour = Collections.binarySearch(neighbours, best,
+        boolean bestIsNeighbor = Collections.binarySearch(neighbors, best,
                 (a, b) -> Long.compare(a.id(), b.id())) >= 0;
-        counters.neighborhoodSizeSum += neighbours.size() - (bestIsNeighbour ? 1 : 0);
+        counters.neighborhoodSizeSum += neighbors.size() - (bestIsNeighbor ? 1 : 0);
         if (config.cooperative()) {
             best.model().predictAll(p, lastPrediction);
-            cooperation.cooperate(best, neighbours, p, lastPrediction);
+            cooperation.cooperate(best, neighbors, p, lastPrediction);
         }
     }
 

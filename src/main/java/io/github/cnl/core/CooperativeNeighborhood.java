@@ -26,11 +26,11 @@ final class CooperativeNeighborhood {
 
     /**
      * @param best the best context of the cycle
-     * @param neighbours the neighbourhood found at step 1, in id order
+     * @param neighbors the neighbourhood found at step 1, in id order
      * @param p the situation's perceptions
      * @param lastPrediction the best context's prediction of each output at {@code p} (not modified)
      */
-    void cooperate(ContextAgent best, List<ContextAgent> neighbours, double[] p, double[] lastPrediction) {
+    void cooperate(ContextAgent best, List<ContextAgent> neighbors, double[] p, double[] lastPrediction) {
         int n = p.length;
         int m = lastPrediction.length;
         double[] radius = learner.scales().neighborhoodRadius();
@@ -38,7 +38,7 @@ final class CooperativeNeighborhood {
         RandomGenerator random = learner.environment().random();
         int proposed = 0;
         int kept = 0;
-        for (ContextAgent c : neighbours) {
+        for (ContextAgent c : neighbors) {
             if (c == best || c.isDestroyed()) {
                 continue;
             }

@@ -31,12 +31,12 @@ final class NeighborhoodCap {
      * Keeps in {@code neighbours} the valid contexts and the nearest others, at most
      * {@code max(cap, valid)}, in their order.
      *
-     * @param neighbours the neighbourhood in id order (modified)
+     * @param neighbors the neighbourhood in id order (modified)
      * @param p the situation's perceptions (not modified)
      * @param span the spans the distances are scaled by (not modified)
      */
-    void apply(List<ContextAgent> neighbours, double[] p, double[] span) {
-        int size = neighbours.size();
+    void apply(List<ContextAgent> neighbors, double[] p, double[] span) {
+        int size = neighbors.size();
         if (size <= cap) {
             return;
         }
@@ -47,7 +47,7 @@ final class NeighborhoodCap {
         }
         int valid = 0;
         for (int k = 0; k < size; k++) {
-            ValidityBox box = neighbours.get(k).box();
+            ValidityBox box = neighbors.get(k).box();
             if (box.contains(p)) {
                 distance[k] = -1;
                 valid++;
@@ -73,9 +73,9 @@ final class NeighborhoodCap {
         for (int k = 0; k < size; k++) {
             double d = distance[k];
             if (d < threshold || (d == threshold && atThreshold-- > 0)) {
-                neighbours.set(kept++, neighbours.get(k));
+                neighbors.set(kept++, neighbors.get(k));
             }
         }
-        neighbours.subList(kept, size).clear();
+        neighbors.subList(kept, size).clear();
     }
 }

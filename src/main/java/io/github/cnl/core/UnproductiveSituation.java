@@ -59,14 +59,14 @@ final class UnproductiveSituation {
      * closest surviving neighbour's whose model is good at {@code P} on every output (else the
      * constant {@code O}, output by output), then updated with the situation.
      *
-     * @param neighbours the neighbourhood found at step 1, in id order
+     * @param neighbors the neighbourhood found at step 1, in id order
      * @return the new context, added to the learner at the end of the cycle
      */
-    ContextAgent create(double[] p, double[] oracle, List<ContextAgent> neighbours) {
+    ContextAgent create(double[] p, double[] oracle, List<ContextAgent> neighbors) {
         int n = p.length;
         double[] half = new double[n];
         int survivors = 0;
-        for (ContextAgent c : neighbours) {
+        for (ContextAgent c : neighbors) {
             if (!c.isDestroyed()) {
                 for (int i = 0; i < n; i++) {
                     half[i] += c.halfWidthAtPerception(i);
@@ -78,7 +78,7 @@ final class UnproductiveSituation {
         for (int i = 0; i < n; i++) {
             half[i] = survivors == 0 ? radius[i] : half[i] / survivors;
         }
-        ContextAgent source = Closest.among(neighbours, null, p, learner.scales().span(),
+        ContextAgent source = Closest.among(neighbors, null, p, learner.scales().span(),
                 c -> learner.judge().isGood(c.model(), p, oracle));
         LocalModel model = source != null ? source.model().copy() : LocalModel.constant(n, oracle);
         ContextAgent created = new ContextAgent(learner, ValidityBox.centred(p, half), model);

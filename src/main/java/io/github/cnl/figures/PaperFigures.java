@@ -115,8 +115,8 @@ public final class PaperFigures {
                                 .dodge(0.3)
                                 .title("Goal error against arm size, without cooperation (k_N = 0)")
                                 .build()),
-                neighbourhood("fig6-error-vs-neighborhood-" + names(small) + ".png", small),
-                neighbourhood("fig7-error-vs-neighborhood-" + names(large) + ".png", large),
+                neighborhood("fig6-error-vs-neighborhood-" + names(small) + ".png", small),
+                neighborhood("fig7-error-vs-neighborhood-" + names(large) + ".png", large),
                 endogenous("fig8-error-vs-endogenous-" + names(small) + ".png", small),
                 endogenous("fig9-error-vs-endogenous-" + names(large) + ".png", large));
     }
@@ -129,7 +129,7 @@ public final class PaperFigures {
         return s.toString();
     }
 
-    private static Spec neighbourhood(String file, double... joints) {
+    private static Spec neighborhood(String file, double... joints) {
         return new Spec(file, cells(joints), at3Percent("mean_neighborhood", joints)
                 .title("Goal error against neighbourhood size, " + SweepFigure.SERIES_PLACEHOLDER)
                 .build());

@@ -45,8 +45,8 @@ final class ContextJacobian implements JacobianProvider {
         this.model = Objects.requireNonNull(model, "model");
         this.settings = Objects.requireNonNull(settings, "settings");
         this.pooling = Objects.requireNonNull(pooling, "pooling");
-        this.selection = new NearestSelection(settings.neighbours());
-        this.fit = new WeightedAffineFit(model.joints(), model.taskDimension(), settings.neighbours());
+        this.selection = new NearestSelection(settings.neighbors());
+        this.fit = new WeightedAffineFit(model.joints(), model.taskDimension(), settings.neighbors());
     }
 
     @Override
@@ -96,12 +96,12 @@ final class ContextJacobian implements JacobianProvider {
      * @return the squared distance of the farthest selected
      */
     private double select(ContextMirror cloud, double[] query) {
-        selection.reset(Math.min(settings.neighbours(), cloud.size()));
+        selection.reset(Math.min(settings.neighbors(), cloud.size()));
         cloud.nearest(query, selection);
         double farthest = selection.distance(selection.size() - 1);
         if (cloud.changedWithin(query, farthest)) {
             cloud.rebuild();
-            selection.reset(Math.min(settings.neighbours(), cloud.size()));
+            selection.reset(Math.min(settings.neighbors(), cloud.size()));
             cloud.nearest(query, selection);
             farthest = selection.distance(selection.size() - 1);
         }

@@ -4,13 +4,13 @@ package io.github.cnl.reach;
  * How a local Jacobian is fitted over the situations or contexts nearest to a posture (joint space,
  * wrapped differences): how many take part, their Gaussian weights and the ridge on the slopes.
  *
- * @param neighbours how many of the nearest take part, &ge; 2 (the posture's own situation
+ * @param neighbors how many of the nearest take part, &ge; 2 (the posture's own situation
  *     included when it is stored)
  * @param bandwidth the Gaussian weights' standard deviation as a fraction of the distance to the
  *     farthest of them: weight exp(−½ (δ / (bandwidth · δ<sub>max</sub>))²); finite and &gt; 0
  * @param ridge the penalty r on the squared slopes, rad², finite and &gt; 0
  */
-public record FitSettings(int neighbours, double bandwidth, double ridge) {
+public record FitSettings(int neighbors, double bandwidth, double ridge) {
 
     /**
      * The default: 16 points (the anchor and its 15 nearest), Gaussian width half the farthest
@@ -28,14 +28,14 @@ public record FitSettings(int neighbours, double bandwidth, double ridge) {
     /**
      * Validates the values.
      *
-     * @param neighbours how many of the nearest take part, &ge; 2
+     * @param neighbors how many of the nearest take part, &ge; 2
      * @param bandwidth the Gaussian weights' width relative to the farthest distance, finite and &gt; 0
      * @param ridge the penalty on the squared slopes, rad², finite and &gt; 0
      * @throws IllegalArgumentException naming the first value out of its range
      */
     public FitSettings {
-        if (neighbours < 2) {
-            throw new IllegalArgumentException("neighbours must be >= 2, got " + neighbours);
+        if (neighbors < 2) {
+            throw new IllegalArgumentException("neighbors must be >= 2, got " + neighbors);
         }
         if (!(bandwidth > 0) || !Double.isFinite(bandwidth)) {
             throw new IllegalArgumentException("bandwidth must be finite and > 0, got " + bandwidth);

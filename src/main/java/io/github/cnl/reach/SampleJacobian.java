@@ -24,8 +24,8 @@ final class SampleJacobian implements JacobianProvider {
     public SampleJacobian(SampleStore samples, FitSettings settings) {
         this.samples = Objects.requireNonNull(samples, "samples");
         this.settings = Objects.requireNonNull(settings, "settings");
-        this.selection = new NearestSelection(settings.neighbours());
-        this.fit = new WeightedAffineFit(samples.joints(), samples.taskDimension(), settings.neighbours());
+        this.selection = new NearestSelection(settings.neighbors());
+        this.fit = new WeightedAffineFit(samples.joints(), samples.taskDimension(), settings.neighbors());
         this.slopes = new double[samples.taskDimension()][samples.joints()];
     }
 
@@ -56,7 +56,7 @@ final class SampleJacobian implements JacobianProvider {
             throw new IllegalStateException("a local fit needs >= 2 stored situations, got " + samples.size());
         }
         double[] query = JointSpace.wrapped(posture);
-        selection.reset(Math.min(settings.neighbours(), samples.size()));
+        selection.reset(Math.min(settings.neighbors(), samples.size()));
         samples.nearestPostures(query, selection);
         double[] postures = samples.wrappedPosturesView();
         double[] positions = samples.positionsView();

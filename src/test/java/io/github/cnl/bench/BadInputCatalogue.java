@@ -391,7 +391,7 @@ final class BadInputCatalogue {
         add(c, g, "ReachSettings tolerance(-1)", "tolerance", IAE, f -> ReachSettings.builder().tolerance(-1));
         add(c, g, "ReachSettings tolerance(Inf)", "tolerance", IAE,
                 f -> ReachSettings.builder().tolerance(Double.POSITIVE_INFINITY));
-        add(c, g, "FitSettings neighbours 1", "neighbours", IAE, f -> new FitSettings(1, 0.5, 1e-3));
+        add(c, g, "FitSettings neighbors 1", "neighbors", IAE, f -> new FitSettings(1, 0.5, 1e-3));
         add(c, g, "FitSettings bandwidth 0", "bandwidth", IAE, f -> new FitSettings(16, 0, 1e-3));
         add(c, g, "FitSettings ridge NaN", "ridge", IAE, f -> new FitSettings(16, 0.5, Double.NaN));
         add(c, g, "Reacher.builder(0, 2)", "joints", IAE, f -> Reacher.builder(0, 2));

@@ -40,16 +40,16 @@ class NeighborhoodCapTest {
             }
             all.add(new ContextAgent(owner, ValidityBox.centred(centre, half), LocalModel.constant(n, new double[] {0})));
         }
-        List<ContextAgent> neighbours = new ArrayList<>(all);
-        new NeighborhoodCap(cap).apply(neighbours, p, span);
+        List<ContextAgent> neighbors = new ArrayList<>(all);
+        new NeighborhoodCap(cap).apply(neighbors, p, span);
 
         long valid = all.stream().filter(c -> c.box().contains(p)).count();
-        assertEquals(Math.min(population, Math.max(cap, valid)), neighbours.size());
+        assertEquals(Math.min(population, Math.max(cap, valid)), neighbors.size());
         Comparator<ContextAgent> nearest = Comparator.<ContextAgent>comparingDouble(
                 c -> c.box().contains(p) ? -1 : c.box().boxDistance2(null, p, span)).thenComparingLong(ContextAgent::id);
-        List<Long> expected = all.stream().sorted(nearest).limit(neighbours.size()).map(ContextAgent::id).sorted()
+        List<Long> expected = all.stream().sorted(nearest).limit(neighbors.size()).map(ContextAgent::id).sorted()
                 .toList();
-        assertEquals(expected, neighbours.stream().map(ContextAgent::id).toList());
+        assertEquals(expected, neighbors.stream().map(ContextAgent::id).toList());
     }
 
     @Test

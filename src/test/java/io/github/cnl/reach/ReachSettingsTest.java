@@ -41,6 +41,6 @@ class ReachSettingsTest {
         assertTrue(assertThrows(IllegalArgumentException.class, () -> ReachSettings.builder().tolerance(Double.NaN))
                 .getMessage().startsWith("tolerance"));
         assertTrue(assertThrows(IllegalArgumentException.class, () -> new FitSettings(1, 0.5, 1e-3))
-                .getMessage().startsWith("neighbours"));
+                .getMessage().startsWith("neighbors"));
     }
 }

@@ -41,7 +41,7 @@ public final class ReachTuning {
         double[] dampings = Stats.doubles(System.getProperty("tune.damping", "3"));
         int[] candidates = Stats.ints(System.getProperty("tune.candidates", "3"));
         double[] scales = Stats.doubles(System.getProperty("tune.errorScale", "2.5"));
-        int[] neighbours = Stats.ints(System.getProperty("tune.neighbours", "16"));
+        int[] neighbors = Stats.ints(System.getProperty("tune.neighbours", "16"));
         String provider = System.getProperty("tune.provider", "samples");
         double kN = Double.parseDouble(System.getProperty("tune.kn", "0"));
         ContextJacobian.Pooling pooling = ContextJacobian.Pooling.valueOf(System.getProperty("tune.pooling", "CENTRES"));
@@ -52,7 +52,7 @@ public final class ReachTuning {
             for (double lambda : dampings) {
                 for (int k : candidates) {
                     for (double r0 : scales) {
-                        for (int fit : neighbours) {
+                        for (int fit : neighbors) {
                             ReachSettings settings = ReachSettings.builder().damping(lambda).candidates(k).errorScale(r0)
                                     .attempts(attempts).build();
                             double[][] e = new double[attempts][experiences];

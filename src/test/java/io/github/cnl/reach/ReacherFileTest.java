@@ -241,8 +241,8 @@ class ReacherFileTest {
                 "settings.reach.candidates must be an integer of type int, got \"x\"");
         assertRefused(withSetting(c, "reach.errorScale", " 2.5"), Reason.CORRUPTED,
                 "settings.reach.errorScale must be a number of type double, got \" 2.5\"");
-        assertRefused(withSetting(c, "fit.neighbours", "1"), Reason.CORRUPTED,
-                "settings.fit: neighbours must be >= 2, got 1");
+        assertRefused(withSetting(c, "fit.neighbors", "1"), Reason.CORRUPTED,
+                "settings.fit: neighbors must be >= 2, got 1");
         assertRefused(withSetting(c, "forward.unit", "DEGREES"), Reason.CORRUPTED,
                 "settings.forward.unit must be one of [RADIAN, CENTIRADIAN], got \"DEGREES\"");
         assertRefused(withSetting(c, "joints", "0"), Reason.CORRUPTED, "settings.joints must be in [1, 10000], got 0");

@@ -66,7 +66,7 @@ class PaperClaimsTest {
     }
 
     /** What a comparison needs of one experience: its seed, goal error (%) and counters. */
-    private record Outcome(long seed, double errorPercent, double endogenous, double neighbourhood) {
+    private record Outcome(long seed, double errorPercent, double endogenous, double neighborhood) {
 
         static Outcome of(ExperienceResult r) {
             return new Outcome(r.parameters().seed(), 100 * r.meanError(), r.endogenousKept(),
@@ -97,7 +97,7 @@ class PaperClaimsTest {
         }
 
         double meanNeighbourhood() {
-            return outcomes().stream().mapToDouble(Outcome::neighbourhood).average().orElseThrow();
+            return outcomes().stream().mapToDouble(Outcome::neighborhood).average().orElseThrow();
         }
     }
 
