@@ -30,13 +30,14 @@ import picocli.CommandLine.Spec;
  * engine as {@code sweep} (resumable, sharded, parallel). Writes {@code compare.csv},
  * {@code plan.txt} and the figures ({@link ComparisonFigures}: {@code compare.png}, and
  * {@code attempts.png} for the closed loop at several attempt counts, {@code train.png} for several
- * learning-situation counts) into the output directory. A bad option is reported on one line of
+ * learning-situation counts, {@code solved.png} for a robot's solve rates) into the output directory. A bad option is reported on one line of
  * stderr with exit code 2, before any work.
  */
 @Command(name = "compare", mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Compare the learner with nearest neighbour and damped least squares on the same data;"
-                + " writes compare.csv, plan.txt, compare.png, and attempts.png (several --attempts) and train.png"
-                + " (several --train) when the rows call for them (resumable like 'cnl sweep').",
+                + " writes compare.csv, plan.txt, compare.png, and attempts.png (several --attempts), train.png"
+                + " (several --train) and solved.png (a robot, --task urdf) when the rows call for them (resumable like"
+                + " 'cnl sweep').",
             "Every method of an experience learns the same postures and answers the same goals: the method does not"
                 + " enter the seed, and the seeds are those 'cnl sweep' gives the same joints, so the learner-kN0"
                 + " rows equal the sweep's rows of k_N 0."})
@@ -97,7 +98,8 @@ final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
 
     /**
      * @return what draws the figures from a comparison's rows: {@value #CHART_FILE}, and beside it
-     *     {@code attempts.png} and {@code train.png} when the rows call for them ({@link ComparisonFigures})
+     *     {@code attempts.png}, {@code train.png} and {@code solved.png} when the rows call for them
+     *     ({@link ComparisonFigures})
      */
     public static ResultWriter chartWriter() {
         return new ResultWriter() {

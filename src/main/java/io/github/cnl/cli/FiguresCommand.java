@@ -36,8 +36,9 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Draws the paper's figures from DIR/episodes.csv, and a picture of one learnt arm: the "
                 + "first experience of the file (episode 0 of its first cell), replayed from its seed.",
-            "Draws a comparison's figures from DIR/compare.csv, as 'cnl compare' does: compare.png, and attempts.png"
-                + " and train.png when its rows hold several attempt counts or learning-situation counts."})
+            "Draws a comparison's figures from DIR/compare.csv, as 'cnl compare' does: compare.png, and attempts.png,"
+                + " train.png and solved.png when its rows hold several attempt counts, several learning-situation"
+                + " counts or a robot's solve rates."})
 final class FiguresCommand implements Callable<Integer> {
 
     @Spec
