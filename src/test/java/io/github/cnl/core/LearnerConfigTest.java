@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.model.ArtificialSpread;
 import io.github.cnl.core.model.UpdateWeighting;
 import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
@@ -52,7 +53,9 @@ class LearnerConfigTest {
             assertRefused("learningWeight must be in [0.001, 1], got " + w, b -> b.learningWeight(w));
             LearnerConfig ok = LearnerConfig.builder().perceptions(1).seed(3).build();
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                    () -> new LearnerConfig(1, 1, new double[] {1}, 0.03, 4, w, 0.1, 0, ok.predictionError(), 3));
+                    () -> new LearnerConfig(1, 1, new double[] {1}, 0.03, 4, w, 0.1, 0, ok.predictionError(), 3, null,
+                            UpdateWeighting.ARTIFICIAL_SITUATIONS, LearnerConfig.NO_NEIGHBORHOOD_CAP, AnswerMode.PAPER,
+                            ArtificialSpread.PAPER));
             assertTrue(e.getMessage().startsWith("endogenousWeight must be in [0.001, 1)"), e.getMessage());
         }
         LearnerConfig smallest = LearnerConfig.builder().perceptions(1).endogenousWeight(LearnerConfig.MIN_WEIGHT)
@@ -68,8 +71,9 @@ class LearnerConfigTest {
 
     @Test
     void constructor_validatesLikeTheBuilder() {
-        assertThrows(IllegalArgumentException.class, () -> new LearnerConfig(2, 1, 1.5, 0, 0.1, 0.1, 5,
-                PredictionError.ABSOLUTE, 0));
+        assertThrows(IllegalArgumentException.class, () -> new LearnerConfig(2, 1, new double[] {1}, 1.5, 0, 0.1, 0.1,
+                5, PredictionError.ABSOLUTE, 0, null, UpdateWeighting.ARTIFICIAL_SITUATIONS,
+                LearnerConfig.NO_NEIGHBORHOOD_CAP, AnswerMode.PAPER, ArtificialSpread.PAPER));
     }
 
     @Test
@@ -113,7 +117,9 @@ class LearnerConfigTest {
                 () -> LearnerConfig.builder().perceptions(1).outputs(3).errorMargins(1, 2).build());
         assertTrue(e.getMessage().contains("errorMargins gave 2 margins for 3 outputs"), e.getMessage());
         IllegalArgumentException wrongLength = assertThrows(IllegalArgumentException.class, () -> new LearnerConfig(1,
-                2, new double[] {1}, 0.5, 0, 0.1, 0.1, 4, PredictionError.ABSOLUTE, 0));
+                2, new double[] {1}, 0.5, 0, 0.1, 0.1, 4, PredictionError.ABSOLUTE, 0, null,
+                UpdateWeighting.ARTIFICIAL_SITUATIONS, LearnerConfig.NO_NEIGHBORHOOD_CAP, AnswerMode.PAPER,
+                ArtificialSpread.PAPER));
         assertTrue(wrongLength.getMessage().contains("one margin per output (2), got 1"), wrongLength.getMessage());
         LearnerConfig two = LearnerConfig.builder().perceptions(1).outputs(2).build();
         IllegalArgumentException index = assertThrows(IllegalArgumentException.class, () -> two.errorMargin(2));

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.core.model.ArtificialSpread;
 import io.github.cnl.core.model.UpdateWeighting;
 import org.junit.jupiter.api.Test;
 
@@ -95,7 +96,8 @@ class PerceptionRangesTest {
         assertEquals("perceptionRanges gave 3 ranges for 2 perceptions: give one per perception", length.getMessage());
         assertThrows(IllegalArgumentException.class, () -> new LearnerConfig(2, 1, new double[] {1}, 0.03, 0, 0.1,
                 0.1, 5, PredictionError.ABSOLUTE, 0, new PerceptionRanges(new double[] {0}, new double[] {1}),
-                UpdateWeighting.ARTIFICIAL_SITUATIONS, LearnerConfig.NO_NEIGHBORHOOD_CAP));
+                UpdateWeighting.ARTIFICIAL_SITUATIONS, LearnerConfig.NO_NEIGHBORHOOD_CAP, AnswerMode.PAPER,
+                ArtificialSpread.PAPER));
     }
 
     @Test
