@@ -53,10 +53,13 @@
       <artifactId>ejml-ddense</artifactId>
       <version>${ejml.version}</version>
     </dependency>
+    <!-- Test only: Commons Math's MillerUpdatingRegression (Miller's AS 274) is the reference the
+         learner's own weighted AS 274 (core.model.WeightedMillerRegression) is checked against, bit for bit. -->
     <dependency>
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-math3</artifactId>
       <version>${commons-math3.version}</version>
+      <scope>test</scope>
     </dependency>
 
     <!-- Required for learner files: a small streaming JSON parser and writer, with no dependency of its own. -->

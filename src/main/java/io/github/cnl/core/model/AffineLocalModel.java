@@ -1,16 +1,13 @@
 package io.github.cnl.core.model;
 
 import java.util.Arrays;
-import java.util.random.RandomGenerator;
 
 /**
- * The {@link LocalModel} of cnl's context agents: one {@link MillerLocalModel} per output. An update
- * draws the artificial perception vectors once, in the order and from the generator a single
- * {@link MillerLocalModel#update} would, labels them by each output's own function and fits each
- * output with Miller's AS 274 on the same rows; with one output it is exactly
- * {@link MillerLocalModel#update}, draw for draw and bit for bit (a learner of one output uses a
- * {@link MillerLocalModel} itself, see {@link LocalModel#of}). Outputs fit independently: one whose
- * fit fails keeps its previous function while the others take their new one.
+ * The {@link LocalModel} of cnl's context agents of several outputs: one {@link MillerLocalModel} per
+ * output ({@link #output}), which {@link AffineModelUpdate} updates in place, output by output on the
+ * same artificial rows (a learner of one output uses a {@link MillerLocalModel} itself, see
+ * {@link LocalModel#of}). Outputs fit independently: one whose fit fails keeps its previous function
+ * while the others take their new one.
  */
 final class AffineLocalModel implements LocalModel {
 
@@ -89,21 +86,6 @@ final class AffineLocalModel implements LocalModel {
     @Override
     public double[] coefficients(int output) {
         return outputs[output].coefficients();
-    }
-
-    @Override
-    public int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
-            RandomGenerator random) {
-        int artificial = MillerLocalModel.artificialCount(count, weight, dimension());
-        int repetitions = MillerLocalModel.repetitions(artificial, count, weight);
-        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
-        int failed = 0;
-        for (int k = 0; k < outputs.length; k++) {
-            if (!outputs[k].fit(rows, WeightedRows.label(rows, artificial, count, repetitions, outputs[k], ys, k))) {
-                failed++;
-            }
-        }
-        return failed;
     }
 
     /** The model of output {@code k} itself, for {@link AffineModelUpdate}, which updates it in place. */

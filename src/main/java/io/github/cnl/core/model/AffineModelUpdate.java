@@ -12,10 +12,10 @@ import java.util.random.RandomGenerator;
  * intercept, in one of the two {@link UpdateWeighting} forms.
  *
  * <p>With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the coefficients are bit-identical to those
- * of {@link MillerLocalModel#update} for the same generator state: the same draws, rows, order and
- * arithmetic, output by output for a model of several outputs. One instance serves every update of
- * models of its dimension and allocates nothing once its buffer of artificial vectors has grown to the
- * largest update; it is not thread-safe (a learner owns one).
+ * of the tests' reference update (Commons Math's, row by row) for the same generator state: the same
+ * draws, rows, order and arithmetic, output by output for a model of several outputs. One instance
+ * serves every update of models of its dimension and allocates nothing once its buffer of artificial
+ * vectors has grown to the largest update; it is not thread-safe (a learner owns one).
  *
  * <p><b>Not part of the stable API</b>: public only because the learner ({@code
  * io.github.cnl.core}) builds on it; it may change in any release (README, "Stable API").
@@ -173,9 +173,9 @@ public final class AffineModelUpdate {
     /**
      * Updates every output of {@code model} in place so that the first {@code count} situations
      * {@code (xs[s], ys[s])} make up the fraction {@code weight} of each output's fit: the artificial
-     * situations are drawn once, in the order {@link LocalModel#update} draws them, and labelled by each
-     * output's own function. With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the new coefficients are
-     * bit-identical to those of {@link LocalModel#update} for the same generator state.
+     * situations are drawn once, in the order the tests' reference update draws them, and labelled by
+     * each output's own function. With {@link UpdateWeighting#ARTIFICIAL_SITUATIONS} the new coefficients are
+     * bit-identical to those of the tests' reference update for the same generator state.
      *
      * @param model a {@link MillerLocalModel} or an {@link AffineLocalModel} of n perceptions; an output
      *     whose fit fails keeps its function

@@ -1,12 +1,11 @@
 package io.github.cnl.core.model;
 
-import java.util.random.RandomGenerator;
 
 /**
  * The local model of a context agent: one affine function {@code f_k(P) = a_k,0 + sum a_k,i p_i}
  * per output {@code k} of the same perception vector, learnt from situations given a weight
- * (docs/SPECIFICATION.md §7). Implementations never throw from {@link #update}: an output whose fit fails
- * keeps its previous function, and the update says how many did.
+ * (docs/SPECIFICATION.md §7), which {@link AffineModelUpdate} updates in place: an output whose fit
+ * fails keeps its previous function.
  *
  * <p><b>Not part of the stable API</b>: public only because the learner ({@code
  * io.github.cnl.core}) builds on it; it may change in any release (README, "Stable API").
@@ -49,25 +48,6 @@ public interface LocalModel {
      * @param output an output index in [0, m)
      */
     double[] coefficients(int output);
-
-    /**
-     * Learns the first {@code count} situations {@code (xs[s], ys[s])} so that they make up the
-     * fraction {@code weight} of each output's fit, the rest being artificial situations drawn once
-     * around the centre of the validity box {@code [start, end]} and labelled by each output's
-     * current function.
-     *
-     * @param xs perception vectors (not modified)
-     * @param ys their outputs, {@code ys[s][k]} for output k (not modified)
-     * @param count number of situations to use, at least 1
-     * @param weight their weight, in (0, 1]
-     * @param start starts of the validity ranges (not modified)
-     * @param end ends of the validity ranges (not modified)
-     * @param random the generator the artificial situations are drawn from
-     * @return the number of outputs whose fit failed and which kept their previous function (0 when
-     *     every fit succeeded)
-     */
-    int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
-            RandomGenerator random);
 
     /** {@return an independent model with the same coefficients} */
     LocalModel copy();

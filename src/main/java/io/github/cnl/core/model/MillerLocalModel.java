@@ -1,31 +1,25 @@
 package io.github.cnl.core.model;
 
 import java.util.Arrays;
-import java.util.random.RandomGenerator;
-import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
 
 /**
- * The affine model {@code f(P) = a_0 + sum a_i p_i} of one output of a context agent, updated with a weight
- * by least squares with Miller's AS 274 algorithm (A. J. Miller, "Algorithm AS 274: Least squares
- * routines to supplement those of Gentleman", JRSS C 41(2), 1992), through Commons Math's
- * {@link MillerUpdatingRegression}, as docs/SPECIFICATION.md §7 and the paper's §3.3 describe:
+ * The affine model {@code f(P) = a_0 + sum a_i p_i} of one output of a context agent: its
+ * coefficients, its prediction, and the counts of the paper's weighted update (docs/SPECIFICATION.md §7
+ * and the paper's §3.3), which {@link AffineModelUpdate} applies in place:
  *
  * <ul>
  *   <li>for {@code m} situations of weight {@code w}, {@code N_a = max(ceil(m (1 - w) / w), n + 2)}
- *       artificial situations are drawn, each coordinate from a normal law centred on the range
- *       centre with standard deviation {@code sqrt((end_i - start_i) / 10)}, and labelled by the
- *       current model;</li>
- *   <li>each real situation is repeated {@code max(1, round(N_a w / (m (1 - w))))} times, so that
- *       the real situations make up the fraction {@code w} of the rows (capped at
- *       {@value #MAX_REPETITIONS} repetitions, which only matters for {@code w} close to 1);</li>
- *   <li>the new coefficients are the least-squares fit, with intercept, of all those rows.</li>
+ *       artificial situations ({@link #artificialCount});</li>
+ *   <li>each real situation repeated {@code max(1, round(N_a w / (m (1 - w))))} times, so that the
+ *       real situations make up the fraction {@code w} of the rows (capped at
+ *       {@value #MAX_REPETITIONS} repetitions, which only matters for {@code w} close to 1;
+ *       {@link #repetitions}).</li>
  * </ul>
  *
- * A fit that Commons Math refuses, or whose estimates are not all finite, keeps the previous
- * coefficients: {@link #update} returns {@code false} and never throws.
- *
  * <p>As a {@link LocalModel} it is the model of one output (output 0), the one a learner of one
- * output gives its contexts; {@link AffineLocalModel} holds one per output.
+ * output gives its contexts; {@link AffineLocalModel} holds one per output. The update drawn row by
+ * row and fitted by Commons Math's {@code MillerUpdatingRegression} is the tests' reference of
+ * {@link AffineModelUpdate}.
  */
 final class MillerLocalModel implements LocalModel {
 
@@ -169,82 +163,6 @@ final class MillerLocalModel implements LocalModel {
         }
         double exact = artificial * w / (m * (1 - w));
         return (int) Math.max(1, Math.min(MAX_REPETITIONS, Math.round(exact)));
-    }
-
-    /**
-     * Learns the first {@code count} situations {@code (xs[k], ys[k])} so that they make up the
-     * fraction {@code weight} of the fit, the rest being artificial situations drawn around the
-     * centre of the validity box {@code [start, end]} and labelled by the current model.
-     *
-     * @param xs perception vectors (not modified)
-     * @param ys their outputs (not modified)
-     * @param count number of situations to use, at least 1
-     * @param weight their weight, in (0, 1]
-     * @param start starts of the validity ranges (not modified)
-     * @param end ends of the validity ranges (not modified)
-     * @param random the generator the artificial situations are drawn from
-     * @return {@code true} if the fit succeeded, {@code false} if it failed and the model is unchanged
-     */
-    public boolean update(double[][] xs, double[] ys, int count, double weight, double[] start, double[] end,
-            RandomGenerator random) {
-        int artificial = artificialCount(count, weight, dimension());
-        int repetitions = repetitions(artificial, count, weight);
-        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
-        return fit(rows, WeightedRows.label(rows, artificial, count, repetitions, this, ys));
-    }
-
-    /**
-     * {@link LocalModel#update} of one output: {@link #update(double[][], double[], int, double,
-     * double[], double[], RandomGenerator)} with the values {@code ys[s][0]}.
-     *
-     * @param xs perception vectors (not modified)
-     * @param ys their outputs, {@code ys[s][0]} (not modified)
-     * @param count number of situations to use, at least 1
-     * @param weight their weight, in (0, 1]
-     * @param start starts of the validity ranges (not modified)
-     * @param end ends of the validity ranges (not modified)
-     * @param random the generator the artificial situations are drawn from
-     * @return 0 if the fit succeeded, 1 if it failed and the model is unchanged
-     */
-    @Override
-    public int update(double[][] xs, double[][] ys, int count, double weight, double[] start, double[] end,
-            RandomGenerator random) {
-        int artificial = artificialCount(count, weight, dimension());
-        int repetitions = repetitions(artificial, count, weight);
-        double[][] rows = WeightedRows.draw(xs, count, artificial, repetitions, start, end, random);
-        return fit(rows, WeightedRows.label(rows, artificial, count, repetitions, this, ys, 0)) ? 0 : 1;
-    }
-
-    /**
-     * Replaces the coefficients by the least-squares fit, with intercept, of the given rows.
-     *
-     * @param rows the perception vectors (not modified)
-     * @param labels their labels (not modified)
-     * @return {@code true} if the fit succeeded, {@code false} if Commons Math refused it or gave a
-     *     non-finite estimate, and the model is unchanged
-     */
-    boolean fit(double[][] rows, double[] labels) {
-        // All rows in one addObservations call: the same rows in the same order as one
-        // addObservation each, but the JIT compiles commons-math's loop as one hot method (measured:
-        // two to two and a half times faster, and steadier between runs).
-        MillerUpdatingRegression regression = new MillerUpdatingRegression(dimension(), true);
-        double[] estimates;
-        try {
-            regression.addObservations(rows, labels);
-            estimates = regression.regress().getParameterEstimates();
-        } catch (RuntimeException refused) {
-            return false;
-        }
-        if (estimates.length != coefficients.length) {
-            return false;
-        }
-        for (double a : estimates) {
-            if (!Double.isFinite(a)) {
-                return false;
-            }
-        }
-        System.arraycopy(estimates, 0, coefficients, 0, coefficients.length);
-        return true;
     }
 
     /** The coefficients themselves, for {@link AffineModelUpdate}, which updates them in place. */

@@ -10,7 +10,7 @@ public enum UpdateWeighting {
     /**
      * The paper's form, and the original's: {@code N_a = max(ceil(m (1 - w) / w), n + 2)} artificial
      * situations, each real situation repeated {@code max(1, round(N_a w / (m (1 - w))))} times, all of
-     * unit weight: the rows, draws and order of {@link MillerLocalModel#update} exactly.
+     * unit weight: the rows, draws and order of the tests' reference update (Commons Math's, row by row) exactly.
      */
     ARTIFICIAL_SITUATIONS,
 

@@ -23,7 +23,7 @@ import java.util.Objects;
  * <p>Singular designs, as in Commons Math: a column whose reduced diagonal falls below its tolerance
  * (a column that is a linear combination of the previous ones, the intercept included) has a NaN
  * estimate in {@link #estimates}; {@link #fit} then reports failure and leaves its target unchanged,
- * which is what {@link MillerLocalModel} does when Commons Math's estimates are not all finite.
+ * which is what the tests' reference update through Commons Math does when its estimates are not all finite.
  */
 final class WeightedMillerRegression {
 

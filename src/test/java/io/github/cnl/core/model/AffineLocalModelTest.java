@@ -26,12 +26,12 @@ class AffineLocalModelTest {
         AffineLocalModel model = AffineLocalModel.of(coefficients);
         SeededRandom random = new SeededRandom(17);
         long[] before = random.state();
-        assertEquals(0, model.update(XS, ys, 3, 0.25, START, END, random));
+        assertEquals(0, ReferenceUpdate.update(model, XS, ys, 3, 0.25, START, END, random));
         for (int k = 0; k < coefficients.length; k++) {
             MillerLocalModel alone = new MillerLocalModel(coefficients[k]);
             SeededRandom replay = SeededRandom.fromState(before);
             double[] column = {ys[0][k], ys[1][k], ys[2][k]};
-            assertTrue(alone.update(XS, column, 3, 0.25, START, END, replay));
+            assertTrue(ReferenceUpdate.update(alone, XS, column, 3, 0.25, START, END, replay));
             assertArrayEquals(alone.coefficients(), model.coefficients(k), 0.0, "output " + k);
             assertArrayEquals(random.state(), replay.state(), "the draws are those of one output");
         }
@@ -43,8 +43,8 @@ class AffineLocalModelTest {
         LocalModel one = LocalModel.of(new double[][] {{0.5, 2, -1}});
         assertInstanceOf(MillerLocalModel.class, one);
         AffineLocalModel wrapped = AffineLocalModel.of(new double[][] {{0.5, 2, -1}});
-        assertEquals(0, one.update(XS, ys, 3, 0.1, START, END, new SeededRandom(5)));
-        assertEquals(0, wrapped.update(XS, ys, 3, 0.1, START, END, new SeededRandom(5)));
+        assertEquals(0, ReferenceUpdate.update(one, XS, ys, 3, 0.1, START, END, new SeededRandom(5)));
+        assertEquals(0, ReferenceUpdate.update(wrapped, XS, ys, 3, 0.1, START, END, new SeededRandom(5)));
         assertArrayEquals(one.coefficients(0), wrapped.coefficients(0), 0.0);
     }
 
@@ -52,7 +52,7 @@ class AffineLocalModelTest {
     void update_oneOutputFailing_keepsItsFunctionAndUpdatesTheOthers() {
         AffineLocalModel model = AffineLocalModel.of(new double[][] {{1, 2, 3}, {0, 0, 0}});
         double[][] xs = {{0.5, 4}};
-        int failed = model.update(xs, new double[][] {{1e308, 1}}, 1, 0.5, START, END, new SeededRandom(1));
+        int failed = ReferenceUpdate.update(model, xs, new double[][] {{1e308, 1}}, 1, 0.5, START, END, new SeededRandom(1));
         assertEquals(1, failed);
         assertArrayEquals(new double[] {1, 2, 3}, model.coefficients(0));
         assertTrue(Math.abs(model.predict(1, xs[0]) - 0.5) < 0.5, "output 1 moved towards its situation");
@@ -67,7 +67,7 @@ class AffineLocalModelTest {
         model.predictAll(new double[] {7, 8}, out);
         assertArrayEquals(new double[] {3, -1}, out);
         AffineLocalModel copy = model.copy();
-        copy.update(XS, new double[][] {{5, 5}, {5, 5}, {5, 5}}, 3, 0.5, START, END, new SeededRandom(2));
+        ReferenceUpdate.update(copy, XS, new double[][] {{5, 5}, {5, 5}, {5, 5}}, 3, 0.5, START, END, new SeededRandom(2));
         assertEquals(3, model.predict(0, new double[] {0, 0}));
         assertEquals(1, model.slopeNorm(1));
     }

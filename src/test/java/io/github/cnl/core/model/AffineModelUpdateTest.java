@@ -65,7 +65,7 @@ class AffineModelUpdateTest {
         AffineModelUpdate update = new AffineModelUpdate(n, UpdateWeighting.ARTIFICIAL_SITUATIONS);
         // Three successive updates through the same instance, each from the model the last one left.
         for (int round = 0; round < 3; round++) {
-            boolean expected = today.update(c.xs(), c.ys(), c.count(), c.weight(), c.start(), c.end(), todayRandom);
+            boolean expected = ReferenceUpdate.update(today, c.xs(), c.ys(), c.count(), c.weight(), c.start(), c.end(), todayRandom);
             assertEquals(expected, update.update(lean, c.xs(), c.ys(), c.count(), c.weight(), c.start(), c.end(),
                     leanRandom), "round " + round);
             assertArrayEquals(today.coefficients(), lean, 0.0, "round " + round);
@@ -95,7 +95,7 @@ class AffineModelUpdateTest {
         AffineModelUpdate update = new AffineModelUpdate(n, UpdateWeighting.ARTIFICIAL_SITUATIONS);
         for (int round = 0; round < 3; round++) {
             double weight = round == 0 ? c.weight() : 0.05 + 0.9 * random.nextDouble();
-            int expected = today.update(c.xs(), ys, c.count(), weight, c.start(), c.end(), todayRandom);
+            int expected = ReferenceUpdate.update(today, c.xs(), ys, c.count(), weight, c.start(), c.end(), todayRandom);
             assertEquals(expected, update.update(lean, c.xs(), ys, c.count(), weight, c.start(), c.end(),
                     leanRandom), "round " + round);
             for (int k = 0; k < outputs; k++) {
@@ -156,7 +156,7 @@ class AffineModelUpdateTest {
         double[] end = {1, 6};
         double[][] xs = {{1e300, 1e300}};
         MillerLocalModel today = new MillerLocalModel(new double[] {1, 2, 3});
-        assertFalse(today.update(xs, new double[] {1e300}, 1, 0.5, start, end, new SeededRandom(1)));
+        assertFalse(ReferenceUpdate.update(today, xs, new double[] {1e300}, 1, 0.5, start, end, new SeededRandom(1)));
         for (UpdateWeighting form : UpdateWeighting.values()) {
             double[] a = {1, 2, 3};
             assertFalse(new AffineModelUpdate(2, form).update(a, xs, new double[] {1e300}, 1, 0.5, start, end,

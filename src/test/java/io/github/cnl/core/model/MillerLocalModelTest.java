@@ -43,7 +43,7 @@ class MillerLocalModelTest {
         SeededRandom random = new SeededRandom(17);
         SeededRandom replay = random.copy();
 
-        assertTrue(model.update(xs, ys, 3, w, START, END, random));
+        assertTrue(ReferenceUpdate.update(model, xs, ys, 3, w, START, END, random));
 
         // The same rows, built by hand: N_a artificial situations labelled by the previous model, then
         // each situation repeated round(N_a w / (m (1 - w))) times.
@@ -90,7 +90,7 @@ class MillerLocalModelTest {
             double[] ys = new double[xs.length];
             java.util.Arrays.fill(ys, 1);
             MillerLocalModel m = model.copy();
-            assertTrue(m.update(xs, ys, xs.length, w, new double[] {-1, -1}, new double[] {1, 1}, random));
+            assertTrue(ReferenceUpdate.update(m, xs, ys, xs.length, w, new double[] {-1, -1}, new double[] {1, 1}, random));
             mean += m.predict(new double[] {0, 0}) / trials;
         }
         assertEquals(w, mean, 0.02);
@@ -100,7 +100,7 @@ class MillerLocalModelTest {
     void update_fitThatOverflows_keepsThePreviousModelAndSaysSo() {
         MillerLocalModel model = new MillerLocalModel(new double[] {1, 2, 3});
         double[][] xs = {{1e300, 1e300}};
-        boolean ok = model.update(xs, new double[] {1e300}, 1, 0.5, START, END, new SeededRandom(1));
+        boolean ok = ReferenceUpdate.update(model, xs, new double[] {1e300}, 1, 0.5, START, END, new SeededRandom(1));
         assertFalse(ok);
         assertArrayEquals(new double[] {1, 2, 3}, model.coefficients());
     }

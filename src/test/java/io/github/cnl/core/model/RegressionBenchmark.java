@@ -211,7 +211,7 @@ public final class RegressionBenchmark {
         AffineModelUpdate weighted = new AffineModelUpdate(n, UpdateWeighting.ROW_WEIGHTS);
         Work commons = k -> {
             Situations s = pool[k % POOL];
-            today[k % POOL].update(s.xs(), s.ys(), m, WEIGHT, s.start(), s.end(), r1);
+            ReferenceUpdate.update(today[k % POOL], s.xs(), s.ys(), m, WEIGHT, s.start(), s.end(), r1);
             return today[k % POOL].coefficient(0);
         };
         Work leanArtificial = k -> {
