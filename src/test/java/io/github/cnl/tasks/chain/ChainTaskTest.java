@@ -87,6 +87,29 @@ class ChainTaskTest {
     }
 
     @Test
+    void anAnswerOutsideTheLimits_isThePostureWithinThem() {
+        ChainTask task = ChainTask.bundled("panda", null);
+        JointLimits limits = task.chain().jointLimits();
+        double[] q = limits.lowerBounds();
+        q[3] = limits.lower(3) - 0.2;
+        q[6] = limits.upper(6) + 0.3;
+        double[] p = task.perceptions(q);
+        double[] posture = task.posture(new Answer(p, task.outputs(q)));
+        assertTrue(limits.contains(posture));
+        assertEquals(limits.lower(3), posture[3]);
+        assertEquals(limits.upper(6), posture[6]);
+        assertEquals(q[0], posture[0]);
+    }
+
+    @Test
+    void aChainIsAKinematicTaskInMetres() {
+        ChainTask task = ChainTask.bundled("iiwa14", null);
+        assertTrue(task.lengthsInMetres());
+        assertEquals(2 * task.chain().totalLength(), task.errorScale());
+        assertEquals(task.chain(), task.arm());
+    }
+
+    @Test
     void aChainOfOneJointIsNoTask() {
         String one = "<robot name=\"o\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"continuous\">"
                 + "<parent link=\"a\"/><child link=\"b\"/><origin xyz=\"1 0 0\"/><axis xyz=\"0 0 1\"/></joint></robot>";
