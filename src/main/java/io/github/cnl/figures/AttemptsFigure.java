@@ -38,20 +38,6 @@ final class AttemptsFigure {
     /** Picture height in pixels. */
     static final int HEIGHT = 600;
 
-    /** The sideways shift between the points of two arms at k &ge; 1. */
-    private static final double DODGE = 0.06;
-    /** The sideways shift between two neighbouring markers at 0: wider, to keep them apart. */
-    private static final double ZERO_DODGE = 0.12;
-    /** The spread of the markers at 0 (every method's group, one slot apart) before it grows leftwards. */
-    private static final double ZERO_WIDTH = 1.1;
-    /** The narrowest shift between two neighbouring markers at 0: below it, the markers' spread grows. */
-    private static final double ZERO_MIN_DODGE = 0.07;
-    /** The rightmost place of a marker at 0, clear of the points at k = 1. */
-    private static final double ZERO_RIGHT = 0.55;
-    /** The widest spread of the points at one k &ge; 1. */
-    private static final double WIDTH_AT_K = 0.5;
-    private static final double X_MARGIN = 0.5;
-    private static final double ZERO_MARGIN = 0.75;
     private static final Paint LEGEND_GREY = Color.DARK_GRAY;
 
     private AttemptsFigure() {
@@ -108,9 +94,8 @@ final class AttemptsFigure {
         List<Key> keys = new ArrayList<>(points.keySet());
         List<String> atZero = methods.stream().filter(m -> keys.stream().anyMatch(k -> k.method().equals(m)
                 && points.get(k).containsKey(0))).toList();
-        int slots = Math.max(1, atZero.size() * (joints.size() + 1) - 1);
-        double zeroStep = Math.min(ZERO_DODGE, Math.max(ZERO_MIN_DODGE, ZERO_WIDTH / Math.max(1, slots - 1)));
-        double zeroCentre = Math.min(0, ZERO_RIGHT - zeroStep * (slots - 1) / 2);
+        ExecutionsAxis layout = new ExecutionsAxis(joints.size(), atZero.size());
+        double zeroCentre = layout.zeroCentre();
         double lowestX = Double.POSITIVE_INFINITY;
         int fewest = Integer.MAX_VALUE;
         int most = 0;
@@ -118,14 +103,11 @@ final class AttemptsFigure {
         for (Key key : keys) {
             String name = key.method() + "/" + Columns.number(key.joints());
             YIntervalSeries series = new YIntervalSeries(name, false, true);
-            double place = joints.indexOf(key.joints()) - (joints.size() - 1) / 2.0;
-            double spreadOut = Math.max(1, joints.size() - 1);
+            int group = joints.indexOf(key.joints());
             for (Map.Entry<Integer, List<Double>> p : points.get(key).entrySet()) {
                 Spread spread = Spread.of(p.getValue());
-                double x = p.getKey() == 0
-                        ? zeroCentre + zeroStep * (atZero.indexOf(key.method()) * (joints.size() + 1)
-                                + joints.indexOf(key.joints()) - (slots - 1) / 2.0)
-                        : p.getKey() + place * Math.min(DODGE, WIDTH_AT_K / spreadOut);
+                double x = p.getKey() == 0 ? layout.atZero(atZero.indexOf(key.method()), group)
+                        : layout.atK(p.getKey(), group);
                 scale.add(series, x, spread);
                 lowestX = Math.min(lowestX, x);
                 fewest = Math.min(fewest, spread.count());
@@ -166,8 +148,8 @@ final class AttemptsFigure {
             }
             NumberAxis xAxis = new ValueTicksAxis("attempts k (executions per goal)", tickValues, tickLabels);
             xAxis.setAutoRange(false);
-            xAxis.setRange(Math.min(tickValues[0] - (tickValues[0] < 1 ? ZERO_MARGIN : X_MARGIN),
-                    lowestX - X_MARGIN / 2), tickValues[tickValues.length - 1] + X_MARGIN);
+            xAxis.setRange(ExecutionsAxis.lower(tickValues[0], lowestX),
+                    ExecutionsAxis.upper(tickValues[tickValues.length - 1]));
             NumberAxis yAxis = scale.axis();
             yAxis.setLowerMargin(0.06);
             yAxis.setUpperMargin(0.06);

@@ -39,20 +39,6 @@ final class SolvedFigure {
     /** Picture height in pixels. */
     static final int HEIGHT = 600;
 
-    /** The sideways shift between the points of two learning-situation counts at k &ge; 1. */
-    private static final double DODGE = 0.06;
-    /** The sideways shift between two neighbouring markers at 0: wider, to keep them apart. */
-    private static final double ZERO_DODGE = 0.12;
-    /** The spread of the markers at 0 (every method's group, one slot apart) before it grows leftwards. */
-    private static final double ZERO_WIDTH = 1.1;
-    /** The narrowest shift between two neighbouring markers at 0: below it, the markers' spread grows. */
-    private static final double ZERO_MIN_DODGE = 0.07;
-    /** The rightmost place of a marker at 0, clear of the points at k = 1. */
-    private static final double ZERO_RIGHT = 0.55;
-    /** The widest spread of the points at one k &ge; 1. */
-    private static final double WIDTH_AT_K = 0.5;
-    private static final double X_MARGIN = 0.5;
-    private static final double ZERO_MARGIN = 0.75;
     /** Room above 100 % and below 0 % so that markers there are drawn whole. */
     private static final double Y_MARGIN = 3;
     private static final Paint LEGEND_GREY = Color.DARK_GRAY;
@@ -127,19 +113,15 @@ final class SolvedFigure {
         values.values().removeIf(Map::isEmpty);
         List<String> atZero = methods.stream().filter(m -> values.entrySet().stream().anyMatch(e -> e.getKey()
                 .method().equals(m) && e.getValue().containsKey(0))).toList();
-        int slots = Math.max(1, atZero.size() * (trains.size() + 1) - 1);
-        double zeroStep = Math.min(ZERO_DODGE, Math.max(ZERO_MIN_DODGE, ZERO_WIDTH / Math.max(1, slots - 1)));
-        double zeroCentre = Math.min(0, ZERO_RIGHT - zeroStep * (slots - 1) / 2);
-        double spreadOut = Math.max(1, trains.size() - 1);
+        ExecutionsAxis layout = new ExecutionsAxis(trains.size(), atZero.size());
+        double zeroCentre = layout.zeroCentre();
         List<Series> series = new ArrayList<>();
         for (Map.Entry<Key, Map<Integer, List<Double>>> e : values.entrySet()) {
             int train = trains.indexOf(e.getKey().train());
             List<Point> points = new ArrayList<>();
             for (Map.Entry<Integer, List<Double>> p : e.getValue().entrySet()) {
-                double x = p.getKey() == 0
-                        ? zeroCentre + zeroStep * (atZero.indexOf(e.getKey().method()) * (trains.size() + 1) + train
-                                - (slots - 1) / 2.0)
-                        : p.getKey() + (train - (trains.size() - 1) / 2.0) * Math.min(DODGE, WIDTH_AT_K / spreadOut);
+                double x = p.getKey() == 0 ? layout.atZero(atZero.indexOf(e.getKey().method()), train)
+                        : layout.atK(p.getKey(), train);
                 points.add(new Point(p.getKey(), x, Spread.of(p.getValue())));
             }
             series.add(new Series(e.getKey().method(), e.getKey().train(), List.copyOf(points)));
@@ -215,8 +197,8 @@ final class SolvedFigure {
             }
             NumberAxis xAxis = new ValueTicksAxis("attempts k (executions per goal)", tickValues, tickLabels);
             xAxis.setAutoRange(false);
-            xAxis.setRange(Math.min(tickValues[0] - (tickValues[0] < 1 ? ZERO_MARGIN : X_MARGIN),
-                    lowestX - X_MARGIN / 2), tickValues[tickValues.length - 1] + X_MARGIN);
+            xAxis.setRange(ExecutionsAxis.lower(tickValues[0], lowestX),
+                    ExecutionsAxis.upper(tickValues[tickValues.length - 1]));
             NumberAxis yAxis = new NumberAxis("goals solved within 1 mm (%)");
             yAxis.setAutoRange(false);
             yAxis.setRange(-Y_MARGIN, 100 + Y_MARGIN);
