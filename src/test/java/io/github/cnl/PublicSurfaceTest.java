@@ -109,7 +109,8 @@ class PublicSurfaceTest {
             "figures.FigureWriter", "figures.PaperFigures", "figures.SnapshotCsv", "figures.SpatialArmFigure",
             "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmExploitation", "studies.ArmPictures",
             "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.RobotFiles", "studies.ArmTaskKind", "studies.BestNeighborhoods",
-            "studies.ComparisonMethod", "studies.ExperienceBudget", "studies.ExperienceParameters",
+            "studies.AnswerData", "studies.AnswerMethod", "studies.AnswerMethods",
+            "studies.AnswerMethods$Builder", "studies.AnsweredGoals", "studies.ExperienceBudget", "studies.ExperienceParameters",
             "studies.ExperienceParameters$Builder", "studies.ExperienceResult", "studies.ExperienceRun",
             "studies.ExperienceRunner", "studies.LearningExperience");
 

@@ -2,6 +2,7 @@ package io.github.cnl.cli;
 
 import io.github.cnl.figures.FigureWriter;
 import io.github.cnl.figures.PaperFigures;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ExperienceRunner;
 import java.util.ArrayList;
 import java.util.List;
@@ -17,7 +18,7 @@ import picocli.CommandLine;
 
 /**
  * The {@code cnl} command line ({@code java -jar target/cnl-cli.jar}): one entry point whose
- * subcommands are listed in {@link #subcommands(ExperienceRunner, Optional)}.
+ * subcommands are listed in {@link #subcommands(ExperienceRunner, Optional, AnswerMethods)}.
  *
  * <p>Exit codes: 0 done; 2 bad usage (unknown option, value out of range, malformed list, output not
  * writable), with one line on standard error and nothing written; 1 failure while running (an
@@ -70,16 +71,17 @@ public final class CnlCommand implements Callable<Integer> {
      *
      * @param runner runs one experience
      * @param figures draws the figures, if available
+     * @param methods the methods {@code compare} and {@code merge} read
      * @return one instance of each subcommand
      */
-    static List<Object> subcommands(ExperienceRunner runner, Optional<FigureWriter> figures) {
+    static List<Object> subcommands(ExperienceRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
         List<Object> commands = new ArrayList<>();
         commands.add(new RunCommand(runner));
         commands.add(new SweepCommand(runner));
-        commands.add(new MergeCommand());
+        commands.add(new MergeCommand(methods));
         figures.ifPresent(f -> commands.add(new FiguresCommand(f)));
         commands.add(new ReproduceCommand(runner, figures));
-        commands.add(new CompareCommand());
+        commands.add(new CompareCommand(methods));
         commands.add(new LearnCommand());
         commands.add(new PredictCommand());
         commands.add(new ReachCommand());
@@ -97,9 +99,23 @@ public final class CnlCommand implements Callable<Integer> {
      * @return the configured command line
      */
     static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures) {
+        return commandLine(runner, figures, AnswerMethods.builtIn());
+    }
+
+    /**
+     * The command line with a given experience runner and a registry of answer methods: how methods
+     * other than the built-in ones are compared.
+     *
+     * @param runner runs one experience
+     * @param figures draws the figures, if available
+     * @param methods the methods {@code compare --methods} reads
+     * @return the configured command line
+     */
+    static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
         Objects.requireNonNull(runner, "runner");
+        Objects.requireNonNull(methods, "methods");
         CommandLine cl = new CommandLine(new CnlCommand());
-        for (Object sub : subcommands(runner, figures)) {
+        for (Object sub : subcommands(runner, figures, methods)) {
             CommandLine.Model.CommandSpec spec = CommandLine.Model.CommandSpec.forAnnotatedObject(sub);
             if (sub instanceof AxisOptions.Command command) {
                 AxisOptions.add(spec, command);

@@ -9,12 +9,14 @@ import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.Sweep;
 import io.github.cnl.figures.ComparisonFigures;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Objects;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -66,24 +68,36 @@ final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
     @Mixin
     private ExecutionOptions execution;
 
-    /** A command to be run by picocli. */
+    private final AnswerMethods methods;
+
+    /** A command to be run by picocli, comparing the built-in methods. */
     public CompareCommand() {
+        this(AnswerMethods.builtIn());
+    }
+
+    /**
+     * A command to be run by picocli, whose {@code --methods} reads a registry's methods.
+     *
+     * @param methods the registry
+     */
+    CompareCommand(AnswerMethods methods) {
+        this.methods = Objects.requireNonNull(methods, "methods");
     }
 
     @Override
     public Schema schema() {
-        return ArmStudies.comparisonSchema();
+        return ArmStudies.comparisonSchema(methods);
     }
 
     @Override
     public String[] aliases(Axis<?> axis) {
-        return axis == ArmAxes.METHOD ? new String[] {"--methods"} : new String[0];
+        return axis == methods.axis() ? new String[] {"--methods"} : new String[0];
     }
 
     /** {@inheritDoc} */
     @Override
     public Grid.Builder defaults() {
-        return ArmStudies.comparisonGrid();
+        return ArmStudies.comparisonGrid(methods);
     }
 
     @Override
@@ -91,9 +105,9 @@ final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
         return ArmStudies.withRobotValues(grid, given);
     }
 
-    /** @return the comparison study with its chart */
-    public static Study study() {
-        return ArmStudies.comparison(chartWriter());
+    /** @return the comparison study of the command's methods, with its chart */
+    Study study() {
+        return ArmStudies.comparison(methods, chartWriter());
     }
 
     /**

@@ -3,11 +3,13 @@ package io.github.cnl.cli;
 import io.github.cnl.experiment.CellSummary;
 import io.github.cnl.experiment.Merge;
 import io.github.cnl.experiment.ResultTable;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ExperienceRunner;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Objects;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -35,13 +37,24 @@ final class MergeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "IN", description = "Shards' output directories, or their rows files.")
     List<Path> inputs;
 
+    private final AnswerMethods methods;
+
+    /**
+     * A command to be run by picocli.
+     *
+     * @param methods the methods a comparison's rows may name
+     */
+    MergeCommand(AnswerMethods methods) {
+        this.methods = Objects.requireNonNull(methods, "methods");
+    }
+
     /** Merges; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
         Path dir = Cli.out(spec, out);
         Merge merge;
         try {
-            merge = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), CompareCommand.chartWriter()), dir,
+            merge = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), methods, CompareCommand.chartWriter()), dir,
                     inputs);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);

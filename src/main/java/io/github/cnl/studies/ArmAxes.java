@@ -67,11 +67,11 @@ public final class ArmAxes {
     /** How goals are drawn: uniform over the reachable area, or uniform radius. */
     public static final Axis<GoalSampling> GOALS = Axis.enums("goals", GoalSampling.class, GoalSampling.AREA, false)
             .describedAs("Goal sampling: area (uniform over the reachable area) or radius (uniform radius)");
-    /** The inverse model of a comparison, written by its name; methods sort by name. */
-    public static final Axis<ComparisonMethod> METHOD = Axis.of("method", ComparisonMethod.class,
-            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, false, ComparisonMethod::named, ComparisonMethod::csvName,
-            (a, b) -> a.csvName().compareTo(b.csvName()))
-            .describedAs("Methods compared: " + ComparisonMethod.names());
+    /**
+     * The method of a comparison ({@link AnswerMethod}), written by its name; methods sort by name: the
+     * axis of the built-in methods ({@link AnswerMethods#builtIn()}).
+     */
+    public static final Axis<AnswerMethod> METHOD = AnswerMethods.builtIn().axis();
     /**
      * How goals are answered: the paper's exploitation (default), through learnt Jacobians, or the
      * original implementation's; not in the seed.

@@ -3,6 +3,7 @@ package io.github.cnl.studies;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.model.UpdateWeighting;
+import io.github.cnl.experiment.Axis;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.ExperienceFunction;
 import io.github.cnl.experiment.Grid;
@@ -36,6 +37,7 @@ import java.util.Set;
 import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 import java.util.function.Function;
+import java.util.function.UnaryOperator;
 
 /**
  * The two studies of the arm: the sweep of the learner's parameters ({@code episodes.csv},
@@ -71,24 +73,26 @@ public final class ArmStudies {
     /** The column of a comparison's row that says which k_N its learner took, empty for a method without one. */
     public static final String LEARNER_NEIGHBORHOOD = "neighborhood";
 
-    private static final Schema COMPARE_SCHEMA = new Schema(COMPARE, "compare.csv",
-            List.of(ArmAxes.METHOD, ArmAxes.JOINTS, ArmAxes.ATTEMPTS, ArmAxes.TRAIN),
-            List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT,
-                    ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK, ArmAxes.EXPLOITATION,
-                    ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF, ArmAxes.TIP),
-            comparisonMetrics(), ArmStudies::attemptsOfMethod,
-            List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
-                    Provenance.derived(LEARNER_NEIGHBORHOOD, c -> c.get(ArmAxes.METHOD).neighborhood(c)),
-                    Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT),
-                    Provenance.of(ArmAxes.UPDATE_WEIGHTING), Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
+    private static final List<Axis<?>> COMPARE_SETTINGS = List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
+            ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT, ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD,
+            ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
+            ArmAxes.TIP);
+
+    private static final List<Metric> COMPARE_METRICS = comparisonMetrics();
+
+    /** The attempts convention of a comparison, one instance so that a registry's schemas are equal. */
+    private static final UnaryOperator<Cell> ATTEMPTS_OF_METHOD = ArmStudies::attemptsOfMethod;
+
+    private static final List<Provenance> COMPARE_PROVENANCE = List.of(Provenance.of(ArmAxes.TASK),
+            Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
+            Provenance.derived(LEARNER_NEIGHBORHOOD, c -> AnswerMethods.of(c).neighborhood(c)),
+            Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT),
+            Provenance.of(ArmAxes.UPDATE_WEIGHTING), Provenance.of(ArmAxes.NEIGHBORHOOD_CAP));
+
+    private static final Schema COMPARE_SCHEMA = comparisonSchema(ArmAxes.METHOD);
 
     /** The closed loop's attempt counts a comparison writes by default. */
     public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
-
-    /** The methods a comparison runs by default: those that need no forward model. */
-    public static final List<ComparisonMethod> DEFAULT_METHODS = List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
-            ComparisonMethod.DAMPED_LEAST_SQUARES, ComparisonMethod.LEARNER_WITHOUT_COOPERATION,
-            ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD);
 
     /** Experiences per cell in the paper. */
     public static final int PAPER_EPISODES = 15;
@@ -121,11 +125,26 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the comparison's schema: method, joints, attempts and learning situations (train) as
-     *     columns, the rest of the protocol and the learners' values as settings}
+     * {@return the comparison's schema of the built-in methods: method, joints, attempts and learning
+     *     situations (train) as columns, the rest of the protocol and the learners' values as settings}
      */
     public static Schema comparisonSchema() {
         return COMPARE_SCHEMA;
+    }
+
+    /**
+     * {@return the comparison's schema of a registry's methods, as {@link #comparisonSchema()} but for
+     *     its method axis ({@link AnswerMethods#axis()}); the schemas of one registry are equal}
+     *
+     * @param methods the registry
+     */
+    public static Schema comparisonSchema(AnswerMethods methods) {
+        return methods == AnswerMethods.builtIn() ? COMPARE_SCHEMA : comparisonSchema(methods.axis());
+    }
+
+    private static Schema comparisonSchema(Axis<AnswerMethod> method) {
+        return new Schema(COMPARE, "compare.csv", List.of(method, ArmAxes.JOINTS, ArmAxes.ATTEMPTS, ArmAxes.TRAIN),
+                COMPARE_SETTINGS, COMPARE_METRICS, ATTEMPTS_OF_METHOD, COMPARE_PROVENANCE);
     }
 
     /**
@@ -165,17 +184,31 @@ public final class ArmStudies {
     }
 
     /**
-     * The comparison study: each experience trains the cell's method on the shared data of its seed
-     * ({@link ComparisonExperience}).
+     * {@return the comparison study of the built-in methods, {@link #comparison(AnswerMethods, ResultWriter)}}
      *
+     * @param chart draws the rows beside {@code compare.csv}, or null for none
+     */
+    public static Study comparison(ResultWriter chart) {
+        return comparison(AnswerMethods.builtIn(), chart);
+    }
+
+    /**
+     * The comparison study of a registry's methods: each experience has the cell's method learn the
+     * shared data of its seed and answer its goals ({@link AnswerData}, {@link AnswerMethod#evaluate}).
+     *
+     * @param methods the methods its method axis reads ({@link #comparisonSchema(AnswerMethods)})
      * @param chart draws the rows beside {@code compare.csv}, or null for none
      * @return the study
      */
-    public static Study comparison(ResultWriter chart) {
+    public static Study comparison(AnswerMethods methods, ResultWriter chart) {
+        Objects.requireNonNull(methods, "methods");
         ExperienceFunction function = new ExperienceFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
-                return planar(cell) ? planarComparison(cell, seed) : SpatialComparison.evaluate(cell, seed);
+                AnswerData data = AnswerData.of(cell, seed);
+                AnsweredGoals a = AnswerMethods.of(cell).evaluate(cell, data);
+                return ComparisonExperience.measures(a.errors(), data.metresPerShare(), a.trainSeconds(),
+                        a.queryMillis());
             }
 
             @Override
@@ -194,12 +227,7 @@ public final class ArmStudies {
                 }
             }
         };
-        return new Study(COMPARE_SCHEMA, function, chart == null ? List.of() : List.of(chart));
-    }
-
-    private static Measures planarComparison(Cell cell, long seed) {
-        ComparisonExperience data = ComparisonExperience.of(cell, seed);
-        return data.evaluate(cell.get(ArmAxes.METHOD).create(cell, data.arm(), seed));
+        return new Study(comparisonSchema(methods), function, chart == null ? List.of() : List.of(chart));
     }
 
     /**
@@ -207,7 +235,7 @@ public final class ArmStudies {
      * attempts, whatever counts the grid lists; one that executes has a row per count k &ge; 1.
      */
     private static Cell attemptsOfMethod(Cell cell) {
-        if (!cell.get(ArmAxes.METHOD).executes()) {
+        if (!AnswerMethods.of(cell).executes()) {
             return cell.get(ArmAxes.ATTEMPTS) == 0 ? cell : cell.with(ArmAxes.ATTEMPTS, 0);
         }
         return cell.get(ArmAxes.ATTEMPTS) > 0 ? cell : null;
@@ -436,9 +464,22 @@ public final class ArmStudies {
      * @param chart draws the comparison's rows, or null
      */
     public static Function<String, Study> byName(ExperienceRunner runner, ResultWriter chart) {
+        return byName(runner, AnswerMethods.builtIn(), chart);
+    }
+
+    /**
+     * {@return the study of a name, the comparison's of a registry's methods, or null for an unknown
+     *     name (for {@link Merge})}
+     *
+     * @param runner runs one learning experience for the sweep
+     * @param methods the comparison's methods
+     * @param chart draws the comparison's rows, or null
+     */
+    public static Function<String, Study> byName(ExperienceRunner runner, AnswerMethods methods, ResultWriter chart) {
+        Objects.requireNonNull(methods, "methods");
         return name -> switch (name) {
             case SWEEP -> sweep(runner);
-            case COMPARE -> comparison(chart);
+            case COMPARE -> comparison(methods, chart);
             default -> null;
         };
     }
@@ -558,11 +599,22 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return a grid builder of the comparison with its defaults: joints 2, 3, 6, 10, 20, 30, every
-     *     method, the other axes at their defaults}
+     * {@return a grid builder of the comparison of the built-in methods with its defaults: joints 2, 3,
+     *     6, 10, 20, 30, the methods that need no forward model ({@link AnswerMethods#DEFAULT_METHODS}),
+     *     the closed loop's attempt counts {@link #COMPARE_ATTEMPT_COUNTS}, the other axes at their defaults}
      */
     public static Grid.Builder comparisonGrid() {
-        return Grid.builder(COMPARE_SCHEMA).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
-                .values(ArmAxes.METHOD, DEFAULT_METHODS).values(ArmAxes.ATTEMPTS, COMPARE_ATTEMPT_COUNTS);
+        return comparisonGrid(AnswerMethods.builtIn());
+    }
+
+    /**
+     * {@return a grid builder of the comparison of a registry's methods, with the defaults of
+     *     {@link #comparisonGrid()}}
+     *
+     * @param methods the registry
+     */
+    public static Grid.Builder comparisonGrid(AnswerMethods methods) {
+        return Grid.builder(comparisonSchema(methods)).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+                .values(methods.axis(), AnswerMethods.DEFAULT_METHODS).values(ArmAxes.ATTEMPTS, COMPARE_ATTEMPT_COUNTS);
     }
 }

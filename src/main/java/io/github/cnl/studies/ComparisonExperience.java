@@ -112,6 +112,19 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
      * @throws IllegalStateException if the model answers a goal with the wrong number of angles
      */
     public Measures evaluate(InverseModel model) {
+        AnsweredGoals a = answer(model);
+        return measures(a.errors(), Double.NaN, a.trainSeconds(), a.queryMillis());
+    }
+
+    /**
+     * Trains a fresh model on the training set, asks it every goal and gives the goal errors E_T
+     * ({@link GoalError#normalized}) and the times.
+     *
+     * @param model an untrained model for this experience's arm
+     * @return every goal's error, the training's time and the mean time of an answer
+     * @throws IllegalStateException if the model answers a goal with the wrong number of angles
+     */
+    AnsweredGoals answer(InverseModel model) {
         Objects.requireNonNull(model, "model");
         PlanarArm arm = arm();
         ReachableZone zone = arm.reachableZone();
@@ -131,7 +144,7 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
             }
             errors[i] = GoalError.normalized(goals.get(i), arm.endEffector(answers[i]), zone);
         }
-        return measures(errors, Double.NaN, (t1 - t0) * 1e-9, (t2 - t1) * 1e-6 / answers.length);
+        return new AnsweredGoals(errors, (t1 - t0) * 1e-9, (t2 - t1) * 1e-6 / answers.length);
     }
 
     /**

@@ -54,7 +54,7 @@ record ComparisonResult(String method, int joints, int episode, long seed, doubl
     public static ComparisonResult of(Row row) {
         Cell c = row.cell();
         int attempts = c.get(ArmAxes.ATTEMPTS);
-        String method = c.get(ArmAxes.METHOD).csvName() + (attempts > 0 ? " k=" + attempts : "");
+        String method = AnswerMethods.of(c).name() + (attempts > 0 ? " k=" + attempts : "");
         return new ComparisonResult(method, c.get(ArmAxes.JOINTS), row.episode(), row.seed(),
                 row.get(ComparisonExperience.MEAN_ERROR), row.get(ComparisonExperience.MEDIAN_ERROR),
                 row.get(ComparisonExperience.STD_ERROR), row.get(ComparisonExperience.TRAIN_S),

@@ -4,7 +4,7 @@
  * of inverse models ({@code compare.csv}), both defined on the axes of {@code ArmAxes} and wired in
  * {@code ArmStudies}. A learning experience of the paper's planar arm is an
  * {@code ExperienceParameters} run by {@code LearningExperience}; the methods a comparison trains
- * are the {@code ComparisonMethod}s.
+ * are the {@code AnswerMethod}s of a registry, {@code AnswerMethods}.
  *
  * <p><b>Not part of the stable API</b>: the public types of this package are public for the command line and the figures
  * only, and may change in any release.

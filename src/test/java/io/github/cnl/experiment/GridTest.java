@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ComparisonMethod;
+import io.github.cnl.studies.AnswerMethods;
 import java.util.List;
 import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;
@@ -62,7 +62,7 @@ class GridTest {
         assertEquals("joints must be in [2, 9999], got 1", assertThrows(IllegalArgumentException.class,
                 () -> ArmStudies.sweepGrid().values(ArmAxes.JOINTS, List.of(1))).getMessage());
         assertThrows(IllegalArgumentException.class, () -> ArmStudies.sweepGrid().value(ArmAxes.METHOD,
-                ComparisonMethod.NEAREST_NEIGHBOUR));
+                AnswerMethods.NEAREST_NEIGHBOUR));
     }
 
     @Test

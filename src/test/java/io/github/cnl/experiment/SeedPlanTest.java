@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ComparisonMethod;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.ArrayList;
 import java.util.HashSet;
@@ -99,7 +99,7 @@ class SeedPlanTest {
         Cell sweep = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 6).value(ArmAxes.GOALS, GoalSampling.RADIUS).build()
                 .cells().get(0);
         Cell compare = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 6)
-                .value(ArmAxes.METHOD, ComparisonMethod.NEAREST_NEIGHBOUR).build().cells().get(0);
+                .value(ArmAxes.METHOD, AnswerMethods.NEAREST_NEIGHBOUR).build().cells().get(0);
         assertEquals(plan.seed(sweep, 1), plan.seed(compare, 1));
     }
 

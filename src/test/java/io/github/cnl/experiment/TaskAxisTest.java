@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.ComparisonMethod;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ExperienceRunner;
 import io.github.cnl.studies.LearningExperience;
 import io.github.cnl.tasks.arm.ArmTask;
@@ -85,18 +85,18 @@ class TaskAxisTest {
         Grid grid = ArmStudies.comparisonGrid().values(ArmAxes.JOINTS, List.of(4)).value(ArmAxes.TRAIN, 300)
                 .value(ArmAxes.EXPLOIT, 30).value(ArmAxes.TASK, ArmTaskKind.SPATIAL).build();
         ExperienceFunction f = ArmStudies.comparison(null).function();
-        java.util.Map<ComparisonMethod, Double> error = new java.util.EnumMap<>(ComparisonMethod.class);
+        java.util.Map<io.github.cnl.studies.AnswerMethod, Double> error = new java.util.HashMap<>();
         for (Cell c : grid.cells()) {
             error.put(c.get(ArmAxes.METHOD), f.run(c, SEEDS.seed(c, 0)).get("mean_error"));
         }
-        assertTrue(error.get(ComparisonMethod.DAMPED_LEAST_SQUARES) < error.get(ComparisonMethod.NEAREST_NEIGHBOUR) / 10,
+        assertTrue(error.get(AnswerMethods.DAMPED_LEAST_SQUARES) < error.get(AnswerMethods.NEAREST_NEIGHBOUR) / 10,
                 error.toString());
         Cell learner = grid.cells().stream().filter(c -> c.get(ArmAxes.METHOD)
-                == ComparisonMethod.LEARNER_WITHOUT_COOPERATION).findFirst().orElseThrow();
+                == AnswerMethods.LEARNER_WITHOUT_COOPERATION).findFirst().orElseThrow();
         Cell sweepCell = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 4).value(ArmAxes.TRAIN, 300)
                 .value(ArmAxes.EXPLOIT, 30).value(ArmAxes.TASK, ArmTaskKind.SPATIAL).build().cells().get(0);
         assertEquals(SEEDS.seed(sweepCell, 0), SEEDS.seed(learner, 0));
         assertEquals(ArmStudies.experience(sweepCell, SEEDS.seed(sweepCell, 0)).run().meanError(),
-                error.get(ComparisonMethod.LEARNER_WITHOUT_COOPERATION));
+                error.get(AnswerMethods.LEARNER_WITHOUT_COOPERATION));
     }
 }

@@ -48,7 +48,7 @@ class ComparisonExperienceTest {
     void of_readsTheArmAndTheProtocolFromTheCell() {
         Cell cell = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 30)
                 .value(ArmAxes.EXPLOIT, 10).value(ArmAxes.GOALS, GoalSampling.RADIUS)
-                .value(ArmAxes.METHOD, ComparisonMethod.NEAREST_NEIGHBOUR).build().cells().get(0);
+                .value(ArmAxes.METHOD, AnswerMethods.NEAREST_NEIGHBOUR).build().cells().get(0);
         assertEquals(ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.RADIUS), ComparisonExperience.of(cell, 8));
     }
 

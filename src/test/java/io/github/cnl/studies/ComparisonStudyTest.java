@@ -62,12 +62,12 @@ class ComparisonStudyTest {
     @Test
     void learnerRows_areExactlyTheSweepsLearningExperiencesOfTheSameSeed() {
         for (Row row : outcome.rows()) {
-            ComparisonMethod m = row.cell().get(ArmAxes.METHOD);
-            if (m != ComparisonMethod.LEARNER_WITHOUT_COOPERATION && m != ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD) {
+            AnswerMethod m = row.cell().get(ArmAxes.METHOD);
+            if (m != AnswerMethods.LEARNER_WITHOUT_COOPERATION && m != AnswerMethods.LEARNER_BEST_NEIGHBORHOOD) {
                 continue;
             }
             int joints = row.cell().get(ArmAxes.JOINTS);
-            double kN = m == ComparisonMethod.LEARNER_WITHOUT_COOPERATION ? 0 : joints == 2 ? 4 : 2;
+            double kN = m == AnswerMethods.LEARNER_WITHOUT_COOPERATION ? 0 : joints == 2 ? 4 : 2;
             Cell sweepCell = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, joints).value(ArmAxes.NEIGHBORHOOD, kN)
                     .value(ArmAxes.TRAIN, 60).value(ArmAxes.EXPLOIT, 10).build().cells().get(0);
             long seed = plan.seeds().seed(sweepCell, row.episode());
@@ -112,11 +112,11 @@ class ComparisonStudyTest {
 
     @Test
     void methods_namedAsInTheCsv() {
-        assertEquals(ComparisonMethod.LEARNER_WITHOUT_COOPERATION, ComparisonMethod.named("learner-kN0"));
+        assertEquals(AnswerMethods.LEARNER_WITHOUT_COOPERATION, AnswerMethods.builtIn().named("learner-kN0"));
         String names = "nearest-neighbour, damped-least-squares, learner-kN0, learner-kN-best, jacobian, closed-loop"
                 + " (learner: learner-kN-best)";
-        assertEquals(names, ComparisonMethod.names());
-        assertEquals("method must be one of " + names + ", got 'magic'", assertThrows(IllegalArgumentException.class, () -> ComparisonMethod.named("magic"))
+        assertEquals(names, AnswerMethods.builtIn().names());
+        assertEquals("method must be one of " + names + ", got 'magic'", assertThrows(IllegalArgumentException.class, () -> AnswerMethods.builtIn().named("magic"))
                         .getMessage());
     }
 }

@@ -81,11 +81,11 @@ class LearnerOptionAxesTest {
     @Test
     void aComparisonsLearners_takeTheOptions() {
         Cell c = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2)
-                .value(ArmAxes.METHOD, ComparisonMethod.LEARNER_WITHOUT_COOPERATION)
+                .value(ArmAxes.METHOD, AnswerMethods.LEARNER_WITHOUT_COOPERATION)
                 .value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS).value(ArmAxes.NEIGHBORHOOD_CAP, 7)
                 .build().cells().get(0);
-        var model = (io.github.cnl.tasks.arm.LearnerInverseModel) c.get(ArmAxes.METHOD)
-                .create(c, io.github.cnl.tasks.arm.PlanarArm.equalSegments(2, 50), 3);
+        var model = ((LearnerMethod) c.get(ArmAxes.METHOD)).model(c,
+                io.github.cnl.tasks.arm.PlanarArm.equalSegments(2, 50), 3);
         assertEquals(UpdateWeighting.ROW_WEIGHTS, model.config().updateWeighting());
         assertEquals(7, model.config().neighborhoodCap());
     }
@@ -130,7 +130,7 @@ class LearnerOptionAxesTest {
 
     @Test
     void aComparisonsJacobianMethods_learnTheirForwardModelWithTheOptions() {
-        for (ComparisonMethod method : List.of(ComparisonMethod.JACOBIAN, ComparisonMethod.CLOSED_LOOP)) {
+        for (AnswerMethod method : List.of(AnswerMethods.JACOBIAN, AnswerMethods.CLOSED_LOOP)) {
             Grid.Builder grid = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 2).value(ArmAxes.METHOD, method)
                     .value(ArmAxes.NEIGHBORHOOD_CAP, 3);
             if (method.executes()) {
@@ -139,7 +139,7 @@ class LearnerOptionAxesTest {
             Cell c = grid.build().cells().get(0);
             ArmStudies.comparison(null).function().check(c);
             Reacher reacher = ReachingInverseModel.reacher(PlanarArm.equalSegments(2, 50), 1, c.get(ArmAxes.ATTEMPTS), 3, c);
-            assertEquals(3, reacher.forwardModel().orElseThrow().config().neighborhoodCap(), method.csvName());
+            assertEquals(3, reacher.forwardModel().orElseThrow().config().neighborhoodCap(), method.name());
         }
     }
 }

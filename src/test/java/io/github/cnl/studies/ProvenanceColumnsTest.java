@@ -45,8 +45,8 @@ class ProvenanceColumnsTest {
     @Test
     void compareRows_sayWhichKNTheLearnerTook(@TempDir Path dir) throws Exception {
         Grid grid = ArmStudies.comparisonGrid().values(ArmAxes.JOINTS, List.of(2, 3)).value(ArmAxes.TRAIN, 40)
-                .value(ArmAxes.EXPLOIT, 5).values(ArmAxes.METHOD, List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
-                        ComparisonMethod.LEARNER_WITHOUT_COOPERATION, ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD))
+                .value(ArmAxes.EXPLOIT, 5).values(ArmAxes.METHOD, List.of(AnswerMethods.NEAREST_NEIGHBOUR,
+                        AnswerMethods.LEARNER_WITHOUT_COOPERATION, AnswerMethods.LEARNER_BEST_NEIGHBORHOOD))
                 .value(ArmAxes.BEST_NEIGHBORHOOD, BestNeighborhoods.parse("2=4")).build();
         Plan plan = new Plan(grid, SEEDS, ShardSpec.WHOLE);
         TinySweeps.run(ArmStudies.comparison(null), plan, dir, 1);

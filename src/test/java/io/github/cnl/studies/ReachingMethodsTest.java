@@ -18,8 +18,8 @@ class ReachingMethodsTest {
 
     private static Grid grid() {
         return ArmStudies.comparisonGrid().values(ArmAxes.JOINTS, List.of(3)).value(ArmAxes.TRAIN, 300)
-                .value(ArmAxes.EXPLOIT, 30).values(ArmAxes.METHOD, List.of(ComparisonMethod.NEAREST_NEIGHBOUR,
-                        ComparisonMethod.JACOBIAN, ComparisonMethod.CLOSED_LOOP)).build();
+                .value(ArmAxes.EXPLOIT, 30).values(ArmAxes.METHOD, List.of(AnswerMethods.NEAREST_NEIGHBOUR,
+                        AnswerMethods.JACOBIAN, AnswerMethods.CLOSED_LOOP)).build();
     }
 
     @Test
@@ -27,7 +27,7 @@ class ReachingMethodsTest {
         List<Cell> cells = grid().cells();
         assertEquals(2 + 4, cells.size(), cells.toString());
         for (Cell c : cells) {
-            boolean executes = c.get(ArmAxes.METHOD) == ComparisonMethod.CLOSED_LOOP;
+            boolean executes = c.get(ArmAxes.METHOD) == AnswerMethods.CLOSED_LOOP;
             assertEquals(executes, c.get(ArmAxes.ATTEMPTS) > 0, c.toString());
         }
     }
@@ -37,7 +37,7 @@ class ReachingMethodsTest {
         ExperienceFunction f = ArmStudies.comparison(null).function();
         double previous = Double.POSITIVE_INFINITY;
         for (Cell c : grid().cells()) {
-            if (c.get(ArmAxes.METHOD) == ComparisonMethod.CLOSED_LOOP) {
+            if (c.get(ArmAxes.METHOD) == AnswerMethods.CLOSED_LOOP) {
                 double error = 0;
                 for (int e = 0; e < 2; e++) {
                     error += f.run(c, SEEDS.seed(c, e)).get(ComparisonExperience.MEAN_ERROR);
@@ -50,9 +50,9 @@ class ReachingMethodsTest {
 
     @Test
     void learnerIsTheNameOfThePapersExploitationAndUnknownNamesAreRefused() {
-        assertEquals(ComparisonMethod.LEARNER_BEST_NEIGHBORHOOD, ComparisonMethod.named("learner"));
-        assertEquals(ComparisonMethod.CLOSED_LOOP, ComparisonMethod.named("closed-loop"));
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ComparisonMethod.named("x"));
+        assertEquals(AnswerMethods.LEARNER_BEST_NEIGHBORHOOD, AnswerMethods.builtIn().named("learner"));
+        assertEquals(AnswerMethods.CLOSED_LOOP, AnswerMethods.builtIn().named("closed-loop"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> AnswerMethods.builtIn().named("x"));
         assertTrue(e.getMessage().contains("jacobian"), e.getMessage());
     }
 }

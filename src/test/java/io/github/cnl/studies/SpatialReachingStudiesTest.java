@@ -47,8 +47,8 @@ class SpatialReachingStudiesTest {
     void theComparison_answersTheSpatialArmThroughJacobians_betterThanTheNearestStart() {
         Grid grid = ArmStudies.comparisonGrid().value(ArmAxes.TASK, ArmTaskKind.SPATIAL)
                 .values(ArmAxes.JOINTS, List.of(3)).value(ArmAxes.TRAIN, 300).value(ArmAxes.EXPLOIT, 30)
-                .values(ArmAxes.METHOD, List.of(ComparisonMethod.NEAREST_NEIGHBOUR, ComparisonMethod.JACOBIAN,
-                        ComparisonMethod.CLOSED_LOOP))
+                .values(ArmAxes.METHOD, List.of(AnswerMethods.NEAREST_NEIGHBOUR, AnswerMethods.JACOBIAN,
+                        AnswerMethods.CLOSED_LOOP))
                 .values(ArmAxes.ATTEMPTS, List.of(0, 1, 3)).build();
         ExperienceFunction f = ArmStudies.comparison(null).function();
         double nearest = 0;
@@ -60,10 +60,13 @@ class SpatialReachingStudiesTest {
             for (int e = 0; e < 2; e++) {
                 error += f.run(c, SEEDS.seed(c, e)).get(ComparisonExperience.MEAN_ERROR);
             }
-            switch (c.get(ArmAxes.METHOD)) {
-                case NEAREST_NEIGHBOUR -> nearest = error;
-                case JACOBIAN -> jacobian = error;
-                default -> closed[c.get(ArmAxes.ATTEMPTS)] = error;
+            AnswerMethod method = c.get(ArmAxes.METHOD);
+            if (method == AnswerMethods.NEAREST_NEIGHBOUR) {
+                nearest = error;
+            } else if (method == AnswerMethods.JACOBIAN) {
+                jacobian = error;
+            } else {
+                closed[c.get(ArmAxes.ATTEMPTS)] = error;
             }
         }
         assertTrue(jacobian < nearest, "jacobian " + jacobian + " vs nearest neighbour " + nearest);
