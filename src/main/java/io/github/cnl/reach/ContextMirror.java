@@ -24,7 +24,8 @@ import java.util.List;
  * asks {@link #changedWithin} first: when no marked region comes that near, the entries it reads are
  * exact and so is its answer; otherwise {@link #rebuild} takes a snapshot of the whole learner. In the
  * closed loop the marked contexts lie around the last goal, so most queries elsewhere need no
- * snapshot. Not thread-safe.
+ * snapshot. The centres are also kept joint by joint, for the search of the nearest
+ * ({@link PostureColumns}, whose answer is the scan's). Not thread-safe.
  */
 final class ContextMirror implements LearnerListener {
 
@@ -49,6 +50,8 @@ final class ContextMirror implements LearnerListener {
     private int size;
     private int sloped;
     private int markedCount;
+    private final PostureColumns columns;
+    private boolean byColumns = true;
 
     /**
      * A view of a learner, listening to it from now on; built from a snapshot if it has contexts.
@@ -63,6 +66,7 @@ final class ContextMirror implements LearnerListener {
         this.d = learner.outputs();
         this.perRadian = unit.perRadian();
         this.situation = new double[n];
+        this.columns = new PostureColumns(n);
         allocate(INITIAL_CAPACITY);
         learner.addListener(this);
         if (learner.statistics().contextsAlive() > 0) {
@@ -101,6 +105,7 @@ final class ContextMirror implements LearnerListener {
         size = 0;
         sloped = 0;
         markedCount = 0;
+        columns.clear();
         for (ContextSnapshot c : learner.snapshot().contexts()) {
             append(c);
         }
@@ -176,6 +181,10 @@ final class ContextMirror implements LearnerListener {
      * @param selection reset by the caller (modified)
      */
     void nearest(double[] posture, NearestSelection selection) {
+        if (byColumns) {
+            columns.nearest(posture, selection);
+            return;
+        }
         for (int k = 0; k < size; k++) {
             double bound = selection.bound();
             double s = JointSpace.distanceSquared(centres, k, posture, bound);
@@ -183,6 +192,15 @@ final class ContextMirror implements LearnerListener {
                 selection.offer(s, k);
             }
         }
+    }
+
+    /**
+     * Chooses how {@link #nearest} runs; its answer is the same either way.
+     *
+     * @param useColumns true (the default) for the centres' columns, false for a plain linear scan
+     */
+    void useColumns(boolean useColumns) {
+        this.byColumns = useColumns;
     }
 
     @Override
@@ -283,6 +301,7 @@ final class ContextMirror implements LearnerListener {
             starts[base + j] = c.start(j) / perRadian;
             ends[base + j] = c.end(j) / perRadian;
         }
+        columns.append(centres, base);
         boolean constant = true;
         for (int i = 0; i < d; i++) {
             double[] a = models[i];
@@ -333,6 +352,7 @@ final class ContextMirror implements LearnerListener {
         System.arraycopy(values, (k + 1) * d, values, k * d, tail * d);
         System.arraycopy(slopes, k + 1, slopes, k, tail);
         System.arraycopy(ids, k + 1, ids, k, tail);
+        columns.remove(k);
         size--;
         slopes[size] = null;
         marked[size] = false;

@@ -2,8 +2,9 @@ package io.github.cnl.reach;
 
 /**
  * The k smallest of a stream of (squared distance, index) pairs, kept sorted by increasing
- * distance; between equal distances the pair offered first ranks first, so a scan in index order
- * breaks ties towards the lower index. Reused between queries: no allocation after construction.
+ * distance; between equal distances the lower index ranks first, whatever the order the pairs are
+ * offered in (so a search in any order keeps what a scan in index order keeps). Reused between
+ * queries: no allocation after construction.
  */
 final class NearestSelection {
 
@@ -33,7 +34,10 @@ final class NearestSelection {
         size = 0;
     }
 
-    /** @return the squared distance a pair must beat to enter, +∞ while fewer than k are kept */
+    /**
+     * @return the squared distance a pair must not exceed to enter (at that distance, only with an
+     *     index lower than the last kept), +∞ while fewer than k are kept
+     */
     double bound() {
         return size < wanted ? Double.POSITIVE_INFINITY : distances[size - 1];
     }
@@ -44,13 +48,14 @@ final class NearestSelection {
      */
     void offer(double distance, int index) {
         if (size == wanted) {
-            if (!(distance < distances[size - 1])) {
+            double last = distances[size - 1];
+            if (!(distance < last || distance == last && index < indices[size - 1])) {
                 return;
             }
             size--;
         }
         int i = size;
-        while (i > 0 && distances[i - 1] > distance) {
+        while (i > 0 && (distances[i - 1] > distance || distances[i - 1] == distance && indices[i - 1] > index)) {
             distances[i] = distances[i - 1];
             indices[i] = indices[i - 1];
             i--;

@@ -102,6 +102,19 @@ public final class Reacher implements ObservationLearner {
         }
     }
 
+    /**
+     * Chooses how the nearest situations and contexts are searched; the answers are the same
+     * either way (for the benchmarks that compare the two).
+     *
+     * @param useIndex true (the default) for the indexes, false for plain linear scans
+     */
+    void useIndex(boolean useIndex) {
+        store.useIndex(useIndex);
+        if (forward != null) {
+            forward.mirror().useColumns(useIndex);
+        }
+    }
+
     /** @return the stored situations */
     SampleStore store() {
         return store;

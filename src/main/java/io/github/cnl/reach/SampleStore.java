@@ -6,7 +6,9 @@ import java.util.Arrays;
  * The exogenous situations actually observed: postures and the positions their end effector was
  * seen at, in the order they came (the training data first, then every execution of the closed
  * loop). Positions are data, not a model's output: an anchor taken from here is exact. Searches
- * are linear scans, with ties going to the earlier situation. Not thread-safe.
+ * answer as linear scans in order would, ties going to the earlier situation: the positions' search
+ * goes through a k-d tree grown as situations come ({@link KdIndex}), the postures' through a
+ * branch-free scan of them kept joint by joint ({@link PostureColumns}). Not thread-safe.
  */
 final class SampleStore implements ObservationLearner {
 
@@ -18,6 +20,9 @@ final class SampleStore implements ObservationLearner {
     private double[] wrapped;
     private double[] positions;
     private int size;
+    private final KdIndex positionIndex;
+    private final PostureColumns postureColumns;
+    private boolean indexed = true;
 
     /**
      * An empty store.
@@ -38,6 +43,18 @@ final class SampleStore implements ObservationLearner {
         this.postures = new double[INITIAL_CAPACITY * joints];
         this.wrapped = new double[INITIAL_CAPACITY * joints];
         this.positions = new double[INITIAL_CAPACITY * taskDimension];
+        this.positionIndex = new KdIndex(taskDimension);
+        this.postureColumns = new PostureColumns(joints);
+    }
+
+    /**
+     * Chooses how searches run; their answers are the same either way.
+     *
+     * @param useIndex true (the default) for the k-d tree and the postures' columns, false for
+     *     plain linear scans
+     */
+    void useIndex(boolean useIndex) {
+        this.indexed = useIndex;
     }
 
     /** @return the number of joints n of the postures */
@@ -70,6 +87,7 @@ final class SampleStore implements ObservationLearner {
             wrapped[size * joints + j] = io.github.cnl.tasks.arm.Angles.wrap(posture[j]);
         }
         System.arraycopy(position, 0, positions, size * dimension, dimension);
+        postureColumns.append(wrapped, size * joints);
         size++;
     }
 
@@ -125,6 +143,10 @@ final class SampleStore implements ObservationLearner {
      * @param selection reset by the caller to the k wanted (modified)
      */
     void nearestPositions(double[] point, NearestSelection selection) {
+        if (indexed) {
+            positionIndex.nearest(positions, size, point, selection);
+            return;
+        }
         for (int i = 0; i < size; i++) {
             int base = i * dimension;
             double s = 0;
@@ -144,6 +166,10 @@ final class SampleStore implements ObservationLearner {
      * @param selection reset by the caller to the k wanted (modified)
      */
     void nearestPostures(double[] posture, NearestSelection selection) {
+        if (indexed) {
+            postureColumns.nearest(posture, selection);
+            return;
+        }
         for (int i = 0; i < size; i++) {
             double bound = selection.bound();
             double s = JointSpace.distanceSquared(wrapped, i, posture, bound);
