@@ -62,7 +62,7 @@ class PublicSurfaceTest {
             "tasks.arm.TrainingSet", "tasks.arm.InverseModel", "tasks.arm.LearnerInverseModel",
             "tasks.arm.LearnerInverseModel$Parameters", "tasks.arm.AnswerRule",
             "tasks.arm.NearestNeighborInverseModel", "tasks.arm.DampedLeastSquaresInverseModel",
-            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.JointLimits", "tasks.arm.KinematicTask",
+            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.KinematicDampedLeastSquares", "tasks.arm.JointLimits", "tasks.arm.KinematicTask",
             // robots read from URDF descriptions
             "tasks.chain.UrdfRobot", "tasks.chain.KinematicChain", "tasks.chain.JointType", "tasks.chain.UrdfException",
             "tasks.chain.ChainTask", "tasks.chain.SolveRates",

@@ -6,6 +6,7 @@ import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.GoalError;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;

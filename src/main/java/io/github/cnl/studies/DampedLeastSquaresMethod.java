@@ -2,6 +2,7 @@ package io.github.cnl.studies;
 
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.tasks.arm.DampedLeastSquaresInverseModel;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 
 /**
  * Damped least squares on the exact kinematics, from the nearest training posture: data and the

@@ -10,20 +10,21 @@ import io.github.cnl.reach.ReachResult;
 import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import io.github.cnl.tasks.arm.TrainingSet;
-import io.github.cnl.reach.ReacherModel;
-import io.github.cnl.tasks.LearningTask;
-import java.util.function.Consumer;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 
 /**

@@ -1,6 +1,7 @@
 package io.github.cnl.studies;
 
 import io.github.cnl.experiment.Cell;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.arm.NearestNeighborInverseModel;
 import java.util.Objects;
 

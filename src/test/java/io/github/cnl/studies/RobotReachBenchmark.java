@@ -11,6 +11,7 @@ import io.github.cnl.reach.TestChains;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.JointLimits;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.chain.ChainTask;
 import io.github.cnl.tasks.chain.KinematicChain;
 import io.github.cnl.tasks.chain.SolveRates;

@@ -1,15 +1,14 @@
-package io.github.cnl.studies;
+package io.github.cnl.tasks.arm;
 
-import io.github.cnl.tasks.arm.ArmKinematics;
-import io.github.cnl.tasks.arm.JointLimits;
 import java.util.Objects;
 import org.ejml.data.DMatrixRMaj;
 import org.ejml.dense.row.CommonOps_DDRM;
 
 /**
  * Damped least squares (Levenberg-Marquardt) on any arm's exact forward model and Jacobian
- * ({@link ArmKinematics}), the reference of a spatial comparison: the same search as the planar
- * {@link io.github.cnl.tasks.arm.DampedLeastSquaresInverseModel}, in d task dimensions. Each trial
+ * ({@link ArmKinematics}), the reference of a comparison on the spatial arm or a robot's chain: the
+ * same search as the planar {@link DampedLeastSquaresInverseModel}, in d task dimensions, beside it
+ * with the other inverse solvers of the arms. Each trial
  * solves {@code (J Jᵀ + λ² I) y = e} and tries {@code θ + Jᵀ y}; a trial that lowers {@code |e|} is
  * kept and divides λ by {@value #DAMPING_FACTOR}, otherwise λ is multiplied by it. λ is a length
  * starting at {@value #INITIAL_DAMPING} of the arm's length; the search stops within
@@ -20,7 +19,7 @@ import org.ejml.dense.row.CommonOps_DDRM;
  * bound it crosses and the step solved again over the others), so that every posture tried lies
  * within the limits. Immutable.
  */
-final class KinematicDampedLeastSquares {
+public final class KinematicDampedLeastSquares {
 
     /** The method's name in {@code compare.csv}. */
     public static final String NAME = "damped-least-squares";
@@ -40,6 +39,8 @@ final class KinematicDampedLeastSquares {
     private final JointLimits limits;
 
     /**
+     * A search on the arm's exact model, within its joint limits where it has some.
+     *
      * @param arm the arm whose exact model the search uses
      * @param diameter the diameter of its reachable region, finite and &gt; 0
      * @throws IllegalArgumentException if the diameter is out of range
@@ -170,11 +171,12 @@ final class KinematicDampedLeastSquares {
     }
 
     /**
+     * {@return the Euclidean distance between two points}
+     *
      * @param a a point
      * @param b a point of the same dimension
-     * @return the Euclidean distance between them
      */
-    static double distance(double[] a, double[] b) {
+    public static double distance(double[] a, double[] b) {
         double s = 0;
         for (int i = 0; i < a.length; i++) {
             double t = a[i] - b[i];

@@ -1,12 +1,10 @@
-package io.github.cnl.studies;
+package io.github.cnl.tasks.arm;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.VectorSource;
-import io.github.cnl.tasks.arm.JointLimits;
-import io.github.cnl.tasks.arm.SpatialArm;
 import io.github.cnl.tasks.chain.ChainTask;
 import io.github.cnl.tasks.chain.KinematicChain;
 import org.junit.jupiter.api.Test;
