@@ -25,7 +25,13 @@ public final class Reacher implements ObservationLearner {
         /** The contexts of the forward model ({@link ContextJacobian}, centres pooled). */
         CONTEXTS,
         /** A local fit over the stored situations ({@link SampleJacobian}); no forward model is learnt. */
-        SAMPLES
+        SAMPLES,
+        /**
+         * The structure of a serial chain of revolute joints (each joint's axis at the start, fitted
+         * to the stored situations around it, {@link ChainJacobian}), the local fit where that
+         * structure does not explain them; 3 task coordinates; no forward model is learnt.
+         */
+        CHAIN
     }
 
     private final SampleStore store;
@@ -34,14 +40,15 @@ public final class Reacher implements ObservationLearner {
     private final FitSettings fit;
     private final JointLimits limits;
     private final JacobianProvider jacobians;
+    private final JacobianSource source;
     private final JacobianExploitation exploitation;
 
     private Reacher(Builder b) {
         this(new SampleStore(b.joints, b.dimension), b.source == JacobianSource.CONTEXTS
                 ? new ForwardModel(b.joints, b.dimension, b.forward, b.options) : null,
                 b.inverse == null ? null : new InverseLearner(b.joints, b.dimension, b.inverse, b.options),
-                b.fit != null ? b.fit : b.source == JacobianSource.SAMPLES ? FitSettings.SAMPLES_DEFAULT
-                        : FitSettings.DEFAULT, b.reach, b.limits);
+                b.fit != null ? b.fit : b.source != JacobianSource.CONTEXTS ? FitSettings.SAMPLES_DEFAULT
+                        : FitSettings.DEFAULT, b.reach, b.limits, b.source);
     }
 
     /**
@@ -54,10 +61,14 @@ public final class Reacher implements ObservationLearner {
      * @param fit how the local Jacobians are fitted
      * @param reach the reach settings
      * @param limits the joints' ranges, or null when the joints turn freely
-     * @throws IllegalArgumentException if the parts differ in joints or task coordinates
+     * @param source where the Jacobians come from: {@link JacobianSource#CONTEXTS} if and only if
+     *     there is a forward model
+     * @throws IllegalArgumentException if the parts differ in joints or task coordinates, or the
+     *     source does not match the forward model, or a chain's structure is asked for with other
+     *     than 3 task coordinates
      */
     Reacher(SampleStore store, ForwardModel forward, InverseLearner inverse, FitSettings fit, ReachSettings reach,
-            JointLimits limits) {
+            JointLimits limits, JacobianSource source) {
         this.store = Objects.requireNonNull(store, "store");
         if (forward != null && (forward.joints() != store.joints() || forward.taskDimension() != store.taskDimension())) {
             throw new IllegalArgumentException("the forward model has " + forward.joints() + " joints and "
@@ -69,12 +80,17 @@ public final class Reacher implements ObservationLearner {
                     + inverse.taskDimension() + " coordinates, the samples " + store.joints() + " and "
                     + store.taskDimension());
         }
+        this.source = Objects.requireNonNull(source, "source");
+        if ((forward != null) != (source == JacobianSource.CONTEXTS)) {
+            throw new IllegalArgumentException("Jacobians from " + source + (forward != null ? " with" : " without")
+                    + " a forward model");
+        }
         this.forward = forward;
         this.inverse = inverse;
         this.fit = Objects.requireNonNull(fit, "fit");
         this.limits = limits;
         this.jacobians = forward != null ? new ContextJacobian(forward, fit, ContextJacobian.Pooling.CENTRES)
-                : new SampleJacobian(store, fit);
+                : source == JacobianSource.CHAIN ? new ChainJacobian(store, fit) : new SampleJacobian(store, fit);
         this.exploitation = new JacobianExploitation(store, jacobians, Objects.requireNonNull(reach, "reach"), limits);
     }
 
@@ -137,7 +153,7 @@ public final class Reacher implements ObservationLearner {
 
     /** {@return where the Jacobian comes from} */
     public JacobianSource jacobianSource() {
-        return forward != null ? JacobianSource.CONTEXTS : JacobianSource.SAMPLES;
+        return source;
     }
 
     /** {@return how the local Jacobians are fitted} */
@@ -253,9 +269,16 @@ public final class Reacher implements ObservationLearner {
          * {@return this builder}
          *
          * @param from where the Jacobian comes from
+         * @throws IllegalArgumentException if it is {@link JacobianSource#CHAIN} and the task does not
+         *     have 3 coordinates
          */
         public Builder jacobians(JacobianSource from) {
-            this.source = Objects.requireNonNull(from, "from");
+            Objects.requireNonNull(from, "from");
+            if (from == JacobianSource.CHAIN && dimension != 3) {
+                throw new IllegalArgumentException("from: a chain's structure needs 3 task coordinates, the reacher has "
+                        + dimension);
+            }
+            this.source = from;
             return this;
         }
 

@@ -99,7 +99,7 @@ final class ReacherContents {
                 ? RecordEntries.read(ForwardModel.Settings.class, FORWARD, settings, "settings") : null;
         if (!settings.isEmpty()) {
             throw new IllegalArgumentException("settings." + settings.keySet().iterator().next() + " is not a setting"
-                    + " of a reacher" + (source == Reacher.JacobianSource.SAMPLES ? " whose Jacobians come from its"
+                    + " of a reacher" + (source != Reacher.JacobianSource.CONTEXTS ? " whose Jacobians come from its"
                     + " samples" : "") + "; its settings are " + JOINTS + ", " + DIMENSION + ", " + JACOBIANS
                     + ", fit.*, reach.* and, with Jacobians from the contexts, forward.*");
         }
@@ -129,7 +129,7 @@ final class ReacherContents {
             throw new IllegalArgumentException("tables." + tables.keySet().iterator().next() + " is not a table of a"
                     + " reacher; its tables are " + SAMPLES + " and optionally " + LIMITS);
         }
-        return new Reacher(store, forward, inverse, fit, reach, limits);
+        return new Reacher(store, forward, inverse, fit, reach, limits, source);
     }
 
     private static List<String> sampleColumns(int n, int d) {

@@ -146,6 +146,17 @@ class ReacherFileTest {
     }
 
     @Test
+    void aReacherOfAChainsStructure_loadsAsTheSavedOne() throws IOException {
+        ChainTask robot = ChainTask.bundled("ur5e", null);
+        Reacher reacher = Reacher.builder(robot.chain().joints(), 3).jacobians(Reacher.JacobianSource.CHAIN).limits(robot.limits())
+                .reach(ReachSettings.builder().damping(0.1).build()).build();
+        ReacherModel saved = trained(robot, reacher, 300, 51);
+        ReacherModel loaded = roundTrip(saved);
+        assertEquals(Reacher.JacobianSource.CHAIN, loaded.reacher().jacobianSource());
+        assertSameReacher(saved, loaded, 52);
+    }
+
+    @Test
     void aReacherThatLearntNothing_savesAndLoads() throws IOException {
         ReacherModel empty = new ReacherModel(Reacher.builder(3, 2).build(), ArmTask.planar(3));
         ReacherModel loaded = roundTrip(empty);
@@ -247,7 +258,7 @@ class ReacherFileTest {
                 "settings.forward.unit must be one of [RADIAN, CENTIRADIAN], got \"DEGREES\"");
         assertRefused(withSetting(c, "joints", "0"), Reason.CORRUPTED, "settings.joints must be in [1, 10000], got 0");
         assertRefused(withSetting(c, "jacobians", "KERNEL"), Reason.CORRUPTED,
-                "settings.jacobians must be one of [CONTEXTS, SAMPLES], got \"KERNEL\"");
+                "settings.jacobians must be one of [CONTEXTS, SAMPLES, CHAIN], got \"KERNEL\"");
         assertRefused(withSetting(c, "reach.speed", "1"), Reason.CORRUPTED,
                 "settings.reach.speed is not a setting of a reacher; its settings are joints, taskDimension, jacobians,"
                         + " fit.*, reach.* and, with Jacobians from the contexts, forward.*");

@@ -32,7 +32,7 @@ import java.util.Locale;
  * <p>Run with {@code mvn -o -q -B test-compile exec:java
  * -Dexec.mainClass=io.github.cnl.studies.RobotReachBenchmark -Dexec.classpathScope=test}; options:
  * {@code -Drobots.names=iiwa14,panda,ur5e -Drobots.parts=fk,dls,loop -Drobots.postures=3000
- * -Drobots.goals=1000 -Drobots.loopGoals=200 -Drobots.seed=0 -Drobots.provider=samples|contexts
+ * -Drobots.goals=1000 -Drobots.loopGoals=200 -Drobots.seed=0 -Drobots.provider=samples|contexts|chain
  * -Drobots.damping=0.1 -Drobots.errorScale=2.5 -Drobots.candidates=3 (lists of dampings and error scales are swept) -Drobots.margin=0.01 -Drobots.seconds=60} (the closed
  * loop stops at the first goal past that many seconds per robot).
  */
@@ -151,6 +151,8 @@ public final class RobotReachBenchmark {
         Reacher.Builder b = Reacher.builder(chain.joints(), 3).reach(settings).limits(chain.jointLimits());
         if (provider.equals("samples")) {
             b.jacobians(Reacher.JacobianSource.SAMPLES);
+        } else if (provider.equals("chain")) {
+            b.jacobians(Reacher.JacobianSource.CHAIN);
         } else {
             double margin = Double.parseDouble(System.getProperty("robots.margin", "0.01"));
             b.forwardModel(new ForwardModel.Settings(0.03, 0, margin, AngleUnit.RADIAN, seed));

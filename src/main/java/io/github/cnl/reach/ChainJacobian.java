@@ -1,0 +1,423 @@
+package io.github.cnl.reach;
+
+import io.github.cnl.core.model.Cholesky;
+import java.util.Arrays;
+import java.util.Objects;
+
+/**
+ * A provider that fits the structure of a serial chain of revolute joints to the stored situations
+ * nearest to a posture θ<sub>a</sub> (joint space, wrapped differences, {@link FitSettings}' count
+ * and Gaussian weights). Around any posture such a chain's tip is exactly
+ * x(θ<sub>a</sub> + δ) = T<sub>1</sub>(δ<sub>1</sub>) ··· T<sub>n</sub>(δ<sub>n</sub>) x<sub>a</sub>,
+ * T<sub>j</sub>(δ) the rotation by δ about joint j's axis, the line (ω<sub>j</sub>, p<sub>j</sub>)
+ * it has at θ<sub>a</sub> (the product of exponentials with θ<sub>a</sub> as reference): 6n + 3
+ * unknowns (the lines, x<sub>a</sub>) that hold over radians, where a local affine fit over
+ * neighbours radians apart is a chord. They are fitted by Levenberg-Marquardt on the weighted
+ * squared misses, started from the affine fit's slopes c<sub>j</sub> (each axis perpendicular to
+ * its c<sub>j</sub> at one of a few fixed angles, its point where ω<sub>j</sub> × (x<sub>a</sub> −
+ * p<sub>j</sub>) = c<sub>j</sub>, x<sub>a</sub> at the nearest situation's position); the
+ * Jacobian is then column j = ω<sub>j</sub> × (x<sub>a</sub> − p<sub>j</sub>). Everything comes
+ * from the samples: the chain's kinematics are never read.
+ *
+ * <p>Its support is the affine fit's (the distance to the farthest neighbour) times the fit's
+ * relative miss (the weighted RMS miss over the weighted RMS displacement of the neighbours from
+ * x<sub>a</sub>), at least {@value #MIN_SUPPORT} rad: the step's shrink then follows how well the
+ * structure explains the data. Where the structure does not explain them (a relative miss above
+ * {@value #MAX_MISS}: joints that slide, a task that is not a chain's tip), the affine fit is
+ * answered instead. Deterministic; not thread-safe; its scratch is allocated once.
+ */
+final class ChainJacobian implements JacobianProvider {
+
+    /** The relative miss above which the affine fit is answered instead. */
+    static final double MAX_MISS = 0.2;
+    /** The smallest support answered, rad (0 would mean an exact Jacobian). */
+    static final double MIN_SUPPORT = 1e-9;
+    /** The relative miss at which no further start is tried. */
+    private static final double GOOD_MISS = 1e-4;
+    private static final int STARTS = 4;
+    private static final int ITERATIONS = 60;
+
+    private final SampleStore samples;
+    private final FitSettings settings;
+    private final SampleJacobian affine;
+    private final NearestSelection selection;
+    private final int n;
+    private final int unknowns;
+    private final int capacity;
+    private final double[][] deltas;
+    private final double[][] targets;
+    private final double[] weights;
+    private final double[] params;
+    private final double[] trial;
+    private final double[] best;
+    private final double[][] normal;
+    private final double[][] rhs;
+    private final double[][] matrix;
+    private final double[] gradientRow;
+    private final double[][] rotations;
+    private final double[][] prefix;
+    private final double[][] points;
+    private final double[] block;
+
+    /**
+     * @param samples the stored situations (read at each call, so later additions count)
+     * @param settings how many neighbours, their weights and the ridge of the affine fit
+     */
+    ChainJacobian(SampleStore samples, FitSettings settings) {
+        this.samples = Objects.requireNonNull(samples, "samples");
+        this.settings = Objects.requireNonNull(settings, "settings");
+        if (samples.taskDimension() != 3) {
+            throw new IllegalArgumentException("a chain's structure is fitted in 3 task coordinates, got "
+                    + samples.taskDimension());
+        }
+        this.n = samples.joints();
+        this.affine = new SampleJacobian(samples, settings);
+        this.selection = new NearestSelection(settings.neighbors());
+        this.capacity = settings.neighbors();
+        this.unknowns = 6 * n + 3;
+        this.deltas = new double[capacity][n];
+        this.targets = new double[capacity][3];
+        this.weights = new double[capacity];
+        this.params = new double[unknowns];
+        this.trial = new double[unknowns];
+        this.best = new double[unknowns];
+        this.normal = new double[unknowns][unknowns];
+        this.rhs = new double[1][unknowns];
+        this.matrix = new double[unknowns][unknowns];
+        this.gradientRow = new double[unknowns];
+        this.rotations = new double[n][9];
+        this.prefix = new double[n + 1][9];
+        this.points = new double[n + 1][3];
+        this.block = new double[3 * unknowns];
+    }
+
+    @Override
+    public int joints() {
+        return n;
+    }
+
+    @Override
+    public int taskDimension() {
+        return 3;
+    }
+
+    /**
+     * @throws IllegalStateException if fewer than 2 situations are stored
+     */
+    @Override
+    public LocalJacobian at(double[] posture) {
+        LocalJacobian chord = affine.at(posture);
+        double[] query = JointSpace.wrapped(posture);
+        selection.reset(Math.min(settings.neighbors(), samples.size()));
+        samples.nearestPostures(query, selection);
+        int count = selection.size();
+        double farthest = selection.distance(count - 1);
+        double[] postures = samples.wrappedPosturesView();
+        double[] positions = samples.positionsView();
+        int nearest = selection.index(0);
+        double spread = 0;
+        double weightSum = 0;
+        for (int r = 0; r < count; r++) {
+            int i = selection.index(r);
+            for (int j = 0; j < n; j++) {
+                deltas[r][j] = JointSpace.wrappedDifference(postures[i * n + j], query[j]);
+            }
+            System.arraycopy(positions, i * 3, targets[r], 0, 3);
+            weights[r] = settings.weight(selection.distance(r), farthest);
+            weightSum += weights[r];
+            for (int c = 0; c < 3; c++) {
+                double e = targets[r][c] - positions[nearest * 3 + c];
+                spread += weights[r] * e * e;
+            }
+        }
+        if (!(spread > 0)) {
+            return chord;
+        }
+        double[][] c = chord.view();
+        double bestCost = Double.POSITIVE_INFINITY;
+        for (int s = 0; s < STARTS && !(bestCost <= GOOD_MISS * GOOD_MISS * spread); s++) {
+            start(c, positions, nearest * 3, s);
+            double cost = solve(count);
+            if (cost < bestCost) {
+                bestCost = cost;
+                System.arraycopy(params, 0, best, 0, unknowns);
+            }
+        }
+        double miss = Math.sqrt(bestCost / spread);
+        if (!(miss <= MAX_MISS)) {
+            return chord;
+        }
+        double[][] jacobian = new double[3][n];
+        for (int j = 0; j < n; j++) {
+            double[] w = unitAxis(best, j);
+            double rx = best[6 * n] - best[6 * j + 3];
+            double ry = best[6 * n + 1] - best[6 * j + 4];
+            double rz = best[6 * n + 2] - best[6 * j + 5];
+            jacobian[0][j] = w[1] * rz - w[2] * ry;
+            jacobian[1][j] = w[2] * rx - w[0] * rz;
+            jacobian[2][j] = w[0] * ry - w[1] * rx;
+        }
+        if (weightSum <= 0) {
+            return chord;
+        }
+        return new LocalJacobian(jacobian, Math.max(MIN_SUPPORT, chord.support() * miss));
+    }
+
+    /** Sets the parameters to start {@code s}: axes perpendicular to the chord's columns at fixed angles. */
+    private void start(double[][] c, double[] positions, int anchor, int s) {
+        for (int j = 0; j < n; j++) {
+            double cx = c[0][j];
+            double cy = c[1][j];
+            double cz = c[2][j];
+            double norm = Math.sqrt(cx * cx + cy * cy + cz * cz);
+            double[] u;
+            double[] v;
+            if (norm > 0) {
+                double[] e = Math.abs(cx) < 0.6 * norm ? new double[] {1, 0, 0} : new double[] {0, 1, 0};
+                u = unit(cross(new double[] {cx / norm, cy / norm, cz / norm}, e));
+                v = cross(new double[] {cx / norm, cy / norm, cz / norm}, u);
+            } else {
+                u = new double[] {1, 0, 0};
+                v = new double[] {0, 1, 0};
+            }
+            double phase = (s + 1) * 0.6180339887498949 + j * 0.41421356237309515;
+            double angle = Math.PI * (phase - Math.floor(phase));
+            double wx = Math.cos(angle) * u[0] + Math.sin(angle) * v[0];
+            double wy = Math.cos(angle) * u[1] + Math.sin(angle) * v[1];
+            double wz = Math.cos(angle) * u[2] + Math.sin(angle) * v[2];
+            // p = x_a - c × ω, so that ω × (x_a - p) = c for c ⊥ ω
+            params[6 * j] = wx;
+            params[6 * j + 1] = wy;
+            params[6 * j + 2] = wz;
+            params[6 * j + 3] = positions[anchor] - (cy * wz - cz * wy);
+            params[6 * j + 4] = positions[anchor + 1] - (cz * wx - cx * wz);
+            params[6 * j + 5] = positions[anchor + 2] - (cx * wy - cy * wx);
+        }
+        System.arraycopy(positions, anchor, params, 6 * n, 3);
+    }
+
+    /** Levenberg-Marquardt from {@link #params}; returns the weighted squared miss reached (params hold it). */
+    private double solve(int count) {
+        double cost = cost(params, count);
+        double mu = 1e-3;
+        double[] residual = new double[3];
+        for (int iteration = 0; iteration < ITERATIONS; iteration++) {
+            for (double[] row : normal) {
+                Arrays.fill(row, 0);
+            }
+            Arrays.fill(gradientRow, 0);
+            for (int k = 0; k < count; k++) {
+                derivatives(params, deltas[k], residual);
+                double w = weights[k];
+                for (int c = 0; c < 3; c++) {
+                    double e = residual[c] - targets[k][c];
+                    int base = c * unknowns;
+                    for (int a = 0; a < unknowns; a++) {
+                        double ja = block[base + a];
+                        if (ja == 0) {
+                            continue;
+                        }
+                        gradientRow[a] -= w * ja * e;
+                        double[] row = normal[a];
+                        for (int b = 0; b <= a; b++) {
+                            row[b] += w * ja * block[base + b];
+                        }
+                    }
+                }
+            }
+            boolean improved = false;
+            for (int tries = 0; tries < 8 && !improved; tries++) {
+                for (int a = 0; a < unknowns; a++) {
+                    System.arraycopy(normal[a], 0, matrix[a], 0, a + 1);
+                    matrix[a][a] += mu * normal[a][a] + 1e-12;
+                }
+                System.arraycopy(gradientRow, 0, rhs[0], 0, unknowns);
+                if (Cholesky.solve(matrix, unknowns, rhs, 1)) {
+                    for (int a = 0; a < unknowns; a++) {
+                        trial[a] = params[a] + rhs[0][a];
+                    }
+                    double next = cost(trial, count);
+                    if (next < cost) {
+                        boolean converged = cost - next <= 1e-12 * cost;
+                        System.arraycopy(trial, 0, params, 0, unknowns);
+                        cost = next;
+                        mu = Math.max(1e-12, mu / 3);
+                        improved = true;
+                        if (converged) {
+                            return cost;
+                        }
+                        continue;
+                    }
+                }
+                mu *= 4;
+            }
+            if (!improved) {
+                break;
+            }
+        }
+        return cost;
+    }
+
+    private double cost(double[] p, int count) {
+        double s = 0;
+        double[] y = new double[3];
+        for (int k = 0; k < count; k++) {
+            predict(p, deltas[k], y);
+            for (int c = 0; c < 3; c++) {
+                double e = y[c] - targets[k][c];
+                s += weights[k] * e * e;
+            }
+        }
+        return s;
+    }
+
+    /** The tip predicted at offset δ: the anchor's position carried by T<sub>n</sub> first, T<sub>1</sub> last. */
+    private void predict(double[] p, double[] delta, double[] out) {
+        double y0 = p[6 * n];
+        double y1 = p[6 * n + 1];
+        double y2 = p[6 * n + 2];
+        for (int j = n - 1; j >= 0; j--) {
+            double[] w = unitAxis(p, j);
+            double vx = y0 - p[6 * j + 3];
+            double vy = y1 - p[6 * j + 4];
+            double vz = y2 - p[6 * j + 5];
+            double c = Math.cos(delta[j]);
+            double s = Math.sin(delta[j]);
+            double dot = w[0] * vx + w[1] * vy + w[2] * vz;
+            y0 = p[6 * j + 3] + vx * c + (w[1] * vz - w[2] * vy) * s + w[0] * dot * (1 - c);
+            y1 = p[6 * j + 4] + vy * c + (w[2] * vx - w[0] * vz) * s + w[1] * dot * (1 - c);
+            y2 = p[6 * j + 5] + vz * c + (w[0] * vy - w[1] * vx) * s + w[2] * dot * (1 - c);
+        }
+        out[0] = y0;
+        out[1] = y1;
+        out[2] = y2;
+    }
+
+    /**
+     * The predicted tip at offset δ and its derivatives with respect to every unknown, into
+     * {@link #block} (row c of 3, one column per unknown): y = Q<sub>j</sub> w<sub>j</sub> + const,
+     * w<sub>j</sub> = p<sub>j</sub> + R<sub>j</sub>(z<sub>j</sub> − p<sub>j</sub>),
+     * Q<sub>j</sub> = R<sub>1</sub> ··· R<sub>j−1</sub>.
+     */
+    private void derivatives(double[] p, double[] delta, double[] out) {
+        // points[j] = the point before T_j is applied (points[n] = x_a), rotations[j] = R_j
+        points[n][0] = p[6 * n];
+        points[n][1] = p[6 * n + 1];
+        points[n][2] = p[6 * n + 2];
+        for (int j = n - 1; j >= 0; j--) {
+            double[] w = unitAxis(p, j);
+            double c = Math.cos(delta[j]);
+            double s = Math.sin(delta[j]);
+            double[] r = rotations[j];
+            double t = 1 - c;
+            r[0] = c + w[0] * w[0] * t;
+            r[1] = w[0] * w[1] * t - w[2] * s;
+            r[2] = w[0] * w[2] * t + w[1] * s;
+            r[3] = w[1] * w[0] * t + w[2] * s;
+            r[4] = c + w[1] * w[1] * t;
+            r[5] = w[1] * w[2] * t - w[0] * s;
+            r[6] = w[2] * w[0] * t - w[1] * s;
+            r[7] = w[2] * w[1] * t + w[0] * s;
+            r[8] = c + w[2] * w[2] * t;
+            double vx = points[j + 1][0] - p[6 * j + 3];
+            double vy = points[j + 1][1] - p[6 * j + 4];
+            double vz = points[j + 1][2] - p[6 * j + 5];
+            points[j][0] = p[6 * j + 3] + r[0] * vx + r[1] * vy + r[2] * vz;
+            points[j][1] = p[6 * j + 4] + r[3] * vx + r[4] * vy + r[5] * vz;
+            points[j][2] = p[6 * j + 5] + r[6] * vx + r[7] * vy + r[8] * vz;
+        }
+        out[0] = points[0][0];
+        out[1] = points[0][1];
+        out[2] = points[0][2];
+        // prefix[j] = Q_j = R_0 ... R_{j-1}
+        double[] q0 = prefix[0];
+        Arrays.fill(q0, 0);
+        q0[0] = 1;
+        q0[4] = 1;
+        q0[8] = 1;
+        for (int j = 0; j < n; j++) {
+            multiply(prefix[j], rotations[j], prefix[j + 1]);
+        }
+        Arrays.fill(block, 0);
+        double[] local = new double[18];
+        for (int j = 0; j < n; j++) {
+            double raw0 = p[6 * j];
+            double raw1 = p[6 * j + 1];
+            double raw2 = p[6 * j + 2];
+            double length = Math.sqrt(raw0 * raw0 + raw1 * raw1 + raw2 * raw2);
+            double[] w = {raw0 / length, raw1 / length, raw2 / length};
+            double c = Math.cos(delta[j]);
+            double s = Math.sin(delta[j]);
+            double vx = points[j + 1][0] - p[6 * j + 3];
+            double vy = points[j + 1][1] - p[6 * j + 4];
+            double vz = points[j + 1][2] - p[6 * j + 5];
+            double dot = w[0] * vx + w[1] * vy + w[2] * vz;
+            double t = 1 - c;
+            double[] v = {vx, vy, vz};
+            // d(Rv)/dŵ = -s [v]x + t (dot I + ŵ vᵀ); then times (I - ŵŵᵀ) / |ω|
+            double[] m = new double[9];
+            double[][] vx3 = {{0, -v[2], v[1]}, {v[2], 0, -v[0]}, {-v[1], v[0], 0}};
+            for (int a = 0; a < 3; a++) {
+                for (int b = 0; b < 3; b++) {
+                    m[3 * a + b] = -s * vx3[a][b] + t * ((a == b ? dot : 0) + w[a] * v[b]);
+                }
+            }
+            double[] dw = new double[9];
+            for (int a = 0; a < 3; a++) {
+                for (int b = 0; b < 3; b++) {
+                    double sum = 0;
+                    for (int e = 0; e < 3; e++) {
+                        sum += m[3 * a + e] * ((e == b ? 1 : 0) - w[e] * w[b]);
+                    }
+                    dw[3 * a + b] = sum / length;
+                }
+            }
+            double[] r = rotations[j];
+            for (int a = 0; a < 3; a++) {
+                for (int b = 0; b < 3; b++) {
+                    local[6 * a + b] = dw[3 * a + b];
+                    local[6 * a + 3 + b] = (a == b ? 1 : 0) - r[3 * a + b];
+                }
+            }
+            double[] q = prefix[j];
+            for (int a = 0; a < 3; a++) {
+                for (int col = 0; col < 6; col++) {
+                    block[a * unknowns + 6 * j + col] = q[3 * a] * local[col] + q[3 * a + 1] * local[6 + col]
+                            + q[3 * a + 2] * local[12 + col];
+                }
+            }
+        }
+        // d y / d x_a = Q_n
+        double[] qn = prefix[n];
+        for (int a = 0; a < 3; a++) {
+            for (int b = 0; b < 3; b++) {
+                block[a * unknowns + 6 * n + b] = qn[3 * a + b];
+            }
+        }
+    }
+
+    private static void multiply(double[] a, double[] b, double[] out) {
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+            }
+        }
+    }
+
+    private double[] unitAxis(double[] p, int j) {
+        double x = p[6 * j];
+        double y = p[6 * j + 1];
+        double z = p[6 * j + 2];
+        double length = Math.sqrt(x * x + y * y + z * z);
+        return new double[] {x / length, y / length, z / length};
+    }
+
+    private static double[] cross(double[] a, double[] b) {
+        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    }
+
+    private static double[] unit(double[] a) {
+        double m = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+        return new double[] {a[0] / m, a[1] / m, a[2] / m};
+    }
+}

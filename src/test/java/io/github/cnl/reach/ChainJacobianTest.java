@@ -1,0 +1,111 @@
+package io.github.cnl.reach;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.VectorSource;
+import io.github.cnl.tasks.chain.ChainTask;
+import io.github.cnl.tasks.chain.KinematicChain;
+import java.util.Arrays;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The chain's structure fitted to stored situations: on revolute chains of the tests' own (not the
+ * bundled robots) it finds the Jacobian that the local affine fit over the same neighbours misses
+ * by half, at stored postures and between them; where the structure does not hold (a sliding
+ * joint) it still answers, within the joint limits in the closed loop; the same data give the same
+ * answer; a task of other than 3 coordinates is refused.
+ */
+class ChainJacobianTest {
+
+    @Test
+    void onRevoluteChains_findsTheJacobian_thatTheAffineFitMisses() {
+        for (String name : new String[] {"offset7", "snake6"}) {
+            ChainTask task = TestChains.task(name);
+            KinematicChain chain = task.chain();
+            SampleStore store = stored(task, 1500, 3);
+            ChainJacobian structured = new ChainJacobian(store, FitSettings.SAMPLES_DEFAULT);
+            SampleJacobian affine = new SampleJacobian(store, FitSettings.SAMPLES_DEFAULT);
+            VectorSource between = task.exploration(new SeededRandom(4));
+            double[] chainErrors = new double[20];
+            double[] affineErrors = new double[20];
+            for (int t = 0; t < 20; t++) {
+                double[] q = t % 2 == 0 ? store.posture(t * 61) : between.next();
+                double[][] exact = chain.jacobian(q);
+                chainErrors[t] = relative(structured.at(q).matrix(), exact);
+                affineErrors[t] = relative(affine.at(q).matrix(), exact);
+            }
+            Arrays.sort(chainErrors);
+            Arrays.sort(affineErrors);
+            assertTrue(affineErrors[10] > 0.3, name + ": the affine fit's median error " + affineErrors[10]);
+            assertTrue(chainErrors[17] < 1e-3, name + ": the structure's errors " + Arrays.toString(chainErrors));
+        }
+    }
+
+    @Test
+    void withASlidingJoint_stillAnswers_andTheClosedLoopKeepsWithinTheLimits() {
+        ChainTask task = TestChains.task("slider5");
+        KinematicChain chain = task.chain();
+        Reacher reacher = Reacher.builder(chain.joints(), 3).jacobians(Reacher.JacobianSource.CHAIN)
+                .limits(chain.jointLimits()).reach(ReachSettings.builder().damping(0.1).attempts(6).build()).build();
+        VectorSource postures = task.exploration(new SeededRandom(5));
+        for (int i = 0; i < 800; i++) {
+            double[] q = postures.next();
+            reacher.learn(q, chain.position(q));
+        }
+        boolean[] inside = {true};
+        ClosedLoop loop = reacher.closedLoop(q -> {
+            inside[0] &= chain.jointLimits().contains(q);
+            return chain.position(q);
+        }, new ReachableShell(3, 0, chain.totalLength()));
+        VectorSource goals = task.goals(new SeededRandom(6));
+        double start = 0;
+        double last = 0;
+        for (int g = 0; g < 10; g++) {
+            ReachResult r = loop.reach(goals.next());
+            start += r.startError();
+            last += r.errors()[r.errors().length - 1];
+        }
+        assertTrue(inside[0], "every executed posture within the limits");
+        assertTrue(last < 0.2 * start, "the closed loop gets nearer: " + last + " of " + start);
+    }
+
+    @Test
+    void sameData_sameAnswer_andOtherThanThreeCoordinates_refused() {
+        ChainTask task = TestChains.task("offset7");
+        SampleStore a = stored(task, 500, 8);
+        SampleStore b = stored(task, 500, 8);
+        double[] q = task.exploration(new SeededRandom(9)).next();
+        LocalJacobian first = new ChainJacobian(a, FitSettings.SAMPLES_DEFAULT).at(q);
+        assertEquals(first, new ChainJacobian(b, FitSettings.SAMPLES_DEFAULT).at(q));
+        assertArrayEquals(first.matrix()[0], new ChainJacobian(a, FitSettings.SAMPLES_DEFAULT).at(q).matrix()[0]);
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> Reacher.builder(4, 2).jacobians(Reacher.JacobianSource.CHAIN));
+        assertTrue(e.getMessage().contains("3 task coordinates"), e.getMessage());
+    }
+
+    private static SampleStore stored(ChainTask task, int count, long seed) {
+        SampleStore store = new SampleStore(task.chain().joints(), 3);
+        VectorSource postures = task.exploration(new SeededRandom(seed));
+        for (int i = 0; i < count; i++) {
+            double[] q = postures.next();
+            store.learn(q, task.chain().position(q));
+        }
+        return store;
+    }
+
+    private static double relative(double[][] a, double[][] exact) {
+        double e = 0;
+        double t = 0;
+        for (int i = 0; i < exact.length; i++) {
+            for (int j = 0; j < exact[i].length; j++) {
+                e += (a[i][j] - exact[i][j]) * (a[i][j] - exact[i][j]);
+                t += exact[i][j] * exact[i][j];
+            }
+        }
+        return Math.sqrt(e / t);
+    }
+}
