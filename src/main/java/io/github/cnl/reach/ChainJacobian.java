@@ -58,6 +58,10 @@ final class ChainJacobian implements JacobianProvider {
     private final double[][] prefix;
     private final double[][] points;
     private final double[] block;
+    private final double[] local = new double[18];
+    private final double[] turn = new double[9];
+    private final double[] axisTurn = new double[9];
+    private final double[] tip = new double[3];
 
     /**
      * @param samples the stored situations (read at each call, so later additions count)
@@ -116,7 +120,6 @@ final class ChainJacobian implements JacobianProvider {
         double[] positions = samples.positionsView();
         int nearest = selection.index(0);
         double spread = 0;
-        double weightSum = 0;
         for (int r = 0; r < count; r++) {
             int i = selection.index(r);
             for (int j = 0; j < n; j++) {
@@ -124,7 +127,6 @@ final class ChainJacobian implements JacobianProvider {
             }
             System.arraycopy(positions, i * 3, targets[r], 0, 3);
             weights[r] = settings.weight(selection.distance(r), farthest);
-            weightSum += weights[r];
             for (int c = 0; c < 3; c++) {
                 double e = targets[r][c] - positions[nearest * 3 + c];
                 spread += weights[r] * e * e;
@@ -156,9 +158,6 @@ final class ChainJacobian implements JacobianProvider {
             jacobian[0][j] = w[1] * rz - w[2] * ry;
             jacobian[1][j] = w[2] * rx - w[0] * rz;
             jacobian[2][j] = w[0] * ry - w[1] * rx;
-        }
-        if (weightSum <= 0) {
-            return chord;
         }
         return new LocalJacobian(jacobian, Math.max(MIN_SUPPORT, chord.support() * miss));
     }
@@ -260,7 +259,7 @@ final class ChainJacobian implements JacobianProvider {
 
     private double cost(double[] p, int count) {
         double s = 0;
-        double[] y = new double[3];
+        double[] y = tip;
         for (int k = 0; k < count; k++) {
             predict(p, deltas[k], y);
             for (int c = 0; c < 3; c++) {
@@ -339,7 +338,6 @@ final class ChainJacobian implements JacobianProvider {
             multiply(prefix[j], rotations[j], prefix[j + 1]);
         }
         Arrays.fill(block, 0);
-        double[] local = new double[18];
         for (int j = 0; j < n; j++) {
             double raw0 = p[6 * j];
             double raw1 = p[6 * j + 1];
@@ -355,14 +353,22 @@ final class ChainJacobian implements JacobianProvider {
             double t = 1 - c;
             double[] v = {vx, vy, vz};
             // d(Rv)/dŵ = -s [v]x + t (dot I + ŵ vᵀ); then times (I - ŵŵᵀ) / |ω|
-            double[] m = new double[9];
-            double[][] vx3 = {{0, -v[2], v[1]}, {v[2], 0, -v[0]}, {-v[1], v[0], 0}};
+            double[] m = turn;
+            m[0] = 0;
+            m[1] = s * v[2];
+            m[2] = -s * v[1];
+            m[3] = -s * v[2];
+            m[4] = 0;
+            m[5] = s * v[0];
+            m[6] = s * v[1];
+            m[7] = -s * v[0];
+            m[8] = 0;
             for (int a = 0; a < 3; a++) {
                 for (int b = 0; b < 3; b++) {
-                    m[3 * a + b] = -s * vx3[a][b] + t * ((a == b ? dot : 0) + w[a] * v[b]);
+                    m[3 * a + b] += t * ((a == b ? dot : 0) + w[a] * v[b]);
                 }
             }
-            double[] dw = new double[9];
+            double[] dw = axisTurn;
             for (int a = 0; a < 3; a++) {
                 for (int b = 0; b < 3; b++) {
                     double sum = 0;

@@ -26,7 +26,8 @@ import java.util.Locale;
  * goal), and the closed loop of learnt Jacobians within the limits from N stored postures (the share
  * of goals within 1 mm after 5, 10 and 20 executions). Postures are drawn uniformly within the limits,
  * goals are the tips of fresh postures drawn the same way. The open loop's time per goal is measured
- * on goals of their own, before the closed loop learns anything; the closed loop's includes its
+ * on goals of their own, before the closed loop learns anything, over 3 rounds after one untimed
+ * round of the same goals (the JIT's warm-up); the closed loop's includes its
  * learning of every execution and stops at a goal once a landing is within 10 µm.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java
@@ -176,6 +177,9 @@ public final class RobotReachBenchmark {
             open[g] = openGoals.next();
         }
         double openSink = 0;
+        for (double[] goal : open) {
+            openSink += reacher.openLoop().solve(goal)[0];
+        }
         long o0 = System.nanoTime();
         for (int round = 0; round < 3; round++) {
             for (double[] goal : open) {
