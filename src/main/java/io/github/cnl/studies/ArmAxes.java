@@ -3,10 +3,12 @@ package io.github.cnl.studies;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Axis;
+import io.github.cnl.reach.Reacher;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.chain.UrdfRobot;
 import java.util.Comparator;
+import java.util.Locale;
 
 /**
  * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
@@ -108,6 +110,28 @@ public final class ArmAxes {
     public static final Axis<Integer> NEIGHBORHOOD_CAP = Axis.ints("neighborhood_cap", LearnerConfig.NO_NEIGHBORHOOD_CAP,
             false, v -> v >= 0, ">= 0").describedAs("Most neighbours of a cycle, the nearest kept, 0 = no cap (the"
                     + " paper's radius only)");
+
+    /**
+     * Where the Jacobian methods' Jacobians come from ({@link Reacher.JacobianSource}): the contexts
+     * of a forward model learnt by context agents (the default, the paper's agents), a local fit over
+     * the stored situations, or the structure of a serial chain fitted to them (3-D tasks); not in the
+     * seed, so the sources of one plan see the same postures and goals.
+     */
+    public static final Axis<Reacher.JacobianSource> JACOBIANS = Axis.of("jacobians", Reacher.JacobianSource.class,
+            Reacher.JacobianSource.CONTEXTS, false, ArmAxes::jacobianSource, s -> s.name().toLowerCase(Locale.ROOT),
+            Comparator.naturalOrder())
+            .describedAs("Where the Jacobian methods' Jacobians come from: contexts (a forward model learnt by context"
+                    + " agents), samples (a local fit over the stored situations) or chain (the structure of a serial"
+                    + " chain of revolute joints fitted to them; --task spatial or urdf)");
+
+    private static Reacher.JacobianSource jacobianSource(String text) {
+        for (Reacher.JacobianSource s : Reacher.JacobianSource.values()) {
+            if (s.name().toLowerCase(Locale.ROOT).equals(text)) {
+                return s;
+            }
+        }
+        throw new IllegalArgumentException("--jacobians must be contexts, samples or chain, got '" + text + "'");
+    }
 
     private static UpdateWeighting weighting(String text) {
         return switch (text) {

@@ -19,6 +19,7 @@ import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.SummaryCsv;
 import io.github.cnl.experiment.Sweep;
+import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Experience;
 import io.github.cnl.tasks.ExperienceOutcome;
@@ -65,7 +66,7 @@ public final class ArmStudies {
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
             ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK,
             ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
-            ArmAxes.TIP), SWEEP_METRICS,
+            ArmAxes.TIP, ArmAxes.JACOBIANS), SWEEP_METRICS,
             Schema.EVERY_CELL, List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION),
                     Provenance.of(ArmAxes.ATTEMPTS), Provenance.of(ArmAxes.UPDATE_WEIGHTING),
                     Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
@@ -76,7 +77,7 @@ public final class ArmStudies {
     private static final List<Axis<?>> COMPARE_SETTINGS = List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
             ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT, ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD,
             ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
-            ArmAxes.TIP);
+            ArmAxes.TIP, ArmAxes.JACOBIANS);
 
     private static final List<Metric> COMPARE_METRICS = comparisonMetrics();
 
@@ -225,6 +226,7 @@ public final class ArmStudies {
                 if (!planar(cell)) {
                     kinematicTask(cell);
                 }
+                checkJacobians(cell);
             }
         };
         return new Study(comparisonSchema(methods), function, chart == null ? List.of() : List.of(chart));
@@ -282,7 +284,15 @@ public final class ArmStudies {
                 .neighborhoodCap(cell.get(ArmAxes.NEIGHBORHOOD_CAP)).build() : config;
     }
 
+    private static void checkJacobians(Cell cell) {
+        if (cell.get(ArmAxes.JACOBIANS) == Reacher.JacobianSource.CHAIN && planar(cell)) {
+            throw new IllegalArgumentException("--jacobians chain fits a chain's structure in 3 task coordinates: it is"
+                    + " for --task spatial or urdf, got --task planar");
+        }
+    }
+
     private static void checkExploitation(Cell cell) {
+        checkJacobians(cell);
         ArmExploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
         String name = ArmAxes.EXPLOITATION.format(exploitation);
         if (exploitation == ArmExploitation.ORIGINAL && !planar(cell)) {

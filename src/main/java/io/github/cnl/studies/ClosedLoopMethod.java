@@ -15,7 +15,7 @@ final class ClosedLoopMethod implements AnswerMethod {
 
     @Override
     public String neighborhood(Cell cell) {
-        return ReachingInverseModel.forwardNeighborhood();
+        return ReachingInverseModel.forwardNeighborhood(cell);
     }
 
     @Override

@@ -22,7 +22,7 @@ final class JacobianMethod implements AnswerMethod {
 
     @Override
     public String neighborhood(Cell cell) {
-        return ReachingInverseModel.forwardNeighborhood();
+        return ReachingInverseModel.forwardNeighborhood(cell);
     }
 
     @Override

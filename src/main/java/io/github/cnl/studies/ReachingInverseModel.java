@@ -103,14 +103,17 @@ final class ReachingInverseModel implements InverseModel {
      * @param experienceSeed the experience's seed
      * @param cell the cell whose {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}
      *     the learners take
-     * @return the builder of every Jacobian method's reacher: the forward model seeded from stream
+     * @return the builder of every Jacobian method's reacher: the Jacobians from the cell's
+     *     {@link ArmAxes#JACOBIANS}, the forward model (for {@code contexts}) seeded from stream
      *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the cell's learner
      *     options
      */
     static Reacher.Builder builder(ArmKinematics arm, double lengthScale, long experienceSeed, Cell cell) {
-        return Reacher.builder(arm.joints(), arm.taskDimension())
+        Reacher.Builder b = Reacher.builder(arm.joints(), arm.taskDimension())
                 .learnerOptions(config -> ArmStudies.withOptions(config, cell))
                 .forwardModel(forwardModel(lengthScale, experienceSeed));
+        Reacher.JacobianSource source = cell.get(ArmAxes.JACOBIANS);
+        return source == Reacher.JacobianSource.CONTEXTS ? b : b.jacobians(source);
     }
 
     /**
@@ -128,9 +131,15 @@ final class ReachingInverseModel implements InverseModel {
                 d.errorMargin() * lengthScale, d.unit(), d.seed());
     }
 
-    /** @return the k_N of the comparison's forward model, as {@code compare.csv} writes it */
-    static String forwardNeighborhood() {
-        return Double.toString(ForwardModel.Settings.defaults(0).neighborhoodMultiplier());
+    /**
+     * {@return the k_N of the comparison's forward model, as {@code compare.csv} writes it: empty when
+     *     the cell's Jacobians come from no forward model ({@code --jacobians samples} or {@code chain})}
+     *
+     * @param cell a comparison's cell
+     */
+    static String forwardNeighborhood(Cell cell) {
+        return cell.get(ArmAxes.JACOBIANS) != Reacher.JacobianSource.CONTEXTS ? ""
+                : Double.toString(ForwardModel.Settings.defaults(0).neighborhoodMultiplier());
     }
 
     @Override

@@ -104,4 +104,22 @@ class RobotRunsTest {
         assertTrue(err.toString().contains("--urdf " + dir.resolve("none.urdf") + " does not exist"), err.toString());
         assertTrue(Files.notExists(dir.resolve("a")) && Files.notExists(dir.resolve("d")), "nothing written");
     }
+
+    @Test
+    void theJacobiansOfAChainsStructure_areChosenByOption_andRefusedOnThePlane(@TempDir Path dir) throws IOException {
+        Path target = dir.resolve("chain");
+        assertEquals(0, cnl("compare", "--task", "urdf", "--urdf", "ur5e", "--methods", "closed-loop", "--attempts", "3",
+                "--train", "300", "--exploit", "20", "--episodes", "1", "--jacobians", "chain", "-q", "--out",
+                target.toString()), err.toString());
+        Map<String, String> row = rows(target.resolve("compare.csv")).get(0);
+        assertEquals("", row.get("neighborhood"), "no forward model, no k_N: " + row);
+        assertTrue(Files.readString(target.resolve("plan.txt")).contains("jacobians=chain\n"));
+        assertEquals(2, cnl("compare", "--jacobians", "chain", "--out", dir.resolve("plane").toString()));
+        assertTrue(err.toString().contains("--jacobians chain fits a chain's structure in 3 task coordinates"),
+                err.toString());
+        assertEquals(2, cnl("compare", "--jacobians", "kernel", "--out", dir.resolve("bad").toString()));
+        assertTrue(err.toString().contains("--jacobians must be contexts, samples or chain, got 'kernel'"),
+                err.toString());
+        assertTrue(Files.notExists(dir.resolve("plane")) && Files.notExists(dir.resolve("bad")));
+    }
 }
