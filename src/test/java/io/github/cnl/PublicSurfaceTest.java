@@ -45,7 +45,7 @@ class PublicSurfaceTest {
             "core.ContextLearner", "core.LearnerConfig", "core.LearnerConfig$Builder", "core.PerceptionRanges",
             "core.PredictionError", "core.Exploitation", "core.LearnerSnapshot", "core.ContextSnapshot",
             "core.LearnerStatistics", "core.LearnerListener", "core.SeededRandom", "core.model.UpdateWeighting",
-            "core.AnswerMode", "core.Neighbor", "core.model.ArtificialSpread",
+            "core.AnswerMode", "core.Neighbor", "core.model.ArtificialSpread", "core.LearnerOption", "core.LearnerOptions",
             // its files
             "persist.LearnerFile", "persist.LearnerFile$Contents", "persist.LearnerFile$Table",
             "persist.InvalidLearnerFileException", "persist.InvalidLearnerFileException$Reason",

@@ -115,61 +115,27 @@ public record LearnerConfig(
         }
         errorMargins = errorMargins.clone();
         for (int k = 0; k < outputs; k++) {
-            checkMargin(errorMargins[k], outputs == 1 ? "errorMargin" : "errorMargins[" + k + "]");
+            LearnerOptions.ERROR_MARGIN.check(errorMargins[k], outputs == 1 ? "errorMargin" : "errorMargins[" + k + "]");
         }
-        if (!(precisionRange > 0 && precisionRange <= 1)) {
-            throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + precisionRange);
-        }
-        if (!(neighborhoodMultiplier >= 0) || !Double.isFinite(neighborhoodMultiplier)) {
-            throw new IllegalArgumentException(
-                    "neighborhoodMultiplier must be finite and >= 0, got " + neighborhoodMultiplier);
-        }
-        checkEndogenousWeight(endogenousWeight);
-        checkLearningWeight(learningWeight);
-        if (youngSituations < 0) {
-            throw new IllegalArgumentException("youngSituations must be >= 0, got " + youngSituations);
-        }
-        Inputs.notNull(predictionError, "predictionError");
+        LearnerOptions.PRECISION_RANGE.check(precisionRange);
+        LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(neighborhoodMultiplier);
+        LearnerOptions.ENDOGENOUS_WEIGHT.check(endogenousWeight);
+        LearnerOptions.LEARNING_WEIGHT.check(learningWeight);
+        LearnerOptions.YOUNG_SITUATIONS.check(youngSituations);
+        LearnerOptions.PREDICTION_ERROR.check(predictionError);
         if (perceptionRanges != null && perceptionRanges.perceptions() != perceptions) {
             throw new IllegalArgumentException("perceptionRanges must hold one range per perception (" + perceptions
                     + "), got " + perceptionRanges.perceptions());
         }
-        Inputs.notNull(updateWeighting, "updateWeighting");
-        checkNeighborhoodCap(neighborhoodCap);
-        Inputs.notNull(answer, "answer");
-        Inputs.notNull(artificialSpread, "artificialSpread");
-    }
-
-    private static void checkEndogenousWeight(double w) {
-        if (!(w >= MIN_WEIGHT && w < 1)) {
-            throw new IllegalArgumentException("endogenousWeight must be in [" + MIN_WEIGHT + ", 1), got " + w
-                    + " (a weight w costs about m (1 - w) / w rows per update of m situations)");
-        }
-    }
-
-    private static void checkLearningWeight(double w) {
-        if (!(w >= MIN_WEIGHT && w <= 1)) {
-            throw new IllegalArgumentException("learningWeight must be in [" + MIN_WEIGHT + ", 1], got " + w
-                    + " (a weight w costs about (1 - w) / w rows per update)");
-        }
-    }
-
-    private static void checkNeighborhoodCap(int cap) {
-        if (cap < 0) {
-            throw new IllegalArgumentException("neighborhoodCap must be >= 1, or " + NO_NEIGHBORHOOD_CAP
-                    + " for none, got " + cap);
-        }
+        LearnerOptions.UPDATE_WEIGHTING.check(updateWeighting);
+        LearnerOptions.NEIGHBORHOOD_CAP.check(neighborhoodCap);
+        LearnerOptions.ANSWER.check(answer);
+        LearnerOptions.ARTIFICIAL_SPREAD.check(artificialSpread);
     }
 
     /** {@return whether the neighbourhood is capped in count ({@code neighborhoodCap > 0})} */
     public boolean neighborhoodCapped() {
         return neighborhoodCap != NO_NEIGHBORHOOD_CAP;
-    }
-
-    private static void checkMargin(double margin, String name) {
-        if (!(margin > 0) || !Double.isFinite(margin)) {
-            throw new IllegalArgumentException(name + " must be finite and > 0, got " + margin);
-        }
     }
 
     /** {@return ε<sub>k</sub> of every output (a copy)} */
@@ -250,6 +216,30 @@ public record LearnerConfig(
         }
     }
 
+    /**
+     * A configuration of that shape with every option of {@link LearnerOptions} at its default (the
+     * young situations at n + 3): where a reader of a stored configuration starts, before it sets
+     * each option ({@link LearnerOption#set}). The checks and their messages are the canonical
+     * constructor's.
+     *
+     * @param perceptions number of perceptions n, in [1, {@value #MAX_PERCEPTIONS}]
+     * @param outputs number of outputs m, at least 1
+     * @param errorMargins ε<sub>k</sub>, finite and &gt; 0, one per output (copied)
+     * @param seed the only source of randomness
+     * @param perceptionRanges the perception ranges fixed by the user, one per perception, or null
+     * @return the configuration
+     * @throws IllegalArgumentException naming the first parameter out of its range
+     */
+    public static LearnerConfig ofShape(int perceptions, int outputs, double[] errorMargins, long seed,
+            PerceptionRanges perceptionRanges) {
+        return new LearnerConfig(perceptions, outputs, errorMargins, LearnerOptions.PRECISION_RANGE.defaultValue(),
+                LearnerOptions.NEIGHBORHOOD_MULTIPLIER.defaultValue(), LearnerOptions.ENDOGENOUS_WEIGHT.defaultValue(),
+                LearnerOptions.LEARNING_WEIGHT.defaultValue(), perceptions + 3,
+                LearnerOptions.PREDICTION_ERROR.defaultValue(), seed, perceptionRanges,
+                LearnerOptions.UPDATE_WEIGHTING.defaultValue(), LearnerOptions.NEIGHBORHOOD_CAP.defaultValue(),
+                LearnerOptions.ANSWER.defaultValue(), LearnerOptions.ARTIFICIAL_SPREAD.defaultValue());
+    }
+
     /** {@return a builder with the paper's defaults and no number of perceptions yet} */
     public static Builder builder() {
         return new Builder();
@@ -321,20 +311,20 @@ public record LearnerConfig(
     public static final class Builder {
         private int perceptions = -1;
         private int outputs = 1;
-        private double errorMargin = DEFAULT_ERROR_MARGIN;
+        private double errorMargin = LearnerOptions.ERROR_MARGIN.defaultValue();
         private double[] errorMargins;
-        private double precisionRange = DEFAULT_PRECISION_RANGE;
-        private double neighborhoodMultiplier = 0;
-        private double endogenousWeight = DEFAULT_ENDOGENOUS_WEIGHT;
-        private double learningWeight = DEFAULT_LEARNING_WEIGHT;
+        private double precisionRange = LearnerOptions.PRECISION_RANGE.defaultValue();
+        private double neighborhoodMultiplier = LearnerOptions.NEIGHBORHOOD_MULTIPLIER.defaultValue();
+        private double endogenousWeight = LearnerOptions.ENDOGENOUS_WEIGHT.defaultValue();
+        private double learningWeight = LearnerOptions.LEARNING_WEIGHT.defaultValue();
         private int youngSituations = -1;
-        private PredictionError predictionError = PredictionError.ABSOLUTE;
+        private PredictionError predictionError = LearnerOptions.PREDICTION_ERROR.defaultValue();
         private long seed;
         private PerceptionRanges perceptionRanges;
-        private UpdateWeighting updateWeighting = UpdateWeighting.ARTIFICIAL_SITUATIONS;
-        private int neighborhoodCap = NO_NEIGHBORHOOD_CAP;
-        private AnswerMode answer = AnswerMode.PAPER;
-        private ArtificialSpread artificialSpread = ArtificialSpread.PAPER;
+        private UpdateWeighting updateWeighting = LearnerOptions.UPDATE_WEIGHTING.defaultValue();
+        private int neighborhoodCap = LearnerOptions.NEIGHBORHOOD_CAP.defaultValue();
+        private AnswerMode answer = LearnerOptions.ANSWER.defaultValue();
+        private ArtificialSpread artificialSpread = LearnerOptions.ARTIFICIAL_SPREAD.defaultValue();
 
         private Builder() {
         }
@@ -370,7 +360,7 @@ public record LearnerConfig(
          * @return this builder
          */
         public Builder errorMargin(double margin) {
-            checkMargin(margin, "errorMargin");
+            LearnerOptions.ERROR_MARGIN.check(margin);
             this.errorMargin = margin;
             this.errorMargins = null;
             return this;
@@ -389,7 +379,7 @@ public record LearnerConfig(
                 throw new IllegalArgumentException("errorMargins must hold at least one margin, got none");
             }
             for (int k = 0; k < margins.length; k++) {
-                checkMargin(margins[k], "errorMargins[" + k + "]");
+                LearnerOptions.ERROR_MARGIN.check(margins[k], "errorMargins[" + k + "]");
             }
             this.errorMargins = margins.clone();
             return this;
@@ -401,10 +391,7 @@ public record LearnerConfig(
          * @param rho ρ in (0, 1]
          */
         public Builder precisionRange(double rho) {
-            if (!(rho > 0 && rho <= 1)) {
-                throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + rho);
-            }
-            this.precisionRange = rho;
+            this.precisionRange = LearnerOptions.PRECISION_RANGE.check(rho);
             return this;
         }
 
@@ -414,10 +401,7 @@ public record LearnerConfig(
          * @param kN k_N, finite and &ge; 0; 0 turns cooperation off
          */
         public Builder neighborhoodMultiplier(double kN) {
-            if (!(kN >= 0) || !Double.isFinite(kN)) {
-                throw new IllegalArgumentException("neighborhoodMultiplier must be finite and >= 0, got " + kN);
-            }
-            this.neighborhoodMultiplier = kN;
+            this.neighborhoodMultiplier = LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(kN);
             return this;
         }
 
@@ -427,8 +411,7 @@ public record LearnerConfig(
          * @param w w_endo in [{@value #MIN_WEIGHT}, 1)
          */
         public Builder endogenousWeight(double w) {
-            checkEndogenousWeight(w);
-            this.endogenousWeight = w;
+            this.endogenousWeight = LearnerOptions.ENDOGENOUS_WEIGHT.check(w);
             return this;
         }
 
@@ -438,8 +421,7 @@ public record LearnerConfig(
          * @param w w_exo in [{@value #MIN_WEIGHT}, 1]
          */
         public Builder learningWeight(double w) {
-            checkLearningWeight(w);
-            this.learningWeight = w;
+            this.learningWeight = LearnerOptions.LEARNING_WEIGHT.check(w);
             return this;
         }
 
@@ -449,10 +431,7 @@ public record LearnerConfig(
          * @param count the number of absorbed situations below which a context is young, &ge; 0
          */
         public Builder youngSituations(int count) {
-            if (count < 0) {
-                throw new IllegalArgumentException("youngSituations must be >= 0, got " + count);
-            }
-            this.youngSituations = count;
+            this.youngSituations = LearnerOptions.YOUNG_SITUATIONS.check(count);
             return this;
         }
 
@@ -462,7 +441,7 @@ public record LearnerConfig(
          * @param kind how prediction errors are measured
          */
         public Builder predictionError(PredictionError kind) {
-            this.predictionError = Inputs.notNull(kind, "predictionError");
+            this.predictionError = LearnerOptions.PREDICTION_ERROR.check(kind);
             return this;
         }
 
@@ -500,7 +479,7 @@ public record LearnerConfig(
          * @param weighting how a model update gives its situations their weight
          */
         public Builder updateWeighting(UpdateWeighting weighting) {
-            this.updateWeighting = Inputs.notNull(weighting, "updateWeighting");
+            this.updateWeighting = LearnerOptions.UPDATE_WEIGHTING.check(weighting);
             return this;
         }
 
@@ -511,8 +490,7 @@ public record LearnerConfig(
          *     {@value LearnerConfig#NO_NEIGHBORHOOD_CAP} for none (the paper's radius only)
          */
         public Builder neighborhoodCap(int cap) {
-            checkNeighborhoodCap(cap);
-            this.neighborhoodCap = cap;
+            this.neighborhoodCap = LearnerOptions.NEIGHBORHOOD_CAP.check(cap);
             return this;
         }
 
@@ -523,7 +501,7 @@ public record LearnerConfig(
          *     ({@link AnswerMode#PAPER}, the paper's rule, unless set)
          */
         public Builder answer(AnswerMode mode) {
-            this.answer = Inputs.notNull(mode, "answer");
+            this.answer = LearnerOptions.ANSWER.check(mode);
             return this;
         }
 
@@ -534,7 +512,7 @@ public record LearnerConfig(
          *     unless set)
          */
         public Builder artificialSpread(ArtificialSpread spread) {
-            this.artificialSpread = Inputs.notNull(spread, "artificialSpread");
+            this.artificialSpread = LearnerOptions.ARTIFICIAL_SPREAD.check(spread);
             return this;
         }
 

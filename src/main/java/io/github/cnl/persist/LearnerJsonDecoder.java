@@ -1,19 +1,20 @@
 package io.github.cnl.persist;
 
-import io.github.cnl.core.AnswerMode;
 import io.github.cnl.core.ContextState;
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOption;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.PerceptionRanges;
-import io.github.cnl.core.PredictionError;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.core.model.ArtificialSpread;
-import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 
 /**
  * Turns one learner object of a learner file into a {@link LearnerState}, checking in this order:
@@ -116,55 +117,65 @@ final class LearnerJsonDecoder {
         }
     }
 
-    /**
-     * @param c the object holding the field
-     * @param field the field's name
-     * @param type the enumeration the field names a constant of
-     * @param absent the value of an absent field, or null if the field is required
-     * @return the constant the field names
-     * @throws InvalidLearnerFileException if the field is missing (and required) or names no constant
-     */
-    private static <E extends Enum<E>> E constant(JsonObject c, String field, Class<E> type, E absent)
-            throws InvalidLearnerFileException {
-        if (absent != null && !c.has(field)) {
-            return absent;
-        }
-        String name = c.string(field);
-        try {
-            return Enum.valueOf(type, name);
-        } catch (IllegalArgumentException e) {
-            throw c.corrupted(c.path(field) + " must be one of " + Arrays.toString(type.getEnumConstants())
-                    + ", got \"" + name + "\"", e);
-        }
-    }
-
     private static LearnerConfig config(JsonObject c) throws InvalidLearnerFileException {
         int perceptions = c.intValue("perceptions");
         int outputs = c.intValue("outputs");
         double[] errorMargins = c.doubles("errorMargins");
-        double precisionRange = c.doubleValue("precisionRange");
-        double neighborhoodMultiplier = c.doubleValue("neighborhoodMultiplier");
-        double endogenousWeight = c.doubleValue("endogenousWeight");
-        double learningWeight = c.doubleValue("learningWeight");
-        int youngSituations = c.intValue("youngSituations");
-        PredictionError predictionError = constant(c, "predictionError", PredictionError.class, null);
+        // the fields in the file's order: the options always written, the seed, the ranges, the others
+        Map<LearnerOption<?>, Object> options = new HashMap<>();
+        for (LearnerOption<?> option : LearnerOptions.SCALARS) {
+            if (option.alwaysWritten()) {
+                options.put(option, field(c, option));
+            }
+        }
         long seed = c.longValue("seed");
         PerceptionRanges ranges = c.has("perceptionRanges") ? ranges(c.object("perceptionRanges"))
                 : null;
-        UpdateWeighting updateWeighting = constant(c, "updateWeighting", UpdateWeighting.class,
-                UpdateWeighting.ARTIFICIAL_SITUATIONS);
-        int neighborhoodCap = c.has("neighborhoodCap") ? c.intValue("neighborhoodCap")
-                : LearnerConfig.NO_NEIGHBORHOOD_CAP;
-        AnswerMode answer = constant(c, "answer", AnswerMode.class, AnswerMode.PAPER);
-        ArtificialSpread spread = constant(c, "artificialSpread", ArtificialSpread.class, ArtificialSpread.PAPER);
+        for (LearnerOption<?> option : LearnerOptions.SCALARS) {
+            if (!option.alwaysWritten()) {
+                options.put(option, c.has(option.name()) ? field(c, option) : option.defaultValue());
+            }
+        }
         c.requireNoOtherFields();
         try {
-            return new LearnerConfig(perceptions, outputs, errorMargins, precisionRange, neighborhoodMultiplier,
-                    endogenousWeight, learningWeight, youngSituations, predictionError, seed, ranges, updateWeighting,
-                    neighborhoodCap, answer, spread);
+            LearnerConfig.Builder b = LearnerConfig.ofShape(perceptions, outputs, errorMargins, seed, ranges)
+                    .toBuilder();
+            for (LearnerOption<?> option : LearnerOptions.SCALARS) {
+                b = option.setValue(b, options.get(option));
+            }
+            return b.build();
         } catch (IllegalArgumentException e) {
             throw c.corrupted(c.where() + ": " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * @param c the configuration's object
+     * @param option an option of the configuration, whose field {@code c} holds
+     * @return the field's value: a decimal, an integer or the constant it names, by the option's type
+     * @throws InvalidLearnerFileException if the field is missing or not of the option's type
+     */
+    private static Object field(JsonObject c, LearnerOption<?> option) throws InvalidLearnerFileException {
+        Class<?> type = option.type();
+        String name = option.name();
+        if (type == Double.class) {
+            return c.doubleValue(name);
+        }
+        if (type == Integer.class) {
+            return c.intValue(name);
+        }
+        if (type.isEnum()) {
+            String text = c.string(name);
+            for (Object constant : type.getEnumConstants()) {
+                if (((Enum<?>) constant).name().equals(text)) {
+                    return constant;
+                }
+            }
+            throw c.corrupted(c.path(name) + " must be one of " + Arrays.toString(type.getEnumConstants())
+                    + ", got \"" + text + "\"", null);
+        }
+        throw new IllegalStateException("learner option " + name + " of type " + type.getSimpleName()
+                + " has no field form");
     }
 
     /** The optional fixed perception ranges of a configuration: {@code {"min": [..], "max": [..]}}. */

@@ -4,13 +4,12 @@ import static io.github.cnl.persist.JsonOutput.integer;
 import static io.github.cnl.persist.JsonOutput.value;
 import static io.github.cnl.persist.JsonOutput.values;
 
-import io.github.cnl.core.AnswerMode;
 import io.github.cnl.core.ContextState;
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOption;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.LearnerState;
 import io.github.cnl.core.LearnerStatistics;
-import io.github.cnl.core.model.ArtificialSpread;
-import io.github.cnl.core.model.UpdateWeighting;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -59,17 +58,22 @@ final class LearnerJsonWriter {
         return o;
     }
 
+    /**
+     * The configuration: its shape, the options {@linkplain LearnerOption#alwaysWritten() always
+     * written}, the seed, the fixed perception ranges if any, then the other options where they are
+     * not their default (so that a learner of the paper's configuration keeps the file it had before
+     * those options existed), each option in the order of {@link LearnerOptions#SCALARS}.
+     */
     private static Map<String, Object> config(LearnerConfig c) {
         Map<String, Object> o = new LinkedHashMap<>();
         o.put("perceptions", integer(c.perceptions()));
         o.put("outputs", integer(c.outputs()));
         o.put("errorMargins", values(c.errorMargins()));
-        o.put("precisionRange", value(c.precisionRange()));
-        o.put("neighborhoodMultiplier", value(c.neighborhoodMultiplier()));
-        o.put("endogenousWeight", value(c.endogenousWeight()));
-        o.put("learningWeight", value(c.learningWeight()));
-        o.put("youngSituations", integer(c.youngSituations()));
-        o.put("predictionError", c.predictionError().name());
+        for (LearnerOption<?> option : LearnerOptions.SCALARS) {
+            if (option.alwaysWritten()) {
+                o.put(option.name(), field(option.of(c)));
+            }
+        }
         o.put("seed", Long.toString(c.seed()));
         if (c.perceptionRanges() != null) {
             Map<String, Object> ranges = new LinkedHashMap<>();
@@ -77,21 +81,28 @@ final class LearnerJsonWriter {
             ranges.put("max", values(c.perceptionRanges().max()));
             o.put("perceptionRanges", ranges);
         }
-        // Written only when not the default, so that a learner of the paper's configuration keeps the
-        // file it had before these options existed.
-        if (c.updateWeighting() != UpdateWeighting.ARTIFICIAL_SITUATIONS) {
-            o.put("updateWeighting", c.updateWeighting().name());
-        }
-        if (c.neighborhoodCapped()) {
-            o.put("neighborhoodCap", integer(c.neighborhoodCap()));
-        }
-        if (c.answer() != AnswerMode.PAPER) {
-            o.put("answer", c.answer().name());
-        }
-        if (c.artificialSpread() != ArtificialSpread.PAPER) {
-            o.put("artificialSpread", c.artificialSpread().name());
+        for (LearnerOption<?> option : LearnerOptions.SCALARS) {
+            Object value = option.of(c);
+            if (!option.alwaysWritten() && !value.equals(option.defaultValue())) {
+                o.put(option.name(), field(value));
+            }
         }
         return o;
+    }
+
+    /** An option's value as a field: a number for a decimal or an integer, the constant's name for an enumeration. */
+    private static Object field(Object value) {
+        if (value instanceof Double d) {
+            return value(d);
+        }
+        if (value instanceof Integer i) {
+            return integer(i);
+        }
+        if (value instanceof Enum<?> e) {
+            return e.name();
+        }
+        throw new IllegalStateException("a learner option of type " + value.getClass().getSimpleName()
+                + " has no field form");
     }
 
     private static Map<String, Object> statistics(LearnerStatistics s) {

@@ -2,6 +2,7 @@ package io.github.cnl.reach;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.arm.AngleUnit;
@@ -40,7 +41,7 @@ public final class ForwardModel implements ObservationLearner {
             AngleUnit unit, long seed) {
 
         /**
-         * Validates the values as {@link LearnerConfig} does.
+         * Validates the values by their declarations ({@link LearnerOptions}), as {@link LearnerConfig} does.
          *
          * @param precisionRange ρ in (0, 1]
          * @param neighborhoodMultiplier k_N, finite and &ge; 0
@@ -51,8 +52,9 @@ public final class ForwardModel implements ObservationLearner {
          */
         public Settings {
             Objects.requireNonNull(unit, "unit");
-            LearnerConfig.builder().perceptions(1).precisionRange(precisionRange)
-                    .neighborhoodMultiplier(neighborhoodMultiplier).errorMargin(errorMargin).build();
+            LearnerOptions.PRECISION_RANGE.check(precisionRange);
+            LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(neighborhoodMultiplier);
+            LearnerOptions.ERROR_MARGIN.check(errorMargin);
         }
 
         /**

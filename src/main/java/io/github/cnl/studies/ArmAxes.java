@@ -1,6 +1,7 @@
 package io.github.cnl.studies;
 
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Axis;
 import io.github.cnl.reach.Reacher;
@@ -8,6 +9,7 @@ import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.chain.UrdfRobot;
 import java.util.Comparator;
+import java.util.List;
 import java.util.Locale;
 
 /**
@@ -43,23 +45,23 @@ public final class ArmAxes {
             "in [" + ArmTask.MIN_ARM_LENGTH + ", " + ArmTask.MAX_ARM_LENGTH + "]")
             .describedAs("Total arm length L, in length units, in [" + ArmTask.MIN_ARM_LENGTH + ", "
                     + ArmTask.MAX_ARM_LENGTH + "]");
-    /** Precision range ρ, in (0, 1]. */
-    public static final Axis<Double> PRECISION = Axis.doubles("precision", 0.03, false, v -> v > 0 && v <= 1,
-            "in (0, 1]").describedAs("Precision range ρ, in (0, 1]");
-    /** Neighbourhood multiplier k_N &ge; 0, 0 = no cooperation. */
-    public static final Axis<Double> NEIGHBORHOOD = Axis.doubles("neighborhood", 0, false, v -> v >= 0,
-            "finite and >= 0").describedAs("Neighbourhood multiplier k_N >= 0, 0 = no cooperation");
+    /** Precision range ρ, in (0, 1]: {@link LearnerOptions#PRECISION_RANGE}. */
+    public static final Axis<Double> PRECISION = LearnerOptionAxis.doubles(LearnerOptions.PRECISION_RANGE);
+    /** Neighbourhood multiplier k_N &ge; 0, 0 = no cooperation: {@link LearnerOptions#NEIGHBORHOOD_MULTIPLIER}. */
+    public static final Axis<Double> NEIGHBORHOOD = LearnerOptionAxis.doubles(LearnerOptions.NEIGHBORHOOD_MULTIPLIER);
     /**
      * Error margin ε &gt; 0 on the joint angles the learner predicts, in centiradians (the unit the arm's
-     * angles are learnt in; {@code predict} prints angles in radians).
+     * angles are learnt in; {@code predict} prints angles in radians): {@link LearnerOptions#ERROR_MARGIN},
+     * described in the arm's unit.
      */
-    public static final Axis<Double> ERROR_MARGIN = Axis.doubles("error_margin", 1, false, v -> v > 0,
-            "finite and > 0").describedAs("Error margin ε > 0 on the predicted joint angles, in centiradians"
+    public static final Axis<Double> ERROR_MARGIN = LearnerOptionAxis.doubles(LearnerOptions.ERROR_MARGIN)
+            .describedAs("Error margin ε > 0 on the predicted joint angles, in centiradians"
                     + " (1 = 0.01 rad; 'cnl predict' prints angles in radians)");
-    /** Weight of endogenous situations, in [{@value LearnerConfig#MIN_WEIGHT}, 1): what the learner accepts. */
-    public static final Axis<Double> ENDOGENOUS_WEIGHT = Axis.doubles("endogenous_weight", 0.1, false,
-            v -> v >= LearnerConfig.MIN_WEIGHT && v < 1, "in [" + LearnerConfig.MIN_WEIGHT + ", 1)")
-            .describedAs("Weight of endogenous situations, in [" + LearnerConfig.MIN_WEIGHT + ", 1)");
+    /**
+     * Weight of endogenous situations, in [{@value LearnerConfig#MIN_WEIGHT}, 1): what the learner accepts,
+     * {@link LearnerOptions#ENDOGENOUS_WEIGHT}.
+     */
+    public static final Axis<Double> ENDOGENOUS_WEIGHT = LearnerOptionAxis.doubles(LearnerOptions.ENDOGENOUS_WEIGHT);
     /** Learning cycles: training postures, at least 1. */
     public static final Axis<Integer> TRAIN = Axis.ints("train", 1000, false, v -> v >= 1, ">= 1")
             .describedAs("Learning cycles (training postures)");
@@ -100,16 +102,17 @@ public final class ArmAxes {
             .describedAs("Best neighbourhood multiplier per number of joints for learner-kN-best, e.g. 2=4,3=6;"
                     + " arms not listed get 8");
 
-    /** How a model update gives its situations their weight: {@code artificial} (the paper's) or {@code rows}. */
-    public static final Axis<UpdateWeighting> UPDATE_WEIGHTING = Axis.of("update_weighting", UpdateWeighting.class,
-            UpdateWeighting.ARTIFICIAL_SITUATIONS, false, ArmAxes::weighting, ArmAxes::weightingName,
-            Comparator.naturalOrder())
-            .describedAs("Model update: artificial (the paper's artificial situations) or rows (the weight as row"
-                    + " weights, n + 2 artificial situations)");
-    /** The neighbourhood's cap in count, 0 for none (the paper's radius only); not in the seed. */
-    public static final Axis<Integer> NEIGHBORHOOD_CAP = Axis.ints("neighborhood_cap", LearnerConfig.NO_NEIGHBORHOOD_CAP,
-            false, v -> v >= 0, ">= 0").describedAs("Most neighbours of a cycle, the nearest kept, 0 = no cap (the"
-                    + " paper's radius only)");
+    /**
+     * How a model update gives its situations their weight: {@code artificial} (the paper's) or {@code rows};
+     * {@link LearnerOptions#UPDATE_WEIGHTING}.
+     */
+    public static final Axis<UpdateWeighting> UPDATE_WEIGHTING = LearnerOptionAxis.enums(
+            LearnerOptions.UPDATE_WEIGHTING, w -> w == UpdateWeighting.ROW_WEIGHTS ? "rows" : "artificial");
+    /**
+     * The neighbourhood's cap in count, 0 for none (the paper's radius only); not in the seed;
+     * {@link LearnerOptions#NEIGHBORHOOD_CAP}.
+     */
+    public static final Axis<Integer> NEIGHBORHOOD_CAP = LearnerOptionAxis.ints(LearnerOptions.NEIGHBORHOOD_CAP);
 
     /**
      * Where the Jacobian methods' Jacobians come from ({@link Reacher.JacobianSource}): the contexts
@@ -133,17 +136,18 @@ public final class ArmAxes {
         throw new IllegalArgumentException("--jacobians must be contexts, samples or chain, got '" + text + "'");
     }
 
-    private static UpdateWeighting weighting(String text) {
-        return switch (text) {
-            case "artificial" -> UpdateWeighting.ARTIFICIAL_SITUATIONS;
-            case "rows" -> UpdateWeighting.ROW_WEIGHTS;
-            default -> throw new IllegalArgumentException("--update-weighting must be artificial or rows, got '"
-                    + text + "'");
-        };
-    }
+    /**
+     * The learner options beyond the paper's parameters (those of {@link ExperienceParameters}), in their
+     * columns' order: the settings of every study, set on each of its learners, written in each row. A cell
+     * at all their defaults runs the paper's learner.
+     */
+    static final List<LearnerOptionAxis<?>> LEARNER_OPTIONS = List.of(
+            new LearnerOptionAxis<>(LearnerOptions.UPDATE_WEIGHTING, UPDATE_WEIGHTING),
+            new LearnerOptionAxis<>(LearnerOptions.NEIGHBORHOOD_CAP, NEIGHBORHOOD_CAP));
 
-    private static String weightingName(UpdateWeighting w) {
-        return w == UpdateWeighting.ROW_WEIGHTS ? "rows" : "artificial";
+    /** {@return the axes of {@link #LEARNER_OPTIONS}, in their order} */
+    static List<Axis<?>> learnerOptionAxes() {
+        return LEARNER_OPTIONS.stream().<Axis<?>>map(LearnerOptionAxis::axis).toList();
     }
 
     private ArmAxes() {

@@ -2,7 +2,6 @@ package io.github.cnl.studies;
 
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
-import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Axis;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.ExperienceFunction;
@@ -64,31 +63,29 @@ public final class ArmStudies {
 
     private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
             ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), List.of(ArmAxes.TASK,
-            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
-            ArmAxes.TIP, ArmAxes.JACOBIANS), SWEEP_METRICS,
-            Schema.EVERY_CELL, List.of(Provenance.of(ArmAxes.TASK), Provenance.of(ArmAxes.EXPLOITATION),
-                    Provenance.of(ArmAxes.ATTEMPTS), Provenance.of(ArmAxes.UPDATE_WEIGHTING),
-                    Provenance.of(ArmAxes.NEIGHBORHOOD_CAP)));
+            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), concat(List.of(ArmAxes.TASK,
+            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS), ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP,
+            ArmAxes.JACOBIANS)),
+            SWEEP_METRICS, Schema.EVERY_CELL, concat(List.of(Provenance.of(ArmAxes.TASK),
+                    Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.ATTEMPTS)), learnerOptionProvenance()));
 
     /** The column of a comparison's row that says which k_N its learner took, empty for a method without one. */
     public static final String LEARNER_NEIGHBORHOOD = "neighborhood";
 
-    private static final List<Axis<?>> COMPARE_SETTINGS = List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
+    private static final List<Axis<?>> COMPARE_SETTINGS = concat(List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
             ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT, ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD,
-            ArmAxes.TASK, ArmAxes.EXPLOITATION, ArmAxes.UPDATE_WEIGHTING, ArmAxes.NEIGHBORHOOD_CAP, ArmAxes.URDF,
-            ArmAxes.TIP, ArmAxes.JACOBIANS);
+            ArmAxes.TASK, ArmAxes.EXPLOITATION), ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP,
+            ArmAxes.JACOBIANS));
 
     private static final List<Metric> COMPARE_METRICS = comparisonMetrics();
 
     /** The attempts convention of a comparison, one instance so that a registry's schemas are equal. */
     private static final UnaryOperator<Cell> ATTEMPTS_OF_METHOD = ArmStudies::attemptsOfMethod;
 
-    private static final List<Provenance> COMPARE_PROVENANCE = List.of(Provenance.of(ArmAxes.TASK),
+    private static final List<Provenance> COMPARE_PROVENANCE = concat(List.of(Provenance.of(ArmAxes.TASK),
             Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
             Provenance.derived(LEARNER_NEIGHBORHOOD, c -> AnswerMethods.of(c).neighborhood(c)),
-            Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT),
-            Provenance.of(ArmAxes.UPDATE_WEIGHTING), Provenance.of(ArmAxes.NEIGHBORHOOD_CAP));
+            Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT)), learnerOptionProvenance());
 
     private static final Schema COMPARE_SCHEMA = comparisonSchema(ArmAxes.METHOD);
 
@@ -269,8 +266,7 @@ public final class ArmStudies {
      * @param cell a cell of the sweep
      */
     public static boolean learnerOptions(Cell cell) {
-        return cell.get(ArmAxes.UPDATE_WEIGHTING) != UpdateWeighting.ARTIFICIAL_SITUATIONS
-                || cell.get(ArmAxes.NEIGHBORHOOD_CAP) != LearnerConfig.NO_NEIGHBORHOOD_CAP;
+        return !ArmAxes.LEARNER_OPTIONS.stream().allMatch(o -> o.atDefault(cell));
     }
 
     /**
@@ -280,8 +276,27 @@ public final class ArmStudies {
      * @param cell a cell of the sweep or of the comparison
      */
     static LearnerConfig withOptions(LearnerConfig config, Cell cell) {
-        return learnerOptions(cell) ? config.toBuilder().updateWeighting(cell.get(ArmAxes.UPDATE_WEIGHTING))
-                .neighborhoodCap(cell.get(ArmAxes.NEIGHBORHOOD_CAP)).build() : config;
+        if (!learnerOptions(cell)) {
+            return config;
+        }
+        LearnerConfig.Builder b = config.toBuilder();
+        for (LearnerOptionAxis<?> o : ArmAxes.LEARNER_OPTIONS) {
+            b = o.apply(b, cell);
+        }
+        return b.build();
+    }
+
+    private static List<Provenance> learnerOptionProvenance() {
+        return ArmAxes.learnerOptionAxes().stream().map(Provenance::of).toList();
+    }
+
+    @SafeVarargs
+    private static <T> List<T> concat(List<? extends T>... lists) {
+        List<T> all = new ArrayList<>();
+        for (List<? extends T> l : lists) {
+            all.addAll(l);
+        }
+        return List.copyOf(all);
     }
 
     private static void checkJacobians(Cell cell) {

@@ -1,6 +1,7 @@
 package io.github.cnl.studies;
 
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.ArmTask;
@@ -54,10 +55,10 @@ public record ExperienceParameters(
     public ExperienceParameters {
         checkJoints(joints);
         checkArmLength(armLength);
-        checkPrecisionRange(precisionRange);
-        checkNeighborhoodMultiplier(neighborhoodMultiplier);
-        checkErrorMargin(errorMargin);
-        checkEndogenousWeight(endogenousWeight);
+        LearnerOptions.PRECISION_RANGE.check(precisionRange);
+        LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(neighborhoodMultiplier);
+        LearnerOptions.ERROR_MARGIN.check(errorMargin);
+        LearnerOptions.ENDOGENOUS_WEIGHT.check(endogenousWeight);
         checkTrainingCycles(trainingCycles);
         checkExploitationCycles(exploitationCycles);
         Objects.requireNonNull(goals, "goals");
@@ -122,30 +123,6 @@ public record ExperienceParameters(
         }
     }
 
-    private static void checkPrecisionRange(double rho) {
-        if (!(rho > 0 && rho <= 1)) {
-            throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + rho);
-        }
-    }
-
-    private static void checkNeighborhoodMultiplier(double kN) {
-        if (!(kN >= 0) || !Double.isFinite(kN)) {
-            throw new IllegalArgumentException("neighborhoodMultiplier must be finite and >= 0, got " + kN);
-        }
-    }
-
-    private static void checkErrorMargin(double margin) {
-        if (!(margin > 0) || !Double.isFinite(margin)) {
-            throw new IllegalArgumentException("errorMargin must be finite and > 0, got " + margin);
-        }
-    }
-
-    private static void checkEndogenousWeight(double w) {
-        if (!(w >= LearnerConfig.MIN_WEIGHT && w < 1)) {
-            throw new IllegalArgumentException("endogenousWeight must be in [" + LearnerConfig.MIN_WEIGHT + ", 1), got " + w);
-        }
-    }
-
     private static void checkTrainingCycles(int cycles) {
         if (cycles < 1) {
             throw new IllegalArgumentException("trainingCycles must be >= 1, got " + cycles);
@@ -165,10 +142,10 @@ public record ExperienceParameters(
     public static final class Builder {
         private int joints = 3;
         private double armLength = PlanarArm.DEFAULT_TOTAL_LENGTH;
-        private double precisionRange = 0.03;
-        private double neighborhoodMultiplier = 0;
-        private double errorMargin = 1;
-        private double endogenousWeight = 0.1;
+        private double precisionRange = LearnerOptions.PRECISION_RANGE.defaultValue();
+        private double neighborhoodMultiplier = LearnerOptions.NEIGHBORHOOD_MULTIPLIER.defaultValue();
+        private double errorMargin = LearnerOptions.ERROR_MARGIN.defaultValue();
+        private double endogenousWeight = LearnerOptions.ENDOGENOUS_WEIGHT.defaultValue();
         private int trainingCycles = 1000;
         private int exploitationCycles = 200;
         private GoalSampling goals = GoalSampling.AREA;
@@ -205,8 +182,7 @@ public record ExperienceParameters(
          * @param rho ρ in (0, 1]
          */
         public Builder precisionRange(double rho) {
-            checkPrecisionRange(rho);
-            this.precisionRange = rho;
+            this.precisionRange = LearnerOptions.PRECISION_RANGE.check(rho);
             return this;
         }
 
@@ -216,8 +192,7 @@ public record ExperienceParameters(
          * @param kN k<sub>N</sub>, finite and &ge; 0
          */
         public Builder neighborhoodMultiplier(double kN) {
-            checkNeighborhoodMultiplier(kN);
-            this.neighborhoodMultiplier = kN;
+            this.neighborhoodMultiplier = LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(kN);
             return this;
         }
 
@@ -227,8 +202,7 @@ public record ExperienceParameters(
          * @param margin ε, finite and &gt; 0
          */
         public Builder errorMargin(double margin) {
-            checkErrorMargin(margin);
-            this.errorMargin = margin;
+            this.errorMargin = LearnerOptions.ERROR_MARGIN.check(margin);
             return this;
         }
 
@@ -238,8 +212,7 @@ public record ExperienceParameters(
          * @param w w<sub>endo</sub> in [{@value LearnerConfig#MIN_WEIGHT}, 1)
          */
         public Builder endogenousWeight(double w) {
-            checkEndogenousWeight(w);
-            this.endogenousWeight = w;
+            this.endogenousWeight = LearnerOptions.ENDOGENOUS_WEIGHT.check(w);
             return this;
         }
 

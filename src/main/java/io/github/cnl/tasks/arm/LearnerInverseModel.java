@@ -2,6 +2,7 @@ package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.LearnerSnapshot;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
@@ -37,7 +38,7 @@ public final class LearnerInverseModel implements InverseModel {
             double endogenousWeight, long seed) {
 
         /**
-         * Validates the values as {@link LearnerConfig} does.
+         * Validates the values by their declarations ({@link LearnerOptions}), as {@link LearnerConfig} does.
          *
          * @param precisionRange ρ in (0, 1]
          * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
@@ -47,9 +48,10 @@ public final class LearnerInverseModel implements InverseModel {
          * @throws IllegalArgumentException naming the first value out of its range
          */
         public Parameters {
-            LearnerConfig.builder().perceptions(1).precisionRange(precisionRange)
-                    .neighborhoodMultiplier(neighborhoodMultiplier).errorMargin(errorMargin)
-                    .endogenousWeight(endogenousWeight).build();
+            LearnerOptions.PRECISION_RANGE.check(precisionRange);
+            LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(neighborhoodMultiplier);
+            LearnerOptions.ERROR_MARGIN.check(errorMargin);
+            LearnerOptions.ENDOGENOUS_WEIGHT.check(endogenousWeight);
         }
 
         /**

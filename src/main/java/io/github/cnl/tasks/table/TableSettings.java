@@ -2,6 +2,7 @@ package io.github.cnl.tasks.table;
 
 import io.github.cnl.core.AnswerMode;
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.model.ArtificialSpread;
 import java.util.ArrayList;
 import java.util.List;
@@ -63,13 +64,8 @@ public record TableSettings(double precisionRange, double neighborhoodMultiplier
      * @throws IllegalArgumentException if a value is out of its range or the answer is null
      */
     public TableSettings {
-        if (!(precisionRange > 0 && precisionRange <= 1)) {
-            throw new IllegalArgumentException("precisionRange must be in (0, 1], got " + precisionRange);
-        }
-        if (!(neighborhoodMultiplier >= 0) || !Double.isFinite(neighborhoodMultiplier)) {
-            throw new IllegalArgumentException("neighborhoodMultiplier must be finite and >= 0, got "
-                    + neighborhoodMultiplier);
-        }
+        LearnerOptions.PRECISION_RANGE.check(precisionRange);
+        LearnerOptions.NEIGHBORHOOD_MULTIPLIER.check(neighborhoodMultiplier);
         if (!(marginFraction > 0 && marginFraction <= 1)) {
             throw new IllegalArgumentException("marginFraction must be in (0, 1], got " + marginFraction);
         }
