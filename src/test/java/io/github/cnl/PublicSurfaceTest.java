@@ -45,7 +45,8 @@ class PublicSurfaceTest {
             "core.ContextLearner", "core.LearnerConfig", "core.LearnerConfig$Builder", "core.PerceptionRanges",
             "core.PredictionError", "core.Exploitation", "core.LearnerSnapshot", "core.ContextSnapshot",
             "core.LearnerStatistics", "core.LearnerListener", "core.SeededRandom", "core.model.UpdateWeighting",
-            "core.AnswerMode", "core.Neighbor", "core.model.ArtificialSpread", "core.LearnerOption", "core.LearnerOptions",
+            "core.AnswerMode", "core.Neighbor", "core.model.ArtificialSpread", "core.LearnerOption",
+            "core.LearnerOptions",
             // its files
             "persist.LearnerFile", "persist.LearnerFile$Contents", "persist.LearnerFile$Table",
             "persist.InvalidLearnerFileException", "persist.InvalidLearnerFileException$Reason",
@@ -62,7 +63,8 @@ class PublicSurfaceTest {
             "tasks.arm.TrainingSet", "tasks.arm.InverseModel", "tasks.arm.LearnerInverseModel",
             "tasks.arm.LearnerInverseModel$Parameters", "tasks.arm.AnswerRule",
             "tasks.arm.NearestNeighborInverseModel", "tasks.arm.DampedLeastSquaresInverseModel",
-            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.KinematicDampedLeastSquares", "tasks.arm.JointLimits", "tasks.arm.KinematicTask",
+            "tasks.arm.DampedLeastSquaresInverseModel$Solution", "tasks.arm.KinematicDampedLeastSquares",
+            "tasks.arm.JointLimits", "tasks.arm.KinematicTask",
             // robots read from URDF descriptions
             "tasks.chain.UrdfRobot", "tasks.chain.KinematicChain", "tasks.chain.JointType", "tasks.chain.UrdfException",
             "tasks.chain.ChainTask", "tasks.chain.SolveRates",
@@ -92,7 +94,7 @@ class PublicSurfaceTest {
 
     /** Public for another application package only (see {@link #APPLICATION_PACKAGES}). */
     private static final Set<String> APPLICATION = Set.of(
-           "cli.Cli", "cli.DemoCommand", "cli.ExecutionOptions", "cli.SweepExecution", "experiment.Axis",
+            "cli.Cli", "cli.DemoCommand", "cli.ExecutionOptions", "cli.SweepExecution", "experiment.Axis",
             "experiment.Cell", "experiment.CellSummary", "experiment.Columns", "experiment.CsvTable",
             "experiment.DirectoryLock", "experiment.FileErrors", "experiment.ExperienceFunction", "experiment.ExperienceKey",
             "experiment.Grid", "experiment.Grid$Builder", "experiment.ListOption", "experiment.MeanStd",
