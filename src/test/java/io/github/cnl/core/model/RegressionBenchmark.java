@@ -9,7 +9,7 @@ import org.apache.commons.math3.stat.regression.MillerUpdatingRegression;
 /**
  * A plain benchmark harness (not a test) of the local model update: the lean
  * {@link WeightedMillerRegression} against Commons Math's {@code MillerUpdatingRegression} on the
- * same rows, then whole updates, {@link MillerLocalModel#update} against {@link AffineModelUpdate} in
+ * same rows, then whole updates, {@link ReferenceUpdate} (Commons Math) against {@link AffineModelUpdate} in
  * both {@link UpdateWeighting} forms, on the learner's typical updates: {@code m} situations at weight
  * 0.1 for n = 3 perceptions (10 to 450 rows in the paper's form) and for n = 31 (37 rows).
  *
