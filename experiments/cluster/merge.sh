@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The step after sweep-array.sh: joins every shard of $OUT into $MERGED (rows, summary or chart,
 # plan). It refuses shards of different plans and a shard whose last row was cut off by a killed
-# task (resubmit that task first), and says how many experiences of the plan are still missing.
+# task (resubmit that task first), and says how many episodes of the plan are still missing.
 #SBATCH --job-name=cnl-merge
 #SBATCH --cpus-per-task=1
 #SBATCH --time=00:10:00

@@ -53,7 +53,7 @@ class PublicSurfaceTest {
             // the task seam
             "tasks.LearningTask", "tasks.Query", "tasks.Answer", "tasks.VectorSource", "tasks.TaskDescription",
             "tasks.DescriptionReader", "tasks.TaskFactory", "tasks.Protocol", "tasks.Protocol$Builder",
-            "tasks.Experience", "tasks.ExperienceOutcome", "tasks.ExperienceTrace", "tasks.SampleSummary",
+            "tasks.Episode", "tasks.EpisodeOutcome", "tasks.EpisodeTrace", "tasks.SampleSummary",
             "tasks.TaskLearner", "tasks.catalog.TaskCatalog",
             // the arms, their goals, error and inverse models
             "tasks.arm.ArmKinematics", "tasks.arm.PlanarArm", "tasks.arm.SpatialArm", "tasks.arm.Point2",
@@ -96,11 +96,11 @@ class PublicSurfaceTest {
     private static final Set<String> APPLICATION = Set.of(
             "cli.Cli", "cli.DemoCommand", "cli.ExecutionOptions", "cli.SweepExecution", "experiment.Axis",
             "experiment.Cell", "experiment.CellSummary", "experiment.Columns", "experiment.CsvTable",
-            "experiment.DirectoryLock", "experiment.FileErrors", "experiment.ExperienceFunction", "experiment.ExperienceKey",
+            "experiment.DirectoryLock", "experiment.FileErrors", "experiment.EpisodeFunction", "experiment.EpisodeKey",
             "experiment.Grid", "experiment.Grid$Builder", "experiment.ListOption", "experiment.MeanStd",
             "experiment.Measures", "experiment.Measures$Builder", "experiment.Merge", "experiment.Merge$Outcome",
             "experiment.Metric", "experiment.Metric$Kind", "experiment.OutputDirectory", "experiment.OutputPaths",
-            "experiment.Plan", "experiment.Plan$Difference", "experiment.PlanFile", "experiment.PlannedExperience",
+            "experiment.Plan", "experiment.Plan$Difference", "experiment.PlanFile", "experiment.PlannedEpisode",
             "experiment.Progress", "experiment.Progress$Style", "experiment.Provenance", "experiment.ResultTable",
             "experiment.ResultWriter", "experiment.Row", "experiment.Schema", "experiment.SeedPlan",
             "experiment.ShardSpec", "experiment.Study", "experiment.StudyDirectory", "experiment.SummaryCsv",
@@ -112,9 +112,9 @@ class PublicSurfaceTest {
             "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmExploitation", "studies.ArmPictures",
             "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.RobotFiles", "studies.ArmTaskKind", "studies.BestNeighborhoods",
             "studies.AnswerData", "studies.AnswerMethod", "studies.AnswerMethods",
-            "studies.AnswerMethods$Builder", "studies.AnsweredGoals", "studies.ExperienceBudget", "studies.ExperienceParameters",
-            "studies.ExperienceParameters$Builder", "studies.ExperienceResult", "studies.ExperienceRun",
-            "studies.ExperienceRunner", "studies.LearningExperience");
+            "studies.AnswerMethods$Builder", "studies.AnsweredGoals", "studies.EpisodeBudget", "studies.EpisodeParameters",
+            "studies.EpisodeParameters$Builder", "studies.EpisodeResult", "studies.EpisodeRun",
+            "studies.EpisodeRunner", "studies.LearningEpisode");
 
     @Test
     void publicTypes_areExactlyTheStableAndTheMarkedInternalOnes() {

@@ -5,7 +5,7 @@ import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.OutputPaths;
 import io.github.cnl.persist.AtomicFile;
 import io.github.cnl.studies.RobotFiles;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
@@ -187,7 +187,7 @@ final class BabbleCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--samples must be in [1, " + MAX_SAMPLES + "], got " + samples);
         }
         VectorSource source = learningTask.exploration(new SeededRandom(SeededRandom.derive(seed == null ? 0 : seed,
-                Experience.EXPLORATION_STREAM)));
+                Episode.EXPLORATION_STREAM)));
         List<double[]> drawn = new ArrayList<>(samples);
         for (int i = 0; i < samples; i++) {
             drawn.add(source.next());

@@ -10,7 +10,7 @@ import io.github.cnl.figures.SpatialArmFigure;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmPictures;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceParameters;
+import io.github.cnl.studies.EpisodeParameters;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -113,15 +113,15 @@ public final class Cli {
     }
 
     /**
-     * Draws one learnt arm of the given experience into {@code target} (see {@link ArmPictures}).
+     * Draws one learnt arm of the given episode into {@code target} (see {@link ArmPictures}).
      *
      * @param spec the command, for its output stream
-     * @param parameters the experience to draw
+     * @param parameters the episode to draw
      * @param target the directory
      * @param prefix the files' name prefix
      * @throws IOException if a file cannot be written
      */
-    static void drawArm(CommandSpec spec, ExperienceParameters parameters, Path target, String prefix)
+    static void drawArm(CommandSpec spec, EpisodeParameters parameters, Path target, String prefix)
             throws IOException {
         List<Path> files = ArmPictures.write(parameters, target, prefix);
         PrintWriter out = spec.commandLine().getOut();
@@ -134,12 +134,12 @@ public final class Cli {
      * ({@link ArmPictures#write(List, Path, List)}).
      *
      * @param spec the command, for its output stream
-     * @param parameters the experiences to run and draw
+     * @param parameters the episodes to run and draw
      * @param target the directory
-     * @param prefixes the files' name prefix of each experience
+     * @param prefixes the files' name prefix of each episode
      * @throws IOException if a file cannot be written
      */
-    static void drawArms(CommandSpec spec, List<ExperienceParameters> parameters, Path target, List<String> prefixes)
+    static void drawArms(CommandSpec spec, List<EpisodeParameters> parameters, Path target, List<String> prefixes)
             throws IOException {
         List<Path> files = ArmPictures.write(parameters.stream().map(ArmPictures::picture).toList(), target, prefixes);
         PrintWriter out = spec.commandLine().getOut();
@@ -157,14 +157,14 @@ public final class Cli {
         out.flush();
     }
 
-    /** Runs a spatial cell's experience in detail and draws its 3-D arm picture into {@code dir/name}. */
+    /** Runs a spatial cell's episode in detail and draws its 3-D arm picture into {@code dir/name}. */
     static void drawSpatialArm(CommandSpec spec, Cell cell, long seed, Path dir, String name)
             throws IOException {
-        io.github.cnl.tasks.Experience experience = ArmStudies.experience(cell, seed);
-        io.github.cnl.tasks.ExperienceTrace trace = experience.trace();
+        io.github.cnl.tasks.Episode episode = ArmStudies.episode(cell, seed);
+        io.github.cnl.tasks.EpisodeTrace trace = episode.trace();
         OutputDirectory.prepare(dir);
         Path png = dir.resolve(name);
-        SpatialArmFigure.of((io.github.cnl.tasks.arm.ArmTask) experience.task(), trace,
+        SpatialArmFigure.of((io.github.cnl.tasks.arm.ArmTask) episode.task(), trace,
                 6, "k_N = " + cell.get(ArmAxes.NEIGHBORHOOD)).build().write(png);
         PrintWriter out = spec.commandLine().getOut();
         out.println("arm:      " + png);

@@ -3,7 +3,7 @@ package io.github.cnl.cli;
 import io.github.cnl.figures.FigureWriter;
 import io.github.cnl.figures.PaperFigures;
 import io.github.cnl.studies.AnswerMethods;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -18,11 +18,11 @@ import picocli.CommandLine;
 
 /**
  * The {@code cnl} command line ({@code java -jar target/cnl-cli.jar}): one entry point whose
- * subcommands are listed in {@link #subcommands(ExperienceRunner, Optional, AnswerMethods)}.
+ * subcommands are listed in {@link #subcommands(EpisodeRunner, Optional, AnswerMethods)}.
  *
  * <p>Exit codes: 0 done; 2 bad usage (unknown option, value out of range, malformed list, output not
  * writable), with one line on standard error and nothing written; 1 failure while running (an
- * experience failed, a file could not be written), with one line on standard error.
+ * episode failed, a file could not be written), with one line on standard error.
  */
 @Command(name = "cnl", mixinStandardHelpOptions = true, versionProvider = BuildVersion.class,
         description = "Cooperative Neighborhood Learning: the arm experiments.")
@@ -56,9 +56,9 @@ public final class CnlCommand implements Callable<Integer> {
 
     private static final String LOG_FORMAT = "java.util.logging.SimpleFormatter.format";
 
-    /** {@return the command line with the arm study's experience and the figures, when available} */
+    /** {@return the command line with the arm study's episode and the figures, when available} */
     public static CommandLine commandLine() {
-        return commandLine(ExperienceRunner.learning(), figures());
+        return commandLine(EpisodeRunner.learning(), figures());
     }
 
     /** @return the paper's figures ({@link PaperFigures#writeAll(java.nio.file.Path, java.nio.file.Path)}) */
@@ -69,12 +69,12 @@ public final class CnlCommand implements Callable<Integer> {
     /**
      * The subcommands, in the order {@code cnl --help} lists them.
      *
-     * @param runner runs one experience
+     * @param runner runs one episode
      * @param figures draws the figures, if available
      * @param methods the methods {@code compare} and {@code merge} read
      * @return one instance of each subcommand
      */
-    static List<Object> subcommands(ExperienceRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
+    static List<Object> subcommands(EpisodeRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
         List<Object> commands = new ArrayList<>();
         commands.add(new RunCommand(runner));
         commands.add(new SweepCommand(runner));
@@ -92,26 +92,26 @@ public final class CnlCommand implements Callable<Integer> {
     }
 
     /**
-     * The command line with a given experience runner: what tests use to run tiny configurations.
+     * The command line with a given episode runner: what tests use to run tiny configurations.
      *
-     * @param runner runs one experience
+     * @param runner runs one episode
      * @param figures draws the figures, if available
      * @return the configured command line
      */
-    static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures) {
+    static CommandLine commandLine(EpisodeRunner runner, Optional<FigureWriter> figures) {
         return commandLine(runner, figures, AnswerMethods.builtIn());
     }
 
     /**
-     * The command line with a given experience runner and a registry of answer methods: how methods
+     * The command line with a given episode runner and a registry of answer methods: how methods
      * other than the built-in ones are compared.
      *
-     * @param runner runs one experience
+     * @param runner runs one episode
      * @param figures draws the figures, if available
      * @param methods the methods {@code compare --methods} reads
      * @return the configured command line
      */
-    static CommandLine commandLine(ExperienceRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
+    static CommandLine commandLine(EpisodeRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
         Objects.requireNonNull(runner, "runner");
         Objects.requireNonNull(methods, "methods");
         CommandLine cl = new CommandLine(new CnlCommand());

@@ -40,7 +40,7 @@ import picocli.CommandLine.Spec;
                 + " writes compare.csv, plan.txt, compare.png, and attempts.png (several --attempts), train.png"
                 + " (several --train) and solved.png (a robot, --task urdf) when the rows call for them (resumable like"
                 + " 'cnl sweep').",
-            "Every method of an experience learns the same postures and answers the same goals: the method does not"
+            "Every method of an episode learns the same postures and answers the same goals: the method does not"
                 + " enter the seed, and the seeds are those 'cnl sweep' gives the same joints, so the learner-kN0"
                 + " rows equal the sweep's rows of k_N 0."})
 final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
@@ -55,14 +55,14 @@ final class CompareCommand implements Callable<Integer>, AxisOptions.Command {
             description = "Output directory (default: cnl-compare in the working directory).")
     private Path out;
 
-    @Option(names = "--episodes", paramLabel = "E", description = "Experiences per arm (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--episodes", paramLabel = "E", description = "Episodes per arm (default: ${DEFAULT-VALUE}).")
     private int episodes = 15;
 
     @Option(names = "--seed", paramLabel = "S", description = "Base seed (default: ${DEFAULT-VALUE}).")
     private long seed;
 
     @Option(names = "--shard", paramLabel = "i/N",
-            description = "Run only part i of N of the experiences, for array jobs; join the parts with 'cnl merge'.")
+            description = "Run only part i of N of the episodes, for array jobs; join the parts with 'cnl merge'.")
     private String shard = "1/1";
 
     @Mixin

@@ -9,7 +9,7 @@ import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmExploitation;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "demo", header = "A short arm demo: 3 joints without and with cooperation, in a few seconds.",
         mixinStandardHelpOptions = true, sortOptions = false,
         description = "A short arm study: a 3-joint arm learnt from 1000 postures, without cooperation "
-                + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 experiences each. "
+                + "(neighbourhood 0) and with it (neighbourhood 8), precision 0.03, 3 episodes each. "
                 + "Prints the goal error table (error %%: the mean distance from the goal to the end effector, "
                 + "in %% of the reach diameter 2L = 100 length units) and writes OUT/episodes.csv and "
                 + "OUT/summary.csv afresh, where errors are fractions (0.0148 for 1.48 %%), and the figures, "
@@ -59,28 +59,28 @@ public final class DemoCommand implements Callable<Integer> {
     @Mixin
     ExecutionOptions execution;
 
-    private final ExperienceRunner runner;
+    private final EpisodeRunner runner;
     private final Optional<FigureWriter> figures;
 
     /**
-     * A demo that runs its experiences with {@code runner} and draws with {@code figures}.
+     * A demo that runs its episodes with {@code runner} and draws with {@code figures}.
      *
-     * @param runner runs one experience
+     * @param runner runs one episode
      * @param figures draws the figures, if the figures are available
      */
-    public DemoCommand(ExperienceRunner runner, Optional<FigureWriter> figures) {
+    public DemoCommand(EpisodeRunner runner, Optional<FigureWriter> figures) {
         this.runner = Objects.requireNonNull(runner, "runner");
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
-    /** {@return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 experiences per cell, seed 0} */
+    /** {@return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 episodes per cell, seed 0} */
     public static Plan demoPlan() {
         return demoPlan(ArmTaskKind.PLANAR);
     }
 
     /**
      * {@return the demo's plan: 3 joints for the planar arm, 4 for the spatial one, k_N 0 and 8, ρ 0.03,
-     *     3 experiences per cell, seed 0}
+     *     3 episodes per cell, seed 0}
      *
      * @param kind the arm of the demo
      */
@@ -106,7 +106,7 @@ public final class DemoCommand implements Callable<Integer> {
 
     /** What the table's error column measures, printed under it. */
     static final String ERROR_NOTE = "error %: mean goal error, the distance from the goal to the end effector in %"
-            + " of the reach diameter 2L = 100 (arm length L = 50); ± std: over the experiences;"
+            + " of the reach diameter 2L = 100 (arm length L = 50); ± std: over the episodes;"
             + " the CSV files hold the same errors as fractions (0.0148 for 1.48 %)";
 
     /** Runs the demo; returns 0 when done. */
@@ -161,7 +161,7 @@ public final class DemoCommand implements Callable<Integer> {
      * @param plan the demo's plan
      */
     public static Cell pictured(Plan plan) {
-        return plan.experiences().stream().map(e -> e.cell()).filter(c -> c.get(ArmAxes.NEIGHBORHOOD) > 0)
+        return plan.episodes().stream().map(e -> e.cell()).filter(c -> c.get(ArmAxes.NEIGHBORHOOD) > 0)
                 .findFirst().orElseThrow();
     }
 }

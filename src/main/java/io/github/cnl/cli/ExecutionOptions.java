@@ -2,12 +2,12 @@ package io.github.cnl.cli;
 
 import picocli.CommandLine.Option;
 
-/** Options on how experiences run: the thread count and the progress shown. */
+/** Options on how episodes run: the thread count and the progress shown. */
 public final class ExecutionOptions {
 
-    /** Experiences run at once. */
+    /** Episodes run at once. */
     @Option(names = "--threads", paramLabel = "N",
-            description = "Experiences run at once (default: the available processors, ${DEFAULT-VALUE}).")
+            description = "Episodes run at once (default: the available processors, ${DEFAULT-VALUE}).")
     public int threads = Runtime.getRuntime().availableProcessors();
 
     /** Whether progress, notes and INFO log lines are left out. */

@@ -35,7 +35,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "figures", header = "Draw the figures of a sweep's episodes.csv or of a comparison's compare.csv.",
         mixinStandardHelpOptions = true, sortOptions = false,
         description = {"Draws the paper's figures from DIR/episodes.csv, and a picture of one learnt arm: the "
-                + "first experience of the file (episode 0 of its first cell), replayed from its seed.",
+                + "first episode of the file (episode 0 of its first cell), replayed from its seed.",
             "Draws a comparison's figures from DIR/compare.csv, as 'cnl compare' does: compare.png, and attempts.png,"
                 + " train.png and solved.png when its rows hold several attempt counts, several learning-situation"
                 + " counts or a robot's solve rates."})
@@ -51,7 +51,7 @@ final class FiguresCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", description = "Where to write the figures (default: IN/figures).")
     Path out;
 
-    @Option(names = "--no-arm", description = "Do not replay and draw the first experience's arm.")
+    @Option(names = "--no-arm", description = "Do not replay and draw the first episode's arm.")
     boolean noArm;
 
     @Option(names = {"-q", "--quiet"}, description = "No INFO log lines (figures skipped for want of cells).")
@@ -100,7 +100,7 @@ final class FiguresCommand implements Callable<Integer> {
                 if (java.nio.file.Files.exists(planFile) && PlanFile.read(planFile,
                         n -> ArmStudies.sweepSchema()).grid().text(ArmAxes.TASK).equals("spatial")) {
                     Plan spatial = PlanFile.read(planFile, n -> ArmStudies.sweepSchema());
-                    Cell cell = spatial.experiences().stream()
+                    Cell cell = spatial.episodes().stream()
                             .filter(e -> e.seed() == row.seed()).findFirst().orElseThrow().cell();
                     Cli.drawSpatialArm(spec, cell, row.seed(), target, "arm-" + cell.get(ArmAxes.JOINTS)
                             + "-joints-spatial-e" + row.episode() + ".png");
@@ -129,7 +129,7 @@ final class FiguresCommand implements Callable<Integer> {
         out.flush();
     }
 
-    /** The first experience of an episodes file (episode 0 of its first cell), read without its plan. */
+    /** The first episode of an episodes file (episode 0 of its first cell), read without its plan. */
     private static Optional<Row> firstRow(Path file) throws IOException {
         Plan any = new Plan(ArmStudies.sweepGrid().build(), new SeedPlan(0, 1), ShardSpec.WHOLE);
         List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);

@@ -5,7 +5,7 @@ import io.github.cnl.experiment.Merge;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
@@ -24,7 +24,7 @@ import picocli.CommandLine.Spec;
                 + "plan.txt) into DIR, with the summary or chart of every row. Inputs of different plans (another "
                 + "grid, --seed or study) are refused, and so is a shard whose last row was cut off by a killed run "
                 + "(resume it first). Identical rows are kept once (wall times aside); two rows of the same "
-                + "experience with different results are refused. What DIR already holds is merged too.")
+                + "episode with different results are refused. What DIR already holds is merged too.")
 final class MergeCommand implements Callable<Integer> {
 
     @Spec
@@ -54,7 +54,7 @@ final class MergeCommand implements Callable<Integer> {
         Path dir = Cli.out(spec, out);
         Merge merge;
         try {
-            merge = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), methods, CompareCommand.chartWriter()), dir,
+            merge = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), methods, CompareCommand.chartWriter()), dir,
                     inputs);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
@@ -65,7 +65,7 @@ final class MergeCommand implements Callable<Integer> {
             stdout.print(ResultTable.cells(CellSummary.byCell(outcome.all())));
             stdout.println("merged " + outcome.rows() + " rows from " + outcome.inputs().size() + " files ("
                     + outcome.duplicates() + " duplicates dropped); the plan has " + outcome.planned()
-                    + " experiences" + (outcome.rows() < outcome.planned()
+                    + " episodes" + (outcome.rows() < outcome.planned()
                             ? ", " + (outcome.planned() - outcome.rows()) + " still missing" : ", all in"));
             stdout.println(Cli.label(outcome.rowsFile()) + outcome.rowsFile());
             outcome.outputs().forEach(f -> stdout.println(Cli.label(f) + f));

@@ -3,8 +3,8 @@ package io.github.cnl.cli;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.figures.FigureWriter;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceParameters;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeParameters;
+import io.github.cnl.studies.EpisodeRunner;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -21,7 +21,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "reproduce", header = "Run the paper's whole grid (resumable), then its figures.",
         mixinStandardHelpOptions = true, sortOptions = false,
         description = "Runs the paper's grid: joints 2,3,6,10,20,30; precision 0.01 and 0.03; neighbourhood "
-                + "0,2,...,16; 15 experiences per cell of 1000 learning and 200 exploitation cycles; error "
+                + "0,2,...,16; 15 episodes per cell of 1000 learning and 200 exploitation cycles; error "
                 + "margin 1, endogenous weight 0.1; goals uniform over the area; seed 0. Resumable like "
                 + "'cnl sweep'; then draws the figures into OUT/figures. The same as "
                 + "'sweep @experiments/presets/paper.args'; to refresh the committed run, say --out experiments/paper.")
@@ -41,14 +41,14 @@ final class ReproduceCommand implements Callable<Integer> {
     @Mixin
     ExecutionOptions execution;
 
-    private final ExperienceRunner runner;
+    private final EpisodeRunner runner;
     private final Optional<FigureWriter> figures;
 
     /**
-     * @param runner runs one experience
+     * @param runner runs one episode
      * @param figures draws the figures, if the figures are available
      */
-    public ReproduceCommand(ExperienceRunner runner, Optional<FigureWriter> figures) {
+    public ReproduceCommand(EpisodeRunner runner, Optional<FigureWriter> figures) {
         this.runner = Objects.requireNonNull(runner, "runner");
         this.figures = Objects.requireNonNull(figures, "figures");
     }
@@ -75,10 +75,10 @@ final class ReproduceCommand implements Callable<Integer> {
     private void draw(Path out) throws Exception {
         if (figures.isPresent()) {
             Cli.drawFigures(spec, figures.get(), out, out.resolve("figures"));
-            List<ExperienceParameters> panels = new ArrayList<>();
+            List<EpisodeParameters> panels = new ArrayList<>();
             List<String> prefixes = new ArrayList<>();
             for (double kN : new double[] {0, 8}) {
-                panels.add(ExperienceParameters.builder().joints(3).precisionRange(0.03)
+                panels.add(EpisodeParameters.builder().joints(3).precisionRange(0.03)
                         .neighborhoodMultiplier(kN).seed(0).build());
                 prefixes.add("fig4-arm-3-joints-kN" + (int) kN);
             }

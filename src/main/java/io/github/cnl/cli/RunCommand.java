@@ -2,33 +2,33 @@ package io.github.cnl.cli;
 
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.DirectoryLock;
-import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Plan;
-import io.github.cnl.experiment.PlannedExperience;
+import io.github.cnl.experiment.PlannedEpisode;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.experiment.Row;
 import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.StudyDirectory;
 import io.github.cnl.experiment.SweepRunner;
+import io.github.cnl.reach.ReacherFile;
+import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmExploitation;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.ExperienceBudget;
-import io.github.cnl.studies.ExperienceRun;
-import io.github.cnl.studies.ExperienceRunner;
-import io.github.cnl.studies.LearningExperience;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.studies.EpisodeBudget;
+import io.github.cnl.studies.EpisodeRun;
+import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.LearningEpisode;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.arm.ArmModel;
 import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
-import io.github.cnl.reach.ReacherFile;
-import io.github.cnl.reach.ReacherModel;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -47,18 +47,18 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
-/** {@code cnl run}: the experiences of one configuration, printed as a table. */
-@Command(name = "run", header = "Run the experiences of one configuration and print a table.",
+/** {@code cnl run}: the episodes of one configuration, printed as a table. */
+@Command(name = "run", header = "Run the episodes of one configuration and print a table.",
         mixinStandardHelpOptions = true, sortOptions = false,
-        description = "Runs --episodes learning experiences of one configuration and prints one line per "
-                + "experience and their mean and standard deviation. Errors are in percent of the reachable "
+        description = "Runs --episodes learning episodes of one configuration and prints one line per "
+                + "episode and their mean and standard deviation. Errors are in percent of the reachable "
                 + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
 final class RunCommand implements Callable<Integer>, AxisOptions.Command {
 
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Experiences (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--episodes", paramLabel = "N", description = "Episodes (default: ${DEFAULT-VALUE}).")
     int episodes = 15;
 
     @Option(names = "--seed", paramLabel = "SEED", description = "Base seed (default: ${DEFAULT-VALUE}).")
@@ -66,7 +66,7 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
 
     @Option(names = "--save-model", paramLabel = "DIR",
             description = "A directory (unlike 'cnl learn --save-model', not a file; created if its parent exists)"
-                    + " where each experience's learnt arm model is saved as model-<joints>j-e<episode>.json"
+                    + " where each episode's learnt arm model is saved as model-<joints>j-e<episode>.json"
                     + " (model-<joints>j-spatial-e<episode>.json for --task spatial; one file: the learner and its"
                     + " arm; with --exploitation jacobian the reacher: its learners, samples, settings and task), for"
                     + " 'cnl predict --model' and, for a reacher, 'cnl reach --model'.")
@@ -75,10 +75,10 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     @Mixin
     ExecutionOptions execution;
 
-    private final ExperienceRunner runner;
+    private final EpisodeRunner runner;
 
-    /** @param runner runs one experience */
-    public RunCommand(ExperienceRunner runner) {
+    /** @param runner runs one episode */
+    public RunCommand(EpisodeRunner runner) {
         this.runner = Objects.requireNonNull(runner, "runner");
     }
 
@@ -102,13 +102,13 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         return true;
     }
 
-    /** Runs the experiences; returns 0 when done. */
+    /** Runs the episodes; returns 0 when done. */
     @Override
     public Integer call() throws Exception {
-        List<PlannedExperience> planned;
+        List<PlannedEpisode> planned;
         try {
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
-                    ShardSpec.WHOLE).experiences();
+                    ShardSpec.WHOLE).episodes();
             ArmStudies.sweep(runner).function().check(planned.get(0).cell());
             if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
                 throw new IllegalArgumentException("--save-model saves the paper's learner (--exploitation paper) or"
@@ -119,11 +119,11 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         }
         Cli.checkThreads(spec, execution.threads);
         try {
-            ExperienceBudget.check(List.of(planned.get(0).cell()), Math.min(execution.threads, planned.size()));
+            EpisodeBudget.check(List.of(planned.get(0).cell()), Math.min(execution.threads, planned.size()));
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        ExperienceFunction function = ArmStudies.sweep(runner).function();
+        EpisodeFunction function = ArmStudies.sweep(runner).function();
         DirectoryLock saving = null;
         if (saveModel != null) {
             try {
@@ -156,34 +156,34 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     }
 
     /**
-     * The sweep's experiences that also save each learner with its arm task, named by its episode: a
+     * The sweep's episodes that also save each learner with its arm task, named by its episode: a
      * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
-     * on the trace of its experience (the same outcome as its run, wall times aside), a cell of
+     * on the trace of its episode (the same outcome as its run, wall times aside), a cell of
      * {@link ArmExploitation#JACOBIAN} as its reacher once every goal is answered.
      */
-    private ExperienceFunction savingModels(List<PlannedExperience> planned) {
-        Map<Long, PlannedExperience> experienceOfSeed = new HashMap<>();
-        for (PlannedExperience e : planned) {
-            experienceOfSeed.put(e.seed(), e);
+    private EpisodeFunction savingModels(List<PlannedEpisode> planned) {
+        Map<Long, PlannedEpisode> episodeOfSeed = new HashMap<>();
+        for (PlannedEpisode e : planned) {
+            episodeOfSeed.put(e.seed(), e);
         }
-        ExperienceFunction planar = ArmStudies.sweep(p -> {
-            ExperienceRun run = LearningExperience.runDetailed(p);
-            save(experienceOfSeed.get(p.seed()), new ArmModel(run.learner(), p.task()));
+        EpisodeFunction planar = ArmStudies.sweep(p -> {
+            EpisodeRun run = LearningEpisode.runDetailed(p);
+            save(episodeOfSeed.get(p.seed()), new ArmModel(run.learner(), p.task()));
             return run.result();
         }).function();
-        return new ExperienceFunction() {
+        return new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
                 if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN) {
-                    return ArmStudies.jacobian(cell, seed, reacher -> saveReacher(experienceOfSeed.get(seed),
+                    return ArmStudies.jacobian(cell, seed, reacher -> saveReacher(episodeOfSeed.get(seed),
                             reacher));
                 }
                 if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
                     return planar.run(cell, seed);
                 }
-                Experience experience = ArmStudies.experience(cell, seed);
-                ExperienceTrace trace = experience.trace();
-                save(experienceOfSeed.get(seed), new ArmModel(trace.learner().learner(), (ArmTask) experience.task()));
+                Episode episode = ArmStudies.episode(cell, seed);
+                EpisodeTrace trace = episode.trace();
+                save(episodeOfSeed.get(seed), new ArmModel(trace.learner().learner(), (ArmTask) episode.task()));
                 return ArmStudies.measures(trace.outcome());
             }
 
@@ -201,20 +201,20 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     }
 
     /**
-     * The model file of an experience: {@code model-<joints>j-e<episode>.json} for the planar arm,
+     * The model file of an episode: {@code model-<joints>j-e<episode>.json} for the planar arm,
      * {@code model-<joints>j-spatial-e<episode>.json} for the spatial one and
      * {@code model-<joints>j-urdf-e<episode>.json} for a robot's chain, so that the models of two
      * tasks never replace each other.
      */
-    static String modelName(PlannedExperience experience) {
-        Cell cell = experience.cell();
+    static String modelName(PlannedEpisode episode) {
+        Cell cell = episode.cell();
         ArmTaskKind kind = cell.get(ArmAxes.TASK);
         String task = kind == ArmTaskKind.PLANAR ? "" : "-" + ArmAxes.TASK.format(kind);
-        return "model-" + cell.get(ArmAxes.JOINTS) + "j" + task + "-e" + experience.episode() + ".json";
+        return "model-" + cell.get(ArmAxes.JOINTS) + "j" + task + "-e" + episode.episode() + ".json";
     }
 
-    private void saveReacher(PlannedExperience experience, ReacherModel model) {
-        Path file = saveModel.resolve(modelName(experience));
+    private void saveReacher(PlannedEpisode episode, ReacherModel model) {
+        Path file = saveModel.resolve(modelName(episode));
         try {
             ReacherFile.write(file, model);
         } catch (IOException e) {
@@ -222,8 +222,8 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         }
     }
 
-    private void save(PlannedExperience experience, ArmModel model) {
-        Path file = saveModel.resolve(modelName(experience));
+    private void save(PlannedEpisode episode, ArmModel model) {
+        Path file = saveModel.resolve(modelName(episode));
         try {
             ArmModelFile.write(file, model);
         } catch (IOException e) {

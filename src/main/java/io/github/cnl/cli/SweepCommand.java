@@ -5,7 +5,7 @@ import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.Set;
@@ -16,13 +16,13 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
-/** {@code cnl sweep}: every cell of a grid, several experiences each, in parallel, resumable. */
+/** {@code cnl sweep}: every cell of a grid, several episodes each, in parallel, resumable. */
 @Command(name = "sweep", header = "Run a parameter grid in parallel into episodes.csv and summary.csv (resumable).",
         mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Runs every cell of a parameter grid, --episodes experiences each, in parallel.",
-            "Writes DIR/episodes.csv (one row per experience, appended as they finish), DIR/summary.csv (every row"
+        description = {"Runs every cell of a parameter grid, --episodes times each, in parallel.",
+            "Writes DIR/episodes.csv (one row per episode, appended as they finish), DIR/summary.csv (every row"
                 + " of episodes.csv averaged by cell) and DIR/plan.txt (the grid, seed and episodes it was made with).",
-            "Rerun with the same options and --out to resume: finished experiences are kept, only missing ones run;"
+            "Rerun with the same options and --out to resume: finished episodes are kept, only missing ones run;"
                 + " a row cut off by a killed run runs again. Another grid or --seed into the same --out is refused;"
                 + " more --episodes adds the missing ones, fewer keeps the rows there.",
             "Lists: comma-separated values or ranges start:end:step, e.g. --joints 2,3,6 --neighborhood 0:16:2.",
@@ -37,26 +37,26 @@ final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
             description = "Output directory (default: cnl-sweep in the working directory).")
     Path out;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Experiences per cell (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--episodes", paramLabel = "N", description = "Episodes per cell (default: ${DEFAULT-VALUE}).")
     int episodes = 15;
 
     @Option(names = "--seed", paramLabel = "SEED",
-            description = "Base seed; each experience's seed derives from it, its number and the seed axes"
+            description = "Base seed; each episode's seed derives from it, its number and the seed axes"
                     + " (default: ${DEFAULT-VALUE}).")
     long seed;
 
     @Option(names = "--shard", paramLabel = "i/N",
-            description = "Run only part i of N of the experiences (1 <= i <= N), for array jobs;"
+            description = "Run only part i of N of the episodes (1 <= i <= N), for array jobs;"
                     + " join the parts with 'cnl merge'.")
     String shard = "1/1";
 
     @Mixin
     ExecutionOptions execution;
 
-    private final ExperienceRunner runner;
+    private final EpisodeRunner runner;
 
-    /** @param runner runs one experience */
-    public SweepCommand(ExperienceRunner runner) {
+    /** @param runner runs one episode */
+    public SweepCommand(EpisodeRunner runner) {
         this.runner = Objects.requireNonNull(runner, "runner");
     }
 

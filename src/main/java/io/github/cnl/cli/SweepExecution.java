@@ -2,11 +2,11 @@ package io.github.cnl.cli;
 
 import io.github.cnl.experiment.CellSummary;
 import io.github.cnl.experiment.Plan;
-import io.github.cnl.experiment.PlannedExperience;
+import io.github.cnl.experiment.PlannedEpisode;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.Sweep;
-import io.github.cnl.studies.ExperienceBudget;
+import io.github.cnl.studies.EpisodeBudget;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -14,8 +14,8 @@ import java.util.List;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * Runs a plan for a command: checks everything first (options, the memory its experiences may need
- * ({@link ExperienceBudget}), output, lock, the plan already in the directory), then runs, then prints the summary table of every row in the directory.
+ * Runs a plan for a command: checks everything first (options, the memory its episodes may need
+ * ({@link EpisodeBudget}), output, lock, the plan already in the directory), then runs, then prints the summary table of every row in the directory.
  */
 public final class SweepExecution {
 
@@ -40,8 +40,8 @@ public final class SweepExecution {
         Cli.checkThreads(spec, options.threads);
         Sweep prepared;
         try {
-            List<PlannedExperience> planned = plan.experiences();
-            ExperienceBudget.check(planned.stream().map(PlannedExperience::cell).distinct().toList(),
+            List<PlannedEpisode> planned = plan.episodes();
+            EpisodeBudget.check(planned.stream().map(PlannedEpisode::cell).distinct().toList(),
                     Math.min(options.threads, planned.size()));
             prepared = Sweep.prepare(study, plan, out, fresh);
         } catch (IllegalArgumentException e) {
@@ -51,7 +51,7 @@ public final class SweepExecution {
             prepared.notes().forEach(n -> Cli.warn(spec, n));
             int reused = prepared.requested().size() - prepared.missing().size();
             Cli.note(spec, options.quiet, "running " + prepared.missing().size() + " of " + prepared.requested().size()
-                    + " experiences on " + Math.max(1, Math.min(options.threads, prepared.missing().size()))
+                    + " episodes on " + Math.max(1, Math.min(options.threads, prepared.missing().size()))
                     + " threads into " + out + (reused > 0 ? " (" + reused + " already there)" : "")
                     + (plan.shard().isWhole() ? "" : ", shard " + plan.shard()));
             Sweep.Outcome outcome = prepared.run(options.threads, Cli.progress(spec, options.quiet));

@@ -2,7 +2,7 @@ package io.github.cnl.cli;
 
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.TaskLearner;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.table.TableTask;
@@ -10,9 +10,9 @@ import java.util.function.BooleanSupplier;
 
 /**
  * Learns the rows of a table task, pass after pass, into a new learner or one that already learnt
- * (a saved model, continued). A new learner is exactly {@link Experience#learn()}'s: its seed is
- * {@code SeededRandom.derive(seed, Experience.LEARNER_STREAM)} and the rows are drawn in the
- * task's order from {@code derive(seed, Experience.EXPLORATION_STREAM)}; a continued learner keeps
+ * (a saved model, continued). A new learner is exactly {@link Episode#learn()}'s: its seed is
+ * {@code SeededRandom.derive(seed, Episode.LEARNER_STREAM)} and the rows are drawn in the
+ * task's order from {@code derive(seed, Episode.EXPLORATION_STREAM)}; a continued learner keeps
  * its own generator and the rows are drawn from the same stream.
  */
 final class TableTraining {
@@ -23,10 +23,10 @@ final class TableTraining {
     /**
      * @param config the learner's configuration (its seed is replaced)
      * @param seed the learn seed
-     * @return a new learner as {@link Experience} would make it
+     * @return a new learner as {@link Episode} would make it
      */
     static TaskLearner newLearner(LearnerConfig config, int outputs, long seed) {
-        return new TaskLearner(config.toBuilder().seed(SeededRandom.derive(seed, Experience.LEARNER_STREAM)).build(),
+        return new TaskLearner(config.toBuilder().seed(SeededRandom.derive(seed, Episode.LEARNER_STREAM)).build(),
                 outputs);
     }
 
@@ -50,7 +50,7 @@ final class TableTraining {
      * @return its rows, pass after pass, in the order {@link #learn} draws them
      */
     static VectorSource rows(TableTask task, long seed) {
-        return task.exploration(new SeededRandom(SeededRandom.derive(seed, Experience.EXPLORATION_STREAM)));
+        return task.exploration(new SeededRandom(SeededRandom.derive(seed, Episode.EXPLORATION_STREAM)));
     }
 
     /**

@@ -4,7 +4,7 @@
  * {@code compare}, {@code demo}, {@code learn}, {@code predict}, {@code score}, {@code babble}).
  * The commands only parse and check options, then call the engine
  * ({@link io.github.cnl.experiment}), the studies ({@link io.github.cnl.studies}) and the figures
- * ({@link io.github.cnl.figures}); every option is checked before any experience runs or any file
+ * ({@link io.github.cnl.figures}); every option is checked before any episode runs or any file
  * is written, and a bad one exits with code 2 and one line that names it.
  *
  * <p><b>Not part of the stable API</b>, but for {@link io.github.cnl.cli.CnlCommand}, the only public

@@ -10,7 +10,7 @@ import java.util.random.RandomGenerator;
  * <p>Doubles are {@code (nextLong() >>> 11) * 2^-53}; Gaussian deviates are the
  * {@link RandomGenerator} default (McFarland's modified ziggurat), which draws from
  * {@link #nextLong()} only and caches nothing, so the whole state is {@link #state()}.
- * Not thread-safe: each learner, exploration or experience owns its own instance.
+ * Not thread-safe: each learner, exploration or episode owns its own instance.
  */
 public final class SeededRandom implements RandomGenerator {
 
@@ -63,7 +63,7 @@ public final class SeededRandom implements RandomGenerator {
 
     /**
      * A seed derived deterministically from a base seed and a list of indices (a sweep's cell and
-     * experience number, say), well mixed so that neighbouring indices give unrelated streams.
+     * episode number, say), well mixed so that neighbouring indices give unrelated streams.
      *
      * @param base the base seed
      * @param indices the indices to mix in, in order

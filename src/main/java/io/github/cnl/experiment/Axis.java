@@ -12,11 +12,11 @@ import java.util.function.Predicate;
  * One named parameter of an experiment, as data: its name (the CSV column, and the option
  * {@code --name} with dashes for underscores), its type, its default, how a list of values is read
  * from an option and one value from a CSV field, its canonical text, the order of its values, the
- * range it accepts, and whether it enters the seed of an experience ({@link SeedPlan}).
+ * range it accepts, and whether it enters the seed of an episode ({@link SeedPlan}).
  *
- * <p>An axis that enters the seed changes what an experience is (the arm, say), so two values give
+ * <p>An axis that enters the seed changes what an episode is (the arm, say), so two values give
  * unrelated random streams; one that does not (a learner parameter, a protocol count, a method)
- * leaves the postures and goals of an experience unchanged, so the cells that differ only there are
+ * leaves the postures and goals of an episode unchanged, so the cells that differ only there are
  * paired. Adding an axis is adding one definition like those of {@code ArmAxes} ({@code io.github.cnl.studies}); since a seed only
  * reads the seed axes whose value differs from their default, adding an axis reseeds nothing.
  *
@@ -219,7 +219,7 @@ public final class Axis<T> {
         return defaultValue;
     }
 
-    /** {@return whether a value other than the default enters the seed of an experience} */
+    /** {@return whether a value other than the default enters the seed of an episode} */
     public boolean seeded() {
         return seeded;
     }

@@ -12,7 +12,7 @@ import java.util.TreeMap;
  * deviation of every metric of its schema over them.
  *
  * @param cell the configuration
- * @param episodes how many experiences were averaged
+ * @param episodes how many episodes were averaged
  * @param metrics one entry per metric of the cell's schema, in its order
  */
 public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
@@ -21,7 +21,7 @@ public record CellSummary(Cell cell, int episodes, List<MeanStd> metrics) {
      * Validates and copies.
      *
      * @param cell the configuration
-     * @param episodes how many experiences were averaged
+     * @param episodes how many episodes were averaged
      * @param metrics one entry per metric of the cell's schema, in its order
      * @throws IllegalArgumentException if episodes &lt; 1 or metrics does not hold one entry per metric
      */

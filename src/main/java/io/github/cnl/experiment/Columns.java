@@ -28,8 +28,8 @@ public final class Columns {
             case "median_error" -> "median goal error (% of the reach diameter 2L)";
             case "std_error" -> "std of goal error (% of the reach diameter 2L)";
             case "contexts" -> "contexts at the end of learning";
-            case "endogenous_kept" -> "endogenous learning situations kept (per experience)";
-            case "endogenous_proposed" -> "endogenous learning situations proposed (per experience)";
+            case "endogenous_kept" -> "endogenous learning situations kept (per episode)";
+            case "endogenous_proposed" -> "endogenous learning situations proposed (per episode)";
             case "mean_neighborhood" -> "mean neighbourhood size (contexts)";
             case "learning_s" -> "learning time (s)";
             case "exploitation_s" -> "exploitation time (s)";

@@ -6,7 +6,7 @@ import java.util.Map;
 import java.util.Objects;
 
 /**
- * What an {@link ExperienceFunction} measured: one value per metric name, in the order given.
+ * What an {@link EpisodeFunction} measured: one value per metric name, in the order given.
  * Built with {@link #builder()}.
  *
  * @param values the values by metric name (an unmodifiable copy)

@@ -17,7 +17,7 @@ import java.util.function.Function;
  * Joins the rows of a plan's shards into one directory and writes the study's outputs. Every input
  * is an output directory (or its rows file) with its {@link PlanFile}: the inputs must be of one
  * plan (their shard and number of episodes aside), and a rows file an interrupted run left with a
- * torn last row is refused, so that no row is lost silently. Rows of the same experience with the
+ * torn last row is refused, so that no row is lost silently. Rows of the same episode with the
  * same outcome are kept once (the first input's, wall times may differ); with different outcomes
  * they are refused. What the output directory already holds counts as the first input, so shards
  * can be merged in as they arrive. An input directory is read under a shared lock ({@link
@@ -32,7 +32,7 @@ public final class Merge implements Closeable {
      * @param inputs the rows files read
      * @param rows the rows written
      * @param duplicates rows dropped as duplicates
-     * @param planned the experiences of the whole plan
+     * @param planned the episodes of the whole plan
      * @param rowsFile the merged rows file
      * @param outputs the other files written
      * @param all the rows written, sorted
@@ -46,7 +46,7 @@ public final class Merge implements Closeable {
          * @param inputs the rows files read
          * @param rows the rows written
          * @param duplicates rows dropped as duplicates
-         * @param planned the experiences of the whole plan
+         * @param planned the episodes of the whole plan
          * @param rowsFile the merged rows file
          * @param outputs the other files written
          * @param all the rows written, sorted
@@ -63,11 +63,11 @@ public final class Merge implements Closeable {
     private final Path outDir;
     private final DirectoryLock lock;
     private final List<Path> files;
-    private final Map<ExperienceKey, Row> rows;
+    private final Map<EpisodeKey, Row> rows;
     private final int duplicates;
 
     private Merge(Study study, Plan plan, Path outDir, DirectoryLock lock, List<Path> files,
-            Map<ExperienceKey, Row> rows, int duplicates) {
+            Map<EpisodeKey, Row> rows, int duplicates) {
         this.study = study;
         this.plan = plan;
         this.outDir = outDir;
@@ -91,7 +91,7 @@ public final class Merge implements Closeable {
      * @return the merge, ready to write; close it to release the output directory
      * @throws IOException if an input cannot be read
      * @throws IllegalArgumentException if there is no input, an input has no plan file, is of
-     *         another plan, has a torn or damaged row, two inputs disagree on an experience, or the
+     *         another plan, has a torn or damaged row, two inputs disagree on an episode, or the
      *         output directory is unusable or in use
      */
     public static Merge prepare(Function<String, Study> studies, Path outDir, List<Path> paths) throws IOException {
@@ -140,8 +140,8 @@ public final class Merge implements Closeable {
             }
             all.addAll(inputs.values());
             Plan merged = first.plan().withEpisodes(episodes).withShard(ShardSpec.WHOLE);
-            Map<ExperienceKey, Row> rows = new TreeMap<>();
-            Map<ExperienceKey, Path> origin = new TreeMap<>();
+            Map<EpisodeKey, Row> rows = new TreeMap<>();
+            Map<EpisodeKey, Path> origin = new TreeMap<>();
             int duplicates = 0;
             List<Path> files = new ArrayList<>();
             for (Input input : all) {
@@ -241,7 +241,7 @@ public final class Merge implements Closeable {
             writer.write(schema, all, file);
             outputs.add(file);
         }
-        return new Outcome(files, all.size(), duplicates, plan.allExperiences().size(), rowsFile, outputs, all);
+        return new Outcome(files, all.size(), duplicates, plan.allEpisodes().size(), rowsFile, outputs, all);
     }
 
     /** Releases the output directory. */

@@ -3,21 +3,21 @@ package io.github.cnl.experiment;
 import java.util.Objects;
 
 /**
- * One named result column of an experience: a count (written as an integer) or a real number
+ * One named result column of an episode: a count (written as an integer) or a real number
  * (written by {@link Double#toString(double)}), the most it can be, and whether it is a wall time,
  * which differs from run to run and is left out when two results are compared. Every value, of a
  * row just measured or of one read back from a file, is finite, at least 0 and at most its
- * {@code max}: a value no experience can give (an edited file's NaN, -7 or 1e308) is refused, so
- * that a summary never holds NaN or an infinite deviation. A metric that only some experiences
+ * {@code max}: a value no episode can give (an edited file's NaN, -7 or 1e308) is refused, so
+ * that a summary never holds NaN or an infinite deviation. A metric that only some episodes
  * measure (the solve rates in millimetres, for a robot's chain only) is {@code optional}: an
- * experience that does not measure it gives NaN, written as an empty field, and summaries are
- * over the experiences that measured it.
+ * episode that does not measure it gives NaN, written as an empty field, and summaries are
+ * over the episodes that measured it.
  *
  * @param name the column's name: lower case letters, digits and underscores
  * @param kind how its values are written
- * @param wallTime whether it measures time, so that equal experiences may differ in it
- * @param max the largest value an experience can give
- * @param optional whether an experience may leave it unmeasured (NaN, an empty field)
+ * @param wallTime whether it measures time, so that equal episodes may differ in it
+ * @param max the largest value an episode can give
+ * @param optional whether an episode may leave it unmeasured (NaN, an empty field)
  */
 public record Metric(String name, Kind kind, boolean wallTime, double max, boolean optional) {
 
@@ -45,8 +45,8 @@ public record Metric(String name, Kind kind, boolean wallTime, double max, boole
      * @param name the column's name: lower case letters, digits and underscores
      * @param kind how its values are written
      * @param wallTime whether it measures time
-     * @param max the largest value an experience can give, finite and &gt; 0
-     * @param optional whether an experience may leave it unmeasured
+     * @param max the largest value an episode can give, finite and &gt; 0
+     * @param optional whether an episode may leave it unmeasured
      * @throws IllegalArgumentException if the name is malformed or the bound not positive
      */
     public Metric {
@@ -100,7 +100,7 @@ public record Metric(String name, Kind kind, boolean wallTime, double max, boole
     }
 
     /**
-     * {@return this metric, left unmeasured (NaN, an empty field) by the experiences it does not concern}
+     * {@return this metric, left unmeasured (NaN, an empty field) by the episodes it does not concern}
      */
     public Metric optionally() {
         return new Metric(name, kind, wallTime, max, true);

@@ -30,42 +30,42 @@ public record Plan(Grid grid, SeedPlan seeds, ShardSpec shard) {
     public static final String SHARD = "shard";
 
     /**
-     * Checks that nothing is missing and that the plan holds at most {@link #MAX_EXPERIENCES}
-     * experiences.
+     * Checks that nothing is missing and that the plan holds at most {@link #MAX_EPISODES}
+     * episodes.
      *
      * @param grid the grid
      * @param seeds the base seed and the episodes per cell
      * @param shard the part to run, {@link ShardSpec#WHOLE} for all
-     * @throws IllegalArgumentException if it would hold more than {@link #MAX_EXPERIENCES} experiences
+     * @throws IllegalArgumentException if it would hold more than {@link #MAX_EPISODES} episodes
      */
     public Plan {
         Objects.requireNonNull(grid, "grid");
         Objects.requireNonNull(seeds, "seeds");
         Objects.requireNonNull(shard, "shard");
-        long experiences = (long) grid.cells().size() * seeds.episodes();
-        if (experiences > MAX_EXPERIENCES) {
+        long episodes = (long) grid.cells().size() * seeds.episodes();
+        if (episodes > MAX_EPISODES) {
             throw new IllegalArgumentException("--episodes " + seeds.episodes() + " over " + grid.cells().size()
-                    + " cells makes " + experiences + " experiences, more than the " + MAX_EXPERIENCES
+                    + " cells makes " + episodes + " episodes, more than the " + MAX_EPISODES
                     + " a plan may hold (each is planned in memory): ask for fewer");
         }
     }
 
-    /** The most experiences a plan may hold, its cells times its episodes: each is planned in memory. */
-    public static final int MAX_EXPERIENCES = 1_000_000;
+    /** The most episodes a plan may hold, its cells times its episodes: each is planned in memory. */
+    public static final int MAX_EPISODES = 1_000_000;
 
     /** {@return the study's schema} */
     public Schema schema() {
         return grid.schema();
     }
 
-    /** {@return every experience of the whole plan, sorted by cell then episode} */
-    public List<PlannedExperience> allExperiences() {
-        return seeds.experiences(grid.cells());
+    /** {@return every episode of the whole plan, sorted by cell then episode} */
+    public List<PlannedEpisode> allEpisodes() {
+        return seeds.episodes(grid.cells());
     }
 
-    /** {@return this shard's experiences, sorted by cell then episode} */
-    public List<PlannedExperience> experiences() {
-        return shard.select(allExperiences());
+    /** {@return this shard's episodes, sorted by cell then episode} */
+    public List<PlannedEpisode> episodes() {
+        return shard.select(allEpisodes());
     }
 
     /**

@@ -11,8 +11,8 @@ import java.util.function.LongSupplier;
  * place with a carriage return, at most five times a second, e.g.
  * {@code [#######.............]  35/100  35%  0:42 spent, ~1:18 left}. Off a terminal (a log file,
  * CI, a cluster job), one whole line every {@value #LINE_SECONDS} seconds and one at the end, e.g.
- * {@code sweep: 35/100 experiences (35%), 0.83/s, 0:42 spent, ~1:18 left}. Or nothing. Estimates
- * assume the experiences left take, on average, as long as those done.
+ * {@code sweep: 35/100 episodes (35%), 0.83/s, 0:42 spent, ~1:18 left}. Or nothing. Estimates
+ * assume the episodes left take, on average, as long as those done.
  */
 public final class Progress {
 
@@ -80,7 +80,7 @@ public final class Progress {
     /**
      * Starts counting.
      *
-     * @param count the number of experiences to run
+     * @param count the number of episodes to run
      * @throws IllegalArgumentException if count is negative
      */
     public synchronized void start(int count) {
@@ -96,7 +96,7 @@ public final class Progress {
         }
     }
 
-    /** Counts one finished experience and shows it if it is time to. */
+    /** Counts one finished episode and shows it if it is time to. */
     public synchronized void completed() {
         done++;
         long now = clock.getAsLong();
@@ -107,8 +107,8 @@ public final class Progress {
     }
 
     /**
-     * Shows the time spent while no experience finishes, if it is time to (a line every
-     * {@value #LINE_SECONDS} seconds, the bar once a second), so that a long experience is never
+     * Shows the time spent while no episode finishes, if it is time to (a line every
+     * {@value #LINE_SECONDS} seconds, the bar once a second), so that a long episode is never
      * silent.
      */
     public synchronized void tick() {
@@ -162,7 +162,7 @@ public final class Progress {
     private String logLine(long now) {
         double seconds = (now - startNanos) / 1e9;
         String rate = seconds > 0 ? String.format(Locale.ROOT, "%.2f/s", done / seconds) : "-/s";
-        return String.format(Locale.ROOT, "%s: %d/%d experiences (%d%%), %s, %s", label, done, total, percent(),
+        return String.format(Locale.ROOT, "%s: %d/%d episodes (%d%%), %s, %s", label, done, total, percent(),
                 rate, times(now));
     }
 

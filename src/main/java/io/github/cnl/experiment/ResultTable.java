@@ -15,9 +15,9 @@ public final class ResultTable {
     }
 
     /**
-     * One line per experience of one cell, then their mean and sample standard deviation.
+     * One line per episode of one cell, then their mean and sample standard deviation.
      *
-     * @param rows the experiences, at least one, all of one cell
+     * @param rows the episodes, at least one, all of one cell
      * @return the table
      * @throws IllegalArgumentException if rows is empty or mixes cells
      */

@@ -5,12 +5,12 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One line of a study's rows file: an experience's cell, episode, seed and metric values, in the
+ * One line of a study's rows file: an episode's cell, episode, seed and metric values, in the
  * order of its {@link Schema}. Numbers are written so that they read back exactly.
  *
  * @param cell the configuration
  * @param episode the episode number within the cell, from 0
- * @param seed the experience's seed
+ * @param seed the episode's seed
  * @param values one value per metric of the schema, in its order
  */
 public record Row(Cell cell, int episode, long seed, List<Double> values) {
@@ -20,7 +20,7 @@ public record Row(Cell cell, int episode, long seed, List<Double> values) {
      *
      * @param cell the configuration
      * @param episode the episode number within the cell, from 0
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param values one value per metric of the schema, in its order
      * @throws IllegalArgumentException if episode is negative, a value is missing or a count is
      *         not a whole number
@@ -42,14 +42,14 @@ public record Row(Cell cell, int episode, long seed, List<Double> values) {
     }
 
     /**
-     * The row of a finished experience.
+     * The row of a finished episode.
      *
-     * @param planned the experience as planned
+     * @param planned the episode as planned
      * @param measures what it measured: exactly the schema's metrics
      * @return the row
      * @throws IllegalArgumentException if a metric is missing or one is not the schema's
      */
-    public static Row of(PlannedExperience planned, Measures measures) {
+    public static Row of(PlannedEpisode planned, Measures measures) {
         List<Metric> metrics = planned.cell().schema().metrics();
         if (measures.values().size() != metrics.size()) {
             throw new IllegalArgumentException("expected the metrics " + names(metrics) + ", got "
@@ -67,8 +67,8 @@ public record Row(Cell cell, int episode, long seed, List<Double> values) {
     }
 
     /** {@return the cell and episode} */
-    public ExperienceKey key() {
-        return new ExperienceKey(cell, episode);
+    public EpisodeKey key() {
+        return new EpisodeKey(cell, episode);
     }
 
     /**
@@ -88,7 +88,7 @@ public record Row(Cell cell, int episode, long seed, List<Double> values) {
     }
 
     /**
-     * Whether two rows hold the same experience with the same outcome, wall times aside.
+     * Whether two rows hold the same episode with the same outcome, wall times aside.
      *
      * @param other another row
      * @return true if every column but the wall times is equal
@@ -110,7 +110,7 @@ public record Row(Cell cell, int episode, long seed, List<Double> values) {
     /**
      * {@return the first column whose value differs, wall times aside, as {@code name a vs b}}
      *
-     * @param other a row of the same experience
+     * @param other a row of the same episode
      */
     public String difference(Row other) {
         if (seed != other.seed) {

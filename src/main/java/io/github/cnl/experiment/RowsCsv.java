@@ -18,7 +18,7 @@ import java.util.TreeMap;
 
 /**
  * A study's rows file ({@code episodes.csv}, {@code compare.csv}): the header line
- * ({@link Schema#headerLine()}), then one line per finished experience, each ended by {@code \n}.
+ * ({@link Schema#headerLine()}), then one line per finished episode, each ended by {@code \n}.
  *
  * <p>While a plan runs, rows are appended as whole lines, each in one write, so that a killed run
  * leaves at most one unterminated line, at the end: {@link #read} reports it as a torn last row
@@ -65,7 +65,7 @@ final class RowsCsv {
      * @return its rows
      * @throws IOException if the file cannot be read
      * @throws IllegalArgumentException naming the file and line if the header is not the schema's, a
-     *         complete line is malformed or not of the plan, or two lines hold the same experience
+     *         complete line is malformed or not of the plan, or two lines hold the same episode
      *         with different outcomes
      */
     public static Contents read(Path file, Plan plan) throws IOException {
@@ -89,7 +89,7 @@ final class RowsCsv {
             throw new IllegalArgumentException(file + " is not a " + plan.schema().name()
                     + " rows file: its first line is not the header " + header);
         }
-        Map<ExperienceKey, Row> rows = new TreeMap<>();
+        Map<EpisodeKey, Row> rows = new TreeMap<>();
         for (int n = 1; n < lines.length; n++) {
             Row row;
             try {
@@ -168,7 +168,7 @@ final class RowsCsv {
      * @throws IllegalArgumentException if two rows have the same key
      */
     public static List<Row> sorted(Collection<Row> rows) {
-        Map<ExperienceKey, Row> sorted = new TreeMap<>();
+        Map<EpisodeKey, Row> sorted = new TreeMap<>();
         for (Row row : rows) {
             if (sorted.put(row.key(), row) != null) {
                 throw new IllegalArgumentException("two rows hold " + row.key());

@@ -31,9 +31,9 @@ public record Schema(String name, String rowsFile, List<Axis<?>> columns, List<A
     /** Every cell of a grid's product stands for itself. */
     public static final UnaryOperator<Cell> EVERY_CELL = c -> c;
 
-    /** The column after the axes: the experience's number within its cell, from 0. */
+    /** The column after the axes: the episode's number within its cell, from 0. */
     public static final String EPISODE = "episode";
-    /** The column after the episode: the experience's seed. */
+    /** The column after the episode: the episode's seed. */
     public static final String SEED = "seed";
 
     /**

@@ -6,7 +6,7 @@ import java.util.Collection;
 import java.util.List;
 
 /**
- * How many experiences each cell gets and the seed of each:
+ * How many episodes each cell gets and the seed of each:
  * {@code SeededRandom.derive(baseSeed, h, episode)}, where {@code h} is the first 64 bits of the
  * SHA-256 of the cell's {@linkplain Cell#seedText() seed text}: {@code name=value} for every seed
  * axis whose value differs from its default, sorted by name. So a seed depends on the base seed,
@@ -16,7 +16,7 @@ import java.util.List;
  * an axis later reseeds nothing).
  *
  * @param baseSeed the plan's seed
- * @param episodes experiences per cell, at least 1
+ * @param episodes episodes per cell, at least 1
  */
 public record SeedPlan(long baseSeed, int episodes) {
 
@@ -27,7 +27,7 @@ public record SeedPlan(long baseSeed, int episodes) {
      * Validates the plan.
      *
      * @param baseSeed the plan's seed
-     * @param episodes experiences per cell, at least 1
+     * @param episodes episodes per cell, at least 1
      * @throws IllegalArgumentException if episodes &lt; 1
      */
     public SeedPlan {
@@ -37,7 +37,7 @@ public record SeedPlan(long baseSeed, int episodes) {
     }
 
     /**
-     * The seed of one experience.
+     * The seed of one episode.
      *
      * @param cell the cell
      * @param episode the episode number, from 0
@@ -48,17 +48,17 @@ public record SeedPlan(long baseSeed, int episodes) {
     }
 
     /**
-     * Every experience of the given cells: episodes 0 to episodes - 1 of each.
+     * Every episode of the given cells: episodes 0 to episodes - 1 of each.
      *
      * @param cells the cells
-     * @return the experiences, sorted by cell then episode, without repeated cells
+     * @return the episodes, sorted by cell then episode, without repeated cells
      */
-    public List<PlannedExperience> experiences(Collection<Cell> cells) {
-        List<PlannedExperience> all = new ArrayList<>();
+    public List<PlannedEpisode> episodes(Collection<Cell> cells) {
+        List<PlannedEpisode> all = new ArrayList<>();
         for (Cell cell : cells.stream().distinct().sorted().toList()) {
             long h = cell.seedHash();
             for (int e = 0; e < episodes; e++) {
-                all.add(new PlannedExperience(new ExperienceKey(cell, e), SeededRandom.derive(baseSeed, h, e)));
+                all.add(new PlannedEpisode(new EpisodeKey(cell, e), SeededRandom.derive(baseSeed, h, e)));
             }
         }
         return List.copyOf(all);

@@ -5,9 +5,9 @@ import java.util.List;
 
 /**
  * One of N parts of a sweep, for a cluster array job: part {@code index} (1 to N) holds the
- * experiences at positions index - 1, index - 1 + N, index - 1 + 2N, ... of the sorted list of
+ * episodes at positions index - 1, index - 1 + N, index - 1 + 2N, ... of the sorted list of
  * (cell, episode). Dealing them out in turn spreads cheap and costly cells over all parts; the N
- * parts are disjoint and together hold every experience.
+ * parts are disjoint and together hold every episode.
  *
  * @param index the part, from 1 to count
  * @param count the number of parts, at least 1

@@ -6,21 +6,21 @@ import java.util.Objects;
 
 /**
  * One kind of experiment run by the engine: the shape of its rows, the function that runs one
- * experience, and the files written from all rows at the end. A sweep of the arm study and a
+ * episode, and the files written from all rows at the end. A sweep of the arm study and a
  * comparison of inverse models are two studies ({@code ArmStudies}, in {@code io.github.cnl.studies}); both run through
  * {@link Sweep}, resumable, sharded and parallel alike.
  *
  * @param schema the rows' shape
- * @param function runs one experience
+ * @param function runs one episode
  * @param outputs the files written from all rows, beside the rows file
  */
-public record Study(Schema schema, ExperienceFunction function, List<ResultWriter> outputs) {
+public record Study(Schema schema, EpisodeFunction function, List<ResultWriter> outputs) {
 
     /**
      * Copies the outputs.
      *
      * @param schema the rows' shape
-     * @param function runs one experience
+     * @param function runs one episode
      * @param outputs the files written from all rows, beside the rows file
      * @throws IllegalArgumentException if two files have the same name
      */

@@ -15,7 +15,7 @@ import java.util.TreeMap;
  * A plan of a study run into an output directory, resumable: the engine of {@code sweep},
  * {@code compare}, {@code reproduce} and {@code demo}. {@link #prepare} checks the directory,
  * creates it if needed, locks it ({@link DirectoryLock}) and reads what it holds, running nothing;
- * {@link #run} runs only the experiences still missing, appending each row to the rows file as it
+ * {@link #run} runs only the episodes still missing, appending each row to the rows file as it
  * finishes, then rewrites that file sorted and writes the study's outputs from all its rows.
  *
  * <p>What a directory may hold: the rows of one plan ({@link PlanFile}), or nothing
@@ -25,7 +25,7 @@ import java.util.TreeMap;
  * anything runs; only the number of episodes may differ. With more episodes than before, the
  * missing ones run; with fewer, the rows beyond are kept and said so, and the outputs (the
  * summary) cover every row of the rows file, so that the two files always agree. A torn last row,
- * left by a killed run, is dropped and its experience runs again, and said so; a damaged row
+ * left by a killed run, is dropped and its episode runs again, and said so; a damaged row
  * anywhere else is refused with its line number.
  */
 public final class Sweep implements Closeable {
@@ -33,7 +33,7 @@ public final class Sweep implements Closeable {
     /**
      * What a finished run did.
      *
-     * @param requested experiences requested (in this shard)
+     * @param requested episodes requested (in this shard)
      * @param reused of those, how many were already in the file
      * @param ran how many were run now
      * @param rowsFile the rows file
@@ -45,7 +45,7 @@ public final class Sweep implements Closeable {
         /**
          * Copies the lists.
          *
-         * @param requested experiences requested (in this shard)
+         * @param requested episodes requested (in this shard)
          * @param reused of those, how many were already in the file
          * @param ran how many were run now
          * @param rowsFile the rows file
@@ -63,14 +63,14 @@ public final class Sweep implements Closeable {
     private final Path dir;
     private final DirectoryLock lock;
     private final RowsCsv.Contents existing;
-    private final Map<ExperienceKey, Row> rows = new TreeMap<>();
-    private final List<PlannedExperience> requested;
-    private final List<PlannedExperience> missing;
+    private final Map<EpisodeKey, Row> rows = new TreeMap<>();
+    private final List<PlannedEpisode> requested;
+    private final List<PlannedEpisode> missing;
     private final List<String> notes;
     private boolean ran;
 
     private Sweep(Study study, Plan plan, Path dir, DirectoryLock lock, RowsCsv.Contents existing,
-            List<PlannedExperience> requested, List<String> notes) {
+            List<PlannedEpisode> requested, List<String> notes) {
         this.study = study;
         this.plan = plan;
         this.dir = dir;
@@ -103,8 +103,8 @@ public final class Sweep implements Closeable {
             throw new IllegalArgumentException("the plan is of study " + plan.schema().name() + ", not "
                     + study.schema().name());
         }
-        List<PlannedExperience> requested = plan.experiences();
-        requested.stream().map(PlannedExperience::cell).distinct().forEach(study.function()::check);
+        List<PlannedEpisode> requested = plan.episodes();
+        requested.stream().map(PlannedEpisode::cell).distinct().forEach(study.function()::check);
         StudyDirectory.check(dir, study.schema()); // before the lock file is made, again under the lock
         OutputDirectory out = OutputDirectory.prepare(dir, study.fileNames());
         DirectoryLock lock = DirectoryLock.claim(out);
@@ -155,7 +155,7 @@ public final class Sweep implements Closeable {
         Path rowsFile = dir.resolve(study.schema().rowsFile());
         if (existing.tornLine() > 0) {
             notes.add("repaired " + rowsFile + ": its last line (line " + existing.tornLine()
-                    + ") was cut off by an interrupted run; it is dropped and its experience runs again");
+                    + ") was cut off by an interrupted run; it is dropped and its episode runs again");
         }
         int episodes = plan.seeds().episodes();
         long beyond = existing.rows().stream().filter(r -> r.episode() >= episodes).count();
@@ -168,13 +168,13 @@ public final class Sweep implements Closeable {
         return notes;
     }
 
-    /** {@return the requested experiences, sorted} */
-    public List<PlannedExperience> requested() {
+    /** {@return the requested episodes, sorted} */
+    public List<PlannedEpisode> requested() {
         return requested;
     }
 
-    /** {@return the requested experiences not yet in the file, sorted} */
-    public List<PlannedExperience> missing() {
+    /** {@return the requested episodes not yet in the file, sorted} */
+    public List<PlannedEpisode> missing() {
         return missing;
     }
 
@@ -189,14 +189,14 @@ public final class Sweep implements Closeable {
     }
 
     /**
-     * Runs the missing experiences and writes every file; call once.
+     * Runs the missing episodes and writes every file; call once.
      *
      * @param threads pool size
-     * @param progress counts finished experiences
+     * @param progress counts finished episodes
      * @return what was done
      * @throws IOException if a file cannot be written
-     * @throws InterruptedException if interrupted while waiting for experiences
-     * @throws ExperienceFailure if an experience fails (the rows finished before stay in the file)
+     * @throws InterruptedException if interrupted while waiting for episodes
+     * @throws EpisodeFailure if an episode fails (the rows finished before stay in the file)
      * @throws IllegalStateException if called twice
      */
     public Outcome run(int threads, Progress progress) throws IOException, InterruptedException {

@@ -15,10 +15,10 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * Runs experiences of a study on a fixed pool of threads and hands each finished row to one sink,
+ * Runs episodes of a study on a fixed pool of threads and hands each finished row to one sink,
  * always from the calling thread, in the order they finish; while none finishes, the progress
- * ticks every second ({@link Progress#tick()}). If an experience fails, the others are cancelled
- * and an {@link ExperienceFailure} is thrown; the rows handed over until then stay handed over.
+ * ticks every second ({@link Progress#tick()}). If an episode fails, the others are cancelled
+ * and an {@link EpisodeFailure} is thrown; the rows handed over until then stay handed over.
  */
 public final class SweepRunner {
 
@@ -28,23 +28,23 @@ public final class SweepRunner {
         /**
          * Takes one finished row.
          *
-         * @param row a finished experience
+         * @param row a finished episode
          * @throws IOException if the row cannot be stored
          */
         void accept(Row row) throws IOException;
     }
 
-    private final ExperienceFunction function;
+    private final EpisodeFunction function;
     private final int threads;
 
     /**
      * A runner of {@code function} on a pool of {@code threads} threads.
      *
-     * @param function runs one experience
+     * @param function runs one episode
      * @param threads pool size, at least 1
      * @throws IllegalArgumentException if threads &lt; 1
      */
-    public SweepRunner(ExperienceFunction function, int threads) {
+    public SweepRunner(EpisodeFunction function, int threads) {
         this.function = Objects.requireNonNull(function, "function");
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be >= 1, got " + threads);
@@ -53,32 +53,32 @@ public final class SweepRunner {
     }
 
     /**
-     * Runs the experiences.
+     * Runs the episodes.
      *
-     * @param experiences what to run, submitted in this order
+     * @param episodes what to run, submitted in this order
      * @param sink receives each finished row
      * @param progress counts them
      * @throws IOException if the sink fails
-     * @throws ExperienceFailure if an experience fails
+     * @throws EpisodeFailure if an episode fails
      * @throws InterruptedException if the calling thread is interrupted while waiting
      */
-    public void run(List<PlannedExperience> experiences, RowSink sink, Progress progress)
+    public void run(List<PlannedEpisode> episodes, RowSink sink, Progress progress)
             throws IOException, InterruptedException {
-        progress.start(experiences.size());
-        if (experiences.isEmpty()) {
+        progress.start(episodes.size());
+        if (episodes.isEmpty()) {
             progress.finish();
             return;
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, experiences.size()), daemons());
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, episodes.size()), daemons());
         try {
             CompletionService<Row> done = new ExecutorCompletionService<>(pool);
-            List<PlannedExperience> order = new ArrayList<>(experiences);
-            for (PlannedExperience planned : order) {
+            List<PlannedEpisode> order = new ArrayList<>(episodes);
+            for (PlannedEpisode planned : order) {
                 done.submit(() -> {
                     try {
                         return Row.of(planned, function.run(planned.cell(), planned.seed()));
                     } catch (RuntimeException | Error e) {
-                        throw new ExperienceFailure(planned, e);
+                        throw new EpisodeFailure(planned, e);
                     }
                 });
             }
@@ -92,7 +92,7 @@ public final class SweepRunner {
                     row = next.get();
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
-                    throw cause instanceof ExperienceFailure f ? f : new IllegalStateException(cause);
+                    throw cause instanceof EpisodeFailure f ? f : new IllegalStateException(cause);
                 }
                 sink.accept(row);
                 progress.completed();

@@ -1,7 +1,7 @@
 /**
- * The experiment engine, generic over what an experience runs. An experience is a {@code Cell}
+ * The experiment engine, generic over what an episode runs. An episode is a {@code Cell}
  * (a value for every named {@code Axis} of a study's {@code Schema}) and a seed, run by the study's
- * {@code ExperienceFunction}, which returns named {@code Measures}. A {@code Grid} crosses lists of
+ * {@code EpisodeFunction}, which returns named {@code Measures}. A {@code Grid} crosses lists of
  * values; a {@code Plan} adds the {@code SeedPlan} and the {@code ShardSpec}; {@code Sweep} runs it
  * into a locked output directory, resumable and parallel ({@code SweepRunner}), and {@code Merge}
  * joins shards. The rows go to a {@code RowsCsv} file, the plan to a {@code PlanFile}, and the
@@ -9,9 +9,9 @@
  * the end. Every output path goes through {@code OutputPaths} and {@code StudyDirectory}: nothing is
  * written through a link, into an input or into a directory another command made.
  *
- * <p>An experience's seed derives from the base seed, its number and the values of the seed axes
+ * <p>An episode's seed derives from the base seed, its number and the values of the seed axes
  * that differ from their defaults only, so that a plan's files are the same whatever the thread
- * count, the order of the lists or the order in which experiences finish (wall-time columns aside),
+ * count, the order of the lists or the order in which episodes finish (wall-time columns aside),
  * and adding an axis later reseeds nothing.
  *
  * <p>The studies of the arms are in {@link io.github.cnl.studies}, the command line in

@@ -124,7 +124,7 @@ final class AttemptsFigure {
         counts.forEach(k -> ticks.add((double) k));
         String protocolText = protocol.describe(train);
         String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
-                + ComparisonFigure.experiences(fewest, most)
+                + ComparisonFigure.episodes(fewest, most)
                 + "\nclosed loop: every attempt executed and its landing learnt"
                 + (openLoop ? "; markers at 0: the methods that do not execute" : "");
         return Drawing.render(data, keys.stream().map(k -> methods.indexOf(k.method())).toList(),

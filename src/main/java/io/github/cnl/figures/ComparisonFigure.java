@@ -21,8 +21,8 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
 /**
  * A comparison's {@code compare.csv} as a picture ({@code compare.png}): the mean goal error in %
  * of the reach diameter against the number of joints, one line per method under a human label
- * (the CSV keeps its code names), error bars of one sample standard deviation of the experiences'
- * mean errors, and a subtitle saying how many experiences each point averages. The CSV is read by
+ * (the CSV keeps its code names), error bars of one sample standard deviation of the episodes'
+ * mean errors, and a subtitle saying how many episodes each point averages. The CSV is read by
  * header name; it needs the columns {@code method}, {@code joints}, {@code episode} and
  * {@code mean_error} (a fraction), and when it has a column {@code attempts}, rows with attempts
  * &gt; 0 are drawn as one line per method and number of attempts. When it has a column
@@ -166,17 +166,17 @@ final class ComparisonFigure {
     }
 
     /**
-     * @param fewest the fewest experiences of a point
-     * @param most the most experiences of a point
-     * @return "mean ± std over 15 experiences per point"
+     * @param fewest the fewest episodes of a point
+     * @param most the most episodes of a point
+     * @return "mean ± std over 15 episodes per point"
      */
-    static String experiences(int fewest, int most) {
+    static String episodes(int fewest, int most) {
         String count = fewest == most ? Integer.toString(most) : fewest + " to " + most;
-        return "mean \u00b1 std over " + count + (most == 1 ? " experience" : " experiences") + " per point";
+        return "mean \u00b1 std over " + count + (most == 1 ? " episode" : " episodes") + " per point";
     }
 
     private static String subtitle(int fewest, int most) {
-        return experiences(fewest, most) + "; every method learns the same postures and answers the same goals";
+        return episodes(fewest, most) + "; every method learns the same postures and answers the same goals";
     }
 
     /**

@@ -14,8 +14,8 @@ import java.util.TreeSet;
  * @param attempts executions per goal: 0 for the methods that do not execute (and for a file
  *     without an {@code attempts} column), k &ge; 1 for the closed loop after k attempts
  * @param train the learning situations, or 0 for a file without a {@code train} column
- * @param errorPercent the experience's mean goal error, in % of the reach diameter
- * @param solved1mm the experience's share of goals solved within 1 mm, in [0, 1], or NaN when it
+ * @param errorPercent the episode's mean goal error, in % of the reach diameter
+ * @param solved1mm the episode's share of goals solved within 1 mm, in [0, 1], or NaN when it
  *     was not measured (an arm in length units: an empty field, or a file without a
  *     {@code solved_1mm} column)
  */

@@ -30,7 +30,7 @@ import java.util.TreeSet;
  * </ul>
  * Figures 6 to 9 have a logarithmic x axis of 1 + x, since their points span decades; their titles
  * name the arms actually drawn. Goal errors are drawn in % of the reach diameter 2L (the CSV files
- * hold fractions). Error bars are one sample standard deviation over the cell's experiences.
+ * hold fractions). Error bars are one sample standard deviation over the cell's episodes.
  */
 public final class PaperFigures {
 
@@ -138,7 +138,7 @@ public final class PaperFigures {
     private static Spec endogenous(String file, double... joints) {
         return new Spec(file, cells(joints), at3Percent("endogenous_kept", joints)
                 .title("Goal error against endogenous learning situations, " + SweepFigure.SERIES_PLACEHOLDER)
-                .xLabel("mean endogenous learning situations kept per experience")
+                .xLabel("mean endogenous learning situations kept per episode")
                 .build());
     }
 

@@ -26,7 +26,7 @@ import org.jfree.data.xy.YIntervalSeriesCollection;
  * learning-situation count (x = its attempts, 1, 2, 5 ...), one colour per count; the methods that
  * do not execute (attempts 0: nearest neighbour, the open-loop Jacobian, damped least squares, the
  * learners) are markers at x = 0 in the same colours, one marker shape per method, each method a
- * group of its own so that no two markers share a place. Points are the mean over the experiences
+ * group of its own so that no two markers share a place. Points are the mean over the episodes
  * with error bars of one sample standard deviation (cut at 0 and 100 %). Drawn from the rows whose
  * {@code solved_1mm} was measured (a robot's chain; the arms in length units leave it empty).
  */
@@ -61,7 +61,7 @@ final class SolvedFigure {
      *
      * @param attempts the executions per goal, 0 for a method that does not execute
      * @param x where it is drawn: k, or a place near 0 for a method that does not execute
-     * @param percent the mean and standard deviation of the experiences' shares solved, in %
+     * @param percent the mean and standard deviation of the episodes' shares solved, in %
      */
     record Point(int attempts, double x, Spread percent) {
     }
@@ -173,7 +173,7 @@ final class SolvedFigure {
         ComparisonRow.attemptCounts(measured).forEach(k -> ticks.add((double) k));
         String protocolText = protocol.describe(0);
         String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
-                + ComparisonFigure.experiences(fewest, most)
+                + ComparisonFigure.episodes(fewest, most)
                 + "\nclosed loop: every attempt executed and its landing learnt"
                 + (openLoop ? "; markers at 0: the methods that do not execute" : "");
         return Drawing.render(data, series.stream().map(s -> methods.indexOf(s.method())).toList(),

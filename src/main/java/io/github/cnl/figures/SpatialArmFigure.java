@@ -2,7 +2,7 @@ package io.github.cnl.figures;
 
 import io.github.cnl.persist.AtomicFile;
 import io.github.cnl.tasks.Answer;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.SpatialArm;
 import io.github.cnl.tasks.arm.SpatialReach;
@@ -51,10 +51,10 @@ import org.jfree.data.xy.XYSeriesCollection;
  * length of the line is the goal error), and a few answered postures drawn as the polyline of
  * their joints, each with its goal in the same colour.
  *
- * <p>It takes plain numbers; {@link #of(ArmTask, ExperienceTrace, int, String)} fills it from an
- * experience of the spatial arm task:
+ * <p>It takes plain numbers; {@link #of(ArmTask, EpisodeTrace, int, String)} fills it from an
+ * episode of the spatial arm task:
  * <pre>{@code
- * ExperienceTrace trace = new Experience(config, ArmTask.spatial(6), Protocol.paper(), 1).trace();
+ * EpisodeTrace trace = new Episode(config, ArmTask.spatial(6), Protocol.paper(), 1).trace();
  * SpatialArmFigure.of(task, trace, 6, "k_N = 0").build().write(Path.of("spatial-arm.png"));
  * }</pre>
  */
@@ -130,19 +130,19 @@ public final class SpatialArmFigure {
     }
 
     /**
-     * A builder filled from an experience of a spatial arm task: the outline of its reachable
+     * A builder filled from an episode of a spatial arm task: the outline of its reachable
      * volume, the end points of the exploration, every goal with where the answer put the end
      * effector, the first {@code postures} answered postures, a title naming the arm and a subtitle
      * with the mean goal error.
      *
-     * @param task the spatial arm task of the experience
-     * @param trace the experience in detail ({@link io.github.cnl.tasks.Experience#trace()})
+     * @param task the spatial arm task of the episode
+     * @param trace the episode in detail ({@link io.github.cnl.tasks.Episode#trace()})
      * @param postures how many answered postures to draw, in [0, 12]
      * @param settings a few words on the learner's settings for the subtitle (say "k_N = 0"), or ""
      * @return the builder
      * @throws IllegalArgumentException if the task is not a spatial arm or {@code postures} is out of range
      */
-    public static Builder of(ArmTask task, ExperienceTrace trace, int postures, String settings) {
+    public static Builder of(ArmTask task, EpisodeTrace trace, int postures, String settings) {
         Objects.requireNonNull(task, "task");
         Objects.requireNonNull(trace, "trace");
         Objects.requireNonNull(settings, "settings");

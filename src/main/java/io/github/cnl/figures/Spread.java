@@ -3,7 +3,7 @@ package io.github.cnl.figures;
 import java.util.List;
 
 /**
- * The mean and sample standard deviation of a point's values (the experiences' mean errors).
+ * The mean and sample standard deviation of a point's values (the episodes' mean errors).
  *
  * @param mean the mean
  * @param std the sample standard deviation, 0 for a single value

@@ -286,8 +286,8 @@ final class SweepFigure {
         }
         int fewest = cells.stream().mapToInt(SweepCells.Cell::episodes).min().orElse(0);
         int most = cells.stream().mapToInt(SweepCells.Cell::episodes).max().orElse(0);
-        String experiences = fewest == most ? Integer.toString(most) : fewest + " to " + most;
-        text.add("mean \u00b1 std over " + experiences + (most == 1 ? " experience" : " experiences"));
+        String episodes = fewest == most ? Integer.toString(most) : fewest + " to " + most;
+        text.add("mean \u00b1 std over " + episodes + (most == 1 ? " episode" : " episodes"));
         for (String column : filters.keySet().stream().sorted().toList()) {
             if (column.equals(series) || column.equals(x)) {
                 continue;
@@ -461,7 +461,7 @@ final class SweepFigure {
         }
 
         /**
-         * @param text the line under the title; by default the protocol (cycles, experiences, filters)
+         * @param text the line under the title; by default the protocol (cycles, episodes, filters)
          * @return this builder
          */
         public Builder subtitle(String text) {

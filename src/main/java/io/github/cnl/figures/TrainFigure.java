@@ -109,7 +109,7 @@ final class TrainFigure {
         }
         String protocolText = protocol.describe(0);
         String subtitle = (protocolText.isEmpty() ? "" : protocolText + "; ")
-                + ComparisonFigure.experiences(fewest, most)
+                + ComparisonFigure.episodes(fewest, most)
                 + "\nthe same goals for every method; a smaller training set is the start of a larger one";
         double[] trains = ComparisonRow.trains(rows).stream().mapToDouble(Double::doubleValue).toArray();
         return Drawing.render(panels, colours, keys.stream().map(ComparisonFigure.Line::label).toList(), joints,

@@ -2,7 +2,7 @@ package io.github.cnl.studies;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.GoalError;
@@ -13,11 +13,11 @@ import io.github.cnl.tasks.arm.Point2;
 import java.util.Objects;
 
 /**
- * The data of one experience of a comparison, the same for every {@link AnswerMethod}: the arm, the
+ * The data of one episode of a comparison, the same for every {@link AnswerMethod}: the arm, the
  * training postures with their end points and the goals, as {@code double[]} of the arm's joints and
- * task dimensions, drawn from the experience's seed by the streams every study uses (the postures from
+ * task dimensions, drawn from the episode's seed by the streams every study uses (the postures from
  * {@code derive(seed, 1)}, the goals from {@code derive(seed, 2)}): for the planar arm those of
- * {@link ComparisonExperience}, for another task those of {@link Experience}. A goal's error is the
+ * {@link ComparisonEpisode}, for another task those of {@link Episode}. A goal's error is the
  * distance from the goal to the end point of the posture answered over the reach's diameter.
  */
 public final class AnswerData {
@@ -27,11 +27,11 @@ public final class AnswerData {
     private final double[][] postures;
     private final double[][] ends;
     private final double[][] goals;
-    private final ComparisonExperience planar;
+    private final ComparisonEpisode planar;
     private final KinematicTask task;
 
     private AnswerData(long seed, ArmKinematics arm, double[][] postures, double[][] ends, double[][] goals,
-            ComparisonExperience planar, KinematicTask task) {
+            ComparisonEpisode planar, KinematicTask task) {
         this.seed = seed;
         this.arm = arm;
         this.postures = postures;
@@ -47,13 +47,13 @@ public final class AnswerData {
      * goals.
      *
      * @param cell a comparison's cell
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @return the data
      * @throws IllegalArgumentException if the cell does not make a task
      */
     static AnswerData of(Cell cell, long seed) {
         if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR) {
-            ComparisonExperience e = ComparisonExperience.of(cell, seed);
+            ComparisonEpisode e = ComparisonEpisode.of(cell, seed);
             PlanarArm arm = e.arm();
             double[][] postures = new double[e.training().size()][];
             double[][] ends = new double[postures.length][];
@@ -71,14 +71,14 @@ public final class AnswerData {
         KinematicTask task = ArmStudies.kinematicTask(cell);
         ArmKinematics arm = task.arm();
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
-                Experience.EXPLORATION_STREAM)));
+                Episode.EXPLORATION_STREAM)));
         double[][] postures = new double[cell.get(ArmAxes.TRAIN)][];
         double[][] ends = new double[postures.length][];
         for (int i = 0; i < postures.length; i++) {
             postures[i] = exploration.next();
             ends[i] = arm.position(postures[i]);
         }
-        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
+        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Episode.GOAL_STREAM)));
         double[][] goals = new double[cell.get(ArmAxes.EXPLOIT)][];
         for (int g = 0; g < goals.length; g++) {
             goals[g] = goalSource.next();
@@ -86,7 +86,7 @@ public final class AnswerData {
         return new AnswerData(seed, arm, postures, ends, goals, null, task);
     }
 
-    /** {@return the experience's seed: a method with randomness of its own derives its streams from it} */
+    /** {@return the episode's seed: a method with randomness of its own derives its streams from it} */
     public long seed() {
         return seed;
     }
@@ -154,8 +154,8 @@ public final class AnswerData {
         return KinematicDampedLeastSquares.distance(goals[g], arm.position(posture)) / task.errorScale();
     }
 
-    /** {@return the planar arm's experience, or null for another task} */
-    ComparisonExperience planar() {
+    /** {@return the planar arm's episode, or null for another task} */
+    ComparisonEpisode planar() {
         return planar;
     }
 

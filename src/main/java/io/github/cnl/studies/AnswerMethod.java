@@ -6,7 +6,7 @@ import java.util.List;
 /**
  * How a comparison's query is answered from what was learnt: one method of {@code compare}, a value
  * of the comparison's method axis ({@link AnswerMethods#axis()}). A method learns the postures of an
- * experience and answers its goals, both given as {@code double[]} of the task's dimensions
+ * episode and answers its goals, both given as {@code double[]} of the task's dimensions
  * ({@link AnswerData}) over any arm, so that a new kinematic chain needs no change here. A new method
  * is one implementation and one {@link AnswerMethods.Builder#register} line.
  */
@@ -39,12 +39,12 @@ public interface AnswerMethod {
     }
 
     /**
-     * Learns the experience's postures and answers every goal. The methods of one experience share its
+     * Learns the episode's postures and answers every goal. The methods of one episode share its
      * seed (the method does not enter it), so they see the same postures and goals; a method with
      * randomness of its own derives its stream from {@link AnswerData#seed()}.
      *
      * @param cell the comparison's cell: the learners read ρ, ε, w_endo and the best k_N from it
-     * @param data the experience's postures and goals
+     * @param data the episode's postures and goals
      * @return every goal's error, a share of the reach's diameter, with the two times
      * @throws IllegalArgumentException if the method cannot run on the cell's task
      */

@@ -3,7 +3,7 @@ package io.github.cnl.studies;
 import java.util.Objects;
 
 /**
- * What a method's answers to one experience's goals scored ({@link AnswerMethod#evaluate}).
+ * What a method's answers to one episode's goals scored ({@link AnswerMethod#evaluate}).
  *
  * @param errors every goal's error in the order of the goals, a share of the reach's diameter
  *     ({@link AnswerData#error})

@@ -15,7 +15,7 @@ import java.util.Locale;
 /**
  * The axes of the arm studies, defaults the paper's. Only the arm's own axes ({@link #JOINTS},
  * {@link #ARM_LENGTH}) enter the seed: cells that differ in a learner parameter, a protocol count,
- * the goal sampling or the method share their experiences' postures and goals, so that comparing
+ * the goal sampling or the method share their episodes' postures and goals, so that comparing
  * them is a paired comparison. The {@link #TASK} enters the seed too, but only when it is not its
  * default (planar), so the planar study keeps its seeds.
  */
@@ -137,7 +137,7 @@ public final class ArmAxes {
     }
 
     /**
-     * The learner options beyond the paper's parameters (those of {@link ExperienceParameters}), in their
+     * The learner options beyond the paper's parameters (those of {@link EpisodeParameters}), in their
      * columns' order: the settings of every study, set on each of its learners, written in each row. A cell
      * at all their defaults runs the paper's learner.
      */

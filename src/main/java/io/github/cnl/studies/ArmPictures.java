@@ -17,7 +17,7 @@ import java.util.Locale;
 import java.util.Objects;
 
 /**
- * Pictures of one learnt arm: runs one experience in detail and draws the exploration's end points
+ * Pictures of one learnt arm: runs one episode in detail and draws the exploration's end points
  * (the paper's Fig. 4), the contexts' (x, y) ranges and a few goals with the postures reached; the
  * contexts projected onto (x, y) coloured by confidence (the paper's Figs. 1-2); and the contexts as
  * a CSV table.
@@ -48,24 +48,24 @@ public final class ArmPictures {
      * {@return the files written: {@code prefix-arm.png}, {@code prefix-contexts-xy.png},
      *     {@code prefix-contexts.csv}}
      *
-     * @param parameters the experience to run and draw
+     * @param parameters the episode to run and draw
      * @param dir the directory to write into (created if needed)
      * @param prefix the files' name prefix
      * @throws IOException if a file cannot be written
      */
-    public static List<Path> write(ExperienceParameters parameters, Path dir, String prefix) throws IOException {
+    public static List<Path> write(EpisodeParameters parameters, Path dir, String prefix) throws IOException {
         return write(picture(parameters), dir, prefix);
     }
 
     /**
-     * Runs one experience in detail for its picture.
+     * Runs one episode in detail for its picture.
      *
-     * @param parameters the experience to run
+     * @param parameters the episode to run
      * @return what its picture shows
      */
-    public static Picture picture(ExperienceParameters parameters) {
+    public static Picture picture(EpisodeParameters parameters) {
         Objects.requireNonNull(parameters, "parameters");
-        ExperienceRun run = LearningExperience.runDetailed(parameters);
+        EpisodeRun run = LearningEpisode.runDetailed(parameters);
         return new Picture(run.arm(), run.learner().snapshot(), run.trainingEndPoints(), run.goals(),
                 run.reachedPostures(), subtitle(run.arm().joints(), parameters.precisionRange(),
                         parameters.neighborhoodMultiplier(), parameters.trainingCycles(), run.result().meanError()));
@@ -104,7 +104,7 @@ public final class ArmPictures {
      * @param precision ρ
      * @param neighborhood k_N
      * @param postures the learning situations
-     * @param meanError the experience's mean goal error, a fraction of the reach diameter
+     * @param meanError the episode's mean goal error, a fraction of the reach diameter
      * @return e.g. {@code 3 joints, ρ = 0.03, k_N = 8.0, 1000 postures; mean goal error 1.23 % of the reach diameter 2L}
      */
     public static String subtitle(int joints, double precision, double neighborhood, int postures, double meanError) {

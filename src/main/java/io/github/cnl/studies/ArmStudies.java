@@ -4,7 +4,7 @@ import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.experiment.Axis;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.Merge;
@@ -20,9 +20,9 @@ import io.github.cnl.experiment.SummaryCsv;
 import io.github.cnl.experiment.Sweep;
 import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherModel;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceOutcome;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeOutcome;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.ArmTask;
@@ -92,7 +92,7 @@ public final class ArmStudies {
     /** The closed loop's attempt counts a comparison writes by default. */
     public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
 
-    /** Experiences per cell in the paper. */
+    /** Episodes per cell in the paper. */
     public static final int PAPER_EPISODES = 15;
 
     private ArmStudies() {
@@ -110,14 +110,14 @@ public final class ArmStudies {
     }
 
     private static List<Metric> comparisonMetrics() {
-        List<Metric> m = new ArrayList<>(List.of(Metric.fraction(ComparisonExperience.MEAN_ERROR),
-                Metric.fraction(ComparisonExperience.MEDIAN_ERROR), Metric.fraction(ComparisonExperience.STD_ERROR)));
+        List<Metric> m = new ArrayList<>(List.of(Metric.fraction(ComparisonEpisode.MEAN_ERROR),
+                Metric.fraction(ComparisonEpisode.MEDIAN_ERROR), Metric.fraction(ComparisonEpisode.STD_ERROR)));
         m.addAll(GoalErrorMetrics.METRICS);
-        m.addAll(List.of(Metric.wallTime(ComparisonExperience.TRAIN_S), Metric.wallTime(ComparisonExperience.QUERY_MS)));
+        m.addAll(List.of(Metric.wallTime(ComparisonEpisode.TRAIN_S), Metric.wallTime(ComparisonEpisode.QUERY_MS)));
         return List.copyOf(m);
     }
 
-    /** {@return the sweep's schema: the nine axes of a learning experience as columns, and its metrics} */
+    /** {@return the sweep's schema: the nine axes of a learning episode as columns, and its metrics} */
     public static Schema sweepSchema() {
         return SWEEP_SCHEMA;
     }
@@ -146,36 +146,36 @@ public final class ArmStudies {
     }
 
     /**
-     * The sweep study: each experience is the task-generic {@link Experience} of its cell
-     * ({@link #experience}); a planar cell runs through {@code runner} on the cell's
-     * {@link #parameters} ({@link ExperienceRunner#learning()} runs that same {@link Experience}),
-     * a spatial cell runs its {@link Experience} directly; a cell of {@link ArmExploitation#JACOBIAN},
-     * planar or spatial, runs {@link JacobianSweepExperience}. Its output beside {@code episodes.csv}
+     * The sweep study: each episode is the task-generic {@link Episode} of its cell
+     * ({@link #episode}); a planar cell runs through {@code runner} on the cell's
+     * {@link #parameters} ({@link EpisodeRunner#learning()} runs that same {@link Episode}),
+     * a spatial cell runs its {@link Episode} directly; a cell of {@link ArmExploitation#JACOBIAN},
+     * planar or spatial, runs {@link JacobianSweepEpisode}. Its output beside {@code episodes.csv}
      * is {@code summary.csv}.
      *
-     * @param runner runs one learning experience of the planar arm, {@link ExperienceRunner#learning()}
+     * @param runner runs one learning episode of the planar arm, {@link EpisodeRunner#learning()}
      *     but in tests
      * @return the study
      */
-    public static Study sweep(ExperienceRunner runner) {
+    public static Study sweep(EpisodeRunner runner) {
         Objects.requireNonNull(runner, "runner");
-        ExperienceFunction function = new ExperienceFunction() {
+        EpisodeFunction function = new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
                 if (jacobian(cell)) {
-                    return JacobianSweepExperience.run(cell, seed);
+                    return JacobianSweepEpisode.run(cell, seed);
                 }
                 if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
-                    return OriginalSweepExperience.run(cell, seed);
+                    return OriginalSweepEpisode.run(cell, seed);
                 }
                 return planar(cell) && !learnerOptions(cell) ? measures(runner.run(parameters(cell, seed)))
-                        : measuresOf(experience(cell, seed));
+                        : measuresOf(episode(cell, seed));
             }
 
             @Override
             public void check(Cell cell) {
                 checkExploitation(cell);
-                experience(cell, 0);
+                episode(cell, 0);
             }
         };
         return new Study(SWEEP_SCHEMA, function, List.of(new SummaryCsv()));
@@ -191,7 +191,7 @@ public final class ArmStudies {
     }
 
     /**
-     * The comparison study of a registry's methods: each experience has the cell's method learn the
+     * The comparison study of a registry's methods: each episode has the cell's method learn the
      * shared data of its seed and answer its goals ({@link AnswerData}, {@link AnswerMethod#evaluate}).
      *
      * @param methods the methods its method axis reads ({@link #comparisonSchema(AnswerMethods)})
@@ -200,12 +200,12 @@ public final class ArmStudies {
      */
     public static Study comparison(AnswerMethods methods, ResultWriter chart) {
         Objects.requireNonNull(methods, "methods");
-        ExperienceFunction function = new ExperienceFunction() {
+        EpisodeFunction function = new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
                 AnswerData data = AnswerData.of(cell, seed);
                 AnsweredGoals a = AnswerMethods.of(cell).evaluate(cell, data);
-                return ComparisonExperience.measures(a.errors(), data.metresPerShare(), a.trainSeconds(),
+                return ComparisonEpisode.measures(a.errors(), data.metresPerShare(), a.trainSeconds(),
                         a.queryMillis());
             }
 
@@ -241,17 +241,17 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the sweep's measures of a task-generic experience: for a task in metres, from every goal's
+     * {@return the sweep's measures of a task-generic episode: for a task in metres, from every goal's
      *     error (the solve rates in millimetres need them all)}
      *
-     * @param experience the experience of a sweep cell
+     * @param episode the episode of a sweep cell
      */
-    static Measures measuresOf(Experience experience) {
-        if (!(experience.task() instanceof KinematicTask task) || !task.lengthsInMetres()) {
-            return measures(experience.run());
+    static Measures measuresOf(Episode episode) {
+        if (!(episode.task() instanceof KinematicTask task) || !task.lengthsInMetres()) {
+            return measures(episode.run());
         }
-        ExperienceTrace trace = experience.trace();
-        ExperienceOutcome o = trace.outcome();
+        EpisodeTrace trace = episode.trace();
+        EpisodeOutcome o = trace.outcome();
         return measures(trace.errors(), metresPerShare(task), o.learner(), o.learningSeconds(), o.exploitationSeconds());
     }
 
@@ -261,7 +261,7 @@ public final class ArmStudies {
 
     /**
      * {@return whether it sets a learner option beyond the paper's parameters (the update's weighting,
-     *     the neighbourhood cap): its experience is then {@link #experience} itself}
+     *     the neighbourhood cap): its episode is then {@link #episode} itself}
      *
      * @param cell a cell of the sweep
      */
@@ -325,28 +325,28 @@ public final class ArmStudies {
     }
 
     /**
-     * The task-generic experience of a sweep cell: for a planar cell
-     * {@link LearningExperience#experience} of its {@link #parameters}; for a spatial cell the
+     * The task-generic episode of a sweep cell: for a planar cell
+     * {@link LearningEpisode#episode} of its {@link #parameters}; for a spatial cell the
      * {@link #kinematicTask} with the same learner's values, protocol and seed; either with the cell's
      * {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}.
      *
      * @param cell a cell of the sweep
-     * @param seed the experience's seed
-     * @return the experience
-     * @throws IllegalArgumentException if the cell's values do not make a valid experience (a
+     * @param seed the episode's seed
+     * @return the episode
+     * @throws IllegalArgumentException if the cell's values do not make a valid episode (a
      *     spatial arm of fewer than 3 joints, say)
      */
-    public static Experience experience(Cell cell, long seed) {
-        ExperienceParameters p = parameters(cell, seed);
+    public static Episode episode(Cell cell, long seed) {
+        EpisodeParameters p = parameters(cell, seed);
         if (planar(cell)) {
-            Experience e = LearningExperience.experience(p);
-            return learnerOptions(cell) ? new Experience(withOptions(e.learner(), cell), e.task(), e.protocol(),
+            Episode e = LearningEpisode.episode(p);
+            return learnerOptions(cell) ? new Episode(withOptions(e.learner(), cell), e.task(), e.protocol(),
                     e.seed()) : e;
         }
         KinematicTask task = kinematicTask(cell);
-        LearnerConfig config = LearningExperience.learnerConfig(p).toBuilder().perceptions(task.perceptions())
+        LearnerConfig config = LearningEpisode.learnerConfig(p).toBuilder().perceptions(task.perceptions())
                 .errorMargin(errorMargin(cell, task)).build();
-        return new Experience(withOptions(config, cell), task, p.protocol(), seed);
+        return new Episode(withOptions(config, cell), task, p.protocol(), seed);
     }
 
     /**
@@ -354,11 +354,11 @@ public final class ArmStudies {
      * learnt, once every goal is answered: what {@code cnl run --save-model} saves.
      *
      * @param cell a sweep cell of {@link ArmExploitation#JACOBIAN}, planar or spatial
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param learnt receives the reacher and its task
-     * @return the experience's values, the same as the sweep's run of the cell
+     * @return the episode's values, the same as the sweep's run of the cell
      * @throws IllegalArgumentException if the cell is not of {@link ArmExploitation#JACOBIAN} or does
-     *     not make a valid experience
+     *     not make a valid episode
      */
     public static Measures jacobian(Cell cell, long seed, Consumer<ReacherModel> learnt) {
         Objects.requireNonNull(learnt, "learnt");
@@ -366,11 +366,11 @@ public final class ArmStudies {
             throw new IllegalArgumentException("the cell's exploitation must be jacobian, got "
                     + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
         }
-        return JacobianSweepExperience.run(cell, seed, learnt);
+        return JacobianSweepEpisode.run(cell, seed, learnt);
     }
 
     /**
-     * The picture of one learnt planar arm of a sweep row: the row's experience run again, answered
+     * The picture of one learnt planar arm of a sweep row: the row's episode run again, answered
      * by the cell's exploitation, so that its subtitle's mean goal error is the row's.
      *
      * @param cell a planar cell of the sweep
@@ -390,12 +390,12 @@ public final class ArmStudies {
         DoubleFunction<String> subtitle = error -> ArmPictures.subtitle(cell.get(ArmAxes.JOINTS),
                 cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.TRAIN), error) + how;
         if (jacobian(cell)) {
-            return JacobianSweepExperience.picture(cell, seed, subtitle);
+            return JacobianSweepEpisode.picture(cell, seed, subtitle);
         }
         if (exploitation == ArmExploitation.ORIGINAL) {
-            return OriginalSweepExperience.picture(cell, seed, subtitle);
+            return OriginalSweepEpisode.picture(cell, seed, subtitle);
         }
-        ExperienceRun run = LearningExperience.runDetailed(experience(cell, seed), parameters(cell, seed));
+        EpisodeRun run = LearningEpisode.runDetailed(episode(cell, seed), parameters(cell, seed));
         return new ArmPictures.Picture(run.arm(), run.learner().snapshot(), run.trainingEndPoints(), run.goals(),
                 run.reachedPostures(), subtitle.apply(run.result().meanError()));
     }
@@ -416,7 +416,7 @@ public final class ArmStudies {
     public static KinematicTask kinematicTask(Cell cell) {
         ArmTaskKind kind = cell.get(ArmAxes.TASK);
         if (kind == ArmTaskKind.PLANAR) {
-            throw new IllegalArgumentException("the planar arm's experiences are the paper's (--task spatial or urdf"
+            throw new IllegalArgumentException("the planar arm's episodes are the paper's (--task spatial or urdf"
                     + " here)");
         }
         if (cell.get(ArmAxes.GOALS) != GoalSampling.AREA) {
@@ -485,10 +485,10 @@ public final class ArmStudies {
     /**
      * {@return the study of a name, or null for an unknown name (for {@link Merge})}
      *
-     * @param runner runs one learning experience for the sweep
+     * @param runner runs one learning episode for the sweep
      * @param chart draws the comparison's rows, or null
      */
-    public static Function<String, Study> byName(ExperienceRunner runner, ResultWriter chart) {
+    public static Function<String, Study> byName(EpisodeRunner runner, ResultWriter chart) {
         return byName(runner, AnswerMethods.builtIn(), chart);
     }
 
@@ -496,11 +496,11 @@ public final class ArmStudies {
      * {@return the study of a name, the comparison's of a registry's methods, or null for an unknown
      *     name (for {@link Merge})}
      *
-     * @param runner runs one learning experience for the sweep
+     * @param runner runs one learning episode for the sweep
      * @param methods the comparison's methods
      * @param chart draws the comparison's rows, or null
      */
-    public static Function<String, Study> byName(ExperienceRunner runner, AnswerMethods methods, ResultWriter chart) {
+    public static Function<String, Study> byName(EpisodeRunner runner, AnswerMethods methods, ResultWriter chart) {
         Objects.requireNonNull(methods, "methods");
         return name -> switch (name) {
             case SWEEP -> sweep(runner);
@@ -510,15 +510,15 @@ public final class ArmStudies {
     }
 
     /**
-     * The parameters of one learning experience of a sweep cell.
+     * The parameters of one learning episode of a sweep cell.
      *
      * @param cell a cell of the sweep
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @return the parameters (validated by the arm package too)
      * @throws IllegalArgumentException if the arm package rejects the configuration
      */
-    public static ExperienceParameters parameters(Cell cell, long seed) {
-        return new ExperienceParameters(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH),
+    public static EpisodeParameters parameters(Cell cell, long seed) {
+        return new EpisodeParameters(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH),
                 cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
                 cell.get(ArmAxes.ENDOGENOUS_WEIGHT), cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT),
                 cell.get(ArmAxes.GOALS), seed);
@@ -527,9 +527,9 @@ public final class ArmStudies {
     /**
      * {@return its values under the sweep's metric names}
      *
-     * @param r a learning experience's result
+     * @param r a learning episode's result
      */
-    public static Measures measures(ExperienceResult r) {
+    public static Measures measures(EpisodeResult r) {
         double[] counters = {r.contexts(), r.endogenousKept(), r.endogenousProposed(), r.meanNeighborhoodSize(),
             r.contextsCreated(), r.contextsDestroyed(), r.extensions(), r.goodPredictions(), r.badPredictions(),
             r.failedFits()};
@@ -548,11 +548,11 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return its values under the sweep's metric names, as {@link #measures(ExperienceResult)}}
+     * {@return its values under the sweep's metric names, as {@link #measures(EpisodeResult)}}
      *
-     * @param o an experience's outcome
+     * @param o an episode's outcome
      */
-    public static Measures measures(ExperienceOutcome o) {
+    public static Measures measures(EpisodeOutcome o) {
         Measures.Builder b = Measures.builder().put("mean_error", o.meanError()).put("median_error", o.medianError())
                 .put("std_error", o.stdError());
         GoalErrorMetrics.put(b, o.p95Error());
@@ -560,7 +560,7 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the sweep's measures of an experience whose every goal error is known}
+     * {@return the sweep's measures of an episode whose every goal error is known}
      *
      * @param errors every goal's error, a share of 2L
      * @param metresPerShare the task's 2L in metres for a robot's chain, NaN otherwise

@@ -5,15 +5,15 @@ import io.github.cnl.experiment.Row;
 import java.util.Objects;
 
 /**
- * One row of {@code compare.csv} read by name: how one method did on one experience. Errors are
+ * One row of {@code compare.csv} read by name: how one method did on one episode. Errors are
  * goal errors E_T, fractions of the reachable diameter (not percent).
  *
  * @param method the method's name, followed by {@code  k=A} for a row after A attempts of a method
  *     that executes (e.g. {@code closed-loop k=3})
  * @param joints the arm's number of joints
- * @param episode the experience's index within its cell, from 0
- * @param seed the experience's seed
- * @param meanError the mean goal error over the experience's goals
+ * @param episode the episode's index within its cell, from 0
+ * @param seed the episode's seed
+ * @param meanError the mean goal error over the episode's goals
  * @param medianError the median goal error (the mean of the two middle ones for an even count)
  * @param stdError the sample standard deviation of the goal errors, 0 for one goal
  * @param trainSeconds the training time, in seconds
@@ -27,9 +27,9 @@ record ComparisonResult(String method, int joints, int episode, long seed, doubl
      *
      * @param method the method's name
      * @param joints the arm's number of joints
-     * @param episode the experience's index within its cell, from 0
-     * @param seed the experience's seed
-     * @param meanError the mean goal error over the experience's goals
+     * @param episode the episode's index within its cell, from 0
+     * @param seed the episode's seed
+     * @param meanError the mean goal error over the episode's goals
      * @param medianError the median goal error
      * @param stdError the sample standard deviation of the goal errors
      * @param trainSeconds the training time, in seconds
@@ -56,8 +56,8 @@ record ComparisonResult(String method, int joints, int episode, long seed, doubl
         int attempts = c.get(ArmAxes.ATTEMPTS);
         String method = AnswerMethods.of(c).name() + (attempts > 0 ? " k=" + attempts : "");
         return new ComparisonResult(method, c.get(ArmAxes.JOINTS), row.episode(), row.seed(),
-                row.get(ComparisonExperience.MEAN_ERROR), row.get(ComparisonExperience.MEDIAN_ERROR),
-                row.get(ComparisonExperience.STD_ERROR), row.get(ComparisonExperience.TRAIN_S),
-                row.get(ComparisonExperience.QUERY_MS));
+                row.get(ComparisonEpisode.MEAN_ERROR), row.get(ComparisonEpisode.MEDIAN_ERROR),
+                row.get(ComparisonEpisode.STD_ERROR), row.get(ComparisonEpisode.TRAIN_S),
+                row.get(ComparisonEpisode.QUERY_MS));
     }
 }

@@ -35,7 +35,7 @@ final class GoalErrorMetrics {
     }
 
     /**
-     * Puts the five values of an experience's goal errors.
+     * Puts the five values of an episode's goal errors.
      *
      * @param measures the measures being built
      * @param errors every goal's error, a share of the task's 2L (not modified)

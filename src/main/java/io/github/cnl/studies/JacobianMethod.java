@@ -35,7 +35,7 @@ final class JacobianMethod implements AnswerMethod {
      *
      * @param name the method's name
      * @param cell the comparison's cell, whose learner options the forward model's learner takes
-     * @param data the experience's data
+     * @param data the episode's data
      * @param attempts 0 for the open loop, else the closed loop's executions per goal, each learnt (the
      *     answer is the best executed posture)
      * @return the errors and times

@@ -2,9 +2,9 @@ package io.github.cnl.studies;
 
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceOutcome;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeOutcome;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.arm.AnswerRule;
 import io.github.cnl.tasks.arm.KinematicTask;
@@ -17,7 +17,7 @@ import java.util.Objects;
  * The context learner, open loop: without cooperation (k_N = 0) or with the best k_N of the arm
  * ({@link ArmAxes#BEST_NEIGHBORHOOD}). On the planar arm a {@link LearnerInverseModel} answering by the
  * cell's {@link ArmAxes#EXPLOITATION} (the original's rule, else the paper's); on another arm the
- * task-generic {@link Experience} of the same postures and goals (the paper's rule).
+ * task-generic {@link Episode} of the same postures and goals (the paper's rule).
  */
 final class LearnerMethod implements AnswerMethod {
 
@@ -62,9 +62,9 @@ final class LearnerMethod implements AnswerMethod {
         }
         KinematicTask task = data.task();
         int goals = cell.get(ArmAxes.EXPLOIT);
-        ExperienceTrace trace = new Experience(learnerConfig(cell, task, neighborhood(cell, task.arm().joints())),
+        EpisodeTrace trace = new Episode(learnerConfig(cell, task, neighborhood(cell, task.arm().joints())),
                 task, new Protocol(cell.get(ArmAxes.TRAIN), goals, 1), data.seed()).trace();
-        ExperienceOutcome o = trace.outcome();
+        EpisodeOutcome o = trace.outcome();
         return new AnsweredGoals(trace.errors(), o.learningSeconds(), o.exploitationSeconds() * 1e3 / goals);
     }
 
@@ -73,21 +73,21 @@ final class LearnerMethod implements AnswerMethod {
      *
      * @param cell the comparison's cell
      * @param arm the planar arm
-     * @param experienceSeed the experience's seed (the learner takes {@link LearnerInverseModel#learnerSeed})
+     * @param episodeSeed the episode's seed (the learner takes {@link LearnerInverseModel#learnerSeed})
      */
-    LearnerInverseModel model(Cell cell, PlanarArm arm, long experienceSeed) {
+    LearnerInverseModel model(Cell cell, PlanarArm arm, long episodeSeed) {
         AnswerRule rule = cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL ? AnswerRule.ORIGINAL
                 : AnswerRule.PAPER;
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
                 neighborhood(cell, arm.joints()), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(experienceSeed)), rule, config -> ArmStudies.withOptions(config, cell));
+                LearnerInverseModel.learnerSeed(episodeSeed)), rule, config -> ArmStudies.withOptions(config, cell));
     }
 
     /**
      * @param cell a cell with the learner's values
      * @param task the task, not the planar arm's
      * @param neighborhood the learner's k_N
-     * @return the learner's configuration (its seed is set by {@link Experience})
+     * @return the learner's configuration (its seed is set by {@link Episode})
      */
     static LearnerConfig learnerConfig(Cell cell, KinematicTask task, double neighborhood) {
         return ArmStudies.withOptions(LearnerConfig.builder().perceptions(task.perceptions())

@@ -27,7 +27,7 @@ final class NearestNeighborMethod implements AnswerMethod {
      * Answers every goal of an arm that is not the planar one by the nearest training posture, refined
      * or not; its learning is nothing (0 s): the data is the model.
      *
-     * @param data the experience's data, of a task that is not the planar arm
+     * @param data the episode's data, of a task that is not the planar arm
      * @param refine searches from the nearest posture on the exact model, or null to answer it as it is
      * @return the errors and times
      */

@@ -17,7 +17,7 @@ import java.util.Objects;
 
 /**
  * A comparison's method that reaches through learnt Jacobians ({@link Reacher}): the forward model's
- * learner seeded from stream {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed;
+ * learner seeded from stream {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed;
  * with 0 attempts it answers by the open loop and executes nothing, with A &ge; 1 it runs the closed
  * loop (each execution learnt) and answers the best executed posture. Not thread-safe.
  */
@@ -38,18 +38,18 @@ final class ReachingInverseModel implements InverseModel {
      * @param lengthScale its length over the paper's {@value #PAPER_LENGTH} length units
      *     ({@link #lengthScale}): the forward model's error margin and the damping scale with it
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
-     * @param experienceSeed the experience's seed
+     * @param episodeSeed the episode's seed
      * @param cell the comparison's cell, whose learner options the forward model's learner takes
      * @throws IllegalArgumentException if attempts is negative
      */
-    ReachingInverseModel(String name, PlanarArm arm, int attempts, long experienceSeed, Cell cell) {
+    ReachingInverseModel(String name, PlanarArm arm, int attempts, long episodeSeed, Cell cell) {
         if (attempts < 0) {
             throw new IllegalArgumentException("attempts must be >= 0, got " + attempts);
         }
         this.name = Objects.requireNonNull(name, "name");
         this.arm = Objects.requireNonNull(arm, "arm");
         this.attempts = attempts;
-        this.reacher = reacher(arm, 1, attempts, experienceSeed, cell);
+        this.reacher = reacher(arm, 1, attempts, episodeSeed, cell);
     }
 
     /**
@@ -58,15 +58,15 @@ final class ReachingInverseModel implements InverseModel {
      *
      * @param arm the arm
      * @param attempts 0 for the open loop, else the closed loop's executions per goal
-     * @param experienceSeed the experience's seed
+     * @param episodeSeed the episode's seed
      * @param cell the comparison's cell: its {@link ArmAxes#UPDATE_WEIGHTING} and
      *     {@link ArmAxes#NEIGHBORHOOD_CAP} are the forward model's learner's
      * @return a reacher whose forward model is seeded from stream
-     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, with the default
+     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, with the default
      *     reach settings and max(1, attempts) attempts
      */
-    static Reacher reacher(ArmKinematics arm, double lengthScale, int attempts, long experienceSeed, Cell cell) {
-        Reacher.Builder b = builder(arm, lengthScale, experienceSeed, cell)
+    static Reacher reacher(ArmKinematics arm, double lengthScale, int attempts, long episodeSeed, Cell cell) {
+        Reacher.Builder b = builder(arm, lengthScale, episodeSeed, cell)
                 .reach(reachSettings(lengthScale).attempts(Math.max(1, attempts)).build());
         arm.limits().ifPresent(b::limits);
         return b.build();
@@ -100,33 +100,33 @@ final class ReachingInverseModel implements InverseModel {
     /**
      * @param arm the arm
      * @param lengthScale its length over {@value #PAPER_LENGTH}
-     * @param experienceSeed the experience's seed
+     * @param episodeSeed the episode's seed
      * @param cell the cell whose {@link ArmAxes#UPDATE_WEIGHTING} and {@link ArmAxes#NEIGHBORHOOD_CAP}
      *     the learners take
      * @return the builder of every Jacobian method's reacher: the Jacobians from the cell's
      *     {@link ArmAxes#JACOBIANS}, the forward model (for {@code contexts}) seeded from stream
-     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the cell's learner
+     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, the cell's learner
      *     options
      */
-    static Reacher.Builder builder(ArmKinematics arm, double lengthScale, long experienceSeed, Cell cell) {
+    static Reacher.Builder builder(ArmKinematics arm, double lengthScale, long episodeSeed, Cell cell) {
         Reacher.Builder b = Reacher.builder(arm.joints(), arm.taskDimension())
                 .learnerOptions(config -> ArmStudies.withOptions(config, cell))
-                .forwardModel(forwardModel(lengthScale, experienceSeed));
+                .forwardModel(forwardModel(lengthScale, episodeSeed));
         Reacher.JacobianSource source = cell.get(ArmAxes.JACOBIANS);
         return source == Reacher.JacobianSource.CONTEXTS ? b : b.jacobians(source);
     }
 
     /**
      * {@return the forward model's settings: the defaults, seeded from stream
-     *     {@value JacobianSweepExperience#FORWARD_STREAM} of the experience seed, the error margin
+     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, the error margin
      *     scaled by {@code lengthScale}}
      *
      * @param lengthScale the arm's length over {@value #PAPER_LENGTH}
-     * @param experienceSeed the experience's seed
+     * @param episodeSeed the episode's seed
      */
-    static ForwardModel.Settings forwardModel(double lengthScale, long experienceSeed) {
+    static ForwardModel.Settings forwardModel(double lengthScale, long episodeSeed) {
         ForwardModel.Settings d = ForwardModel.Settings.defaults(
-                SeededRandom.derive(experienceSeed, JacobianSweepExperience.FORWARD_STREAM));
+                SeededRandom.derive(episodeSeed, JacobianSweepEpisode.FORWARD_STREAM));
         return lengthScale == 1 ? d : new ForwardModel.Settings(d.precisionRange(), d.neighborhoodMultiplier(),
                 d.errorMargin() * lengthScale, d.unit(), d.seed());
     }

@@ -4,7 +4,7 @@ import java.util.List;
 import java.util.random.RandomGenerator;
 
 /**
- * What a learning task is, for the learner and for an {@link Experience}: how a sample of the
+ * What a learning task is, for the learner and for an {@link Episode}: how a sample of the
  * world becomes the learner's perceptions and its m &ge; 1 outputs, how learning samples are drawn
  * (the exploration), which goals are asked for and how (the exploitation's {@link Query}), how an
  * {@link Answer} is scored, and a {@link TaskDescription} from which a {@link TaskFactory} rebuilds

@@ -1,7 +1,7 @@
 package io.github.cnl.tasks;
 
 /**
- * The protocol of an experience: how many exogenous learning situations the learner is given, how
+ * The protocol of an episode: how many exogenous learning situations the learner is given, how
  * many goals it is then asked for, and how many times each goal may be attempted. One attempt is
  * the paper's open loop (the answer is executed once, without correction); more attempts ask for a
  * closed loop, in which each executed answer is observed and learnt before the next attempt.

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.chain.ChainTask;
 import io.github.cnl.tasks.chain.KinematicChain;
@@ -52,7 +52,7 @@ class BabbleCommandTest {
         columns.addAll(List.of("x", "y", "z"));
         assertEquals(columns, t.columns());
         assertEquals(50, t.rowCount());
-        VectorSource same = task.exploration(new SeededRandom(SeededRandom.derive(9, Experience.EXPLORATION_STREAM)));
+        VectorSource same = task.exploration(new SeededRandom(SeededRandom.derive(9, Episode.EXPLORATION_STREAM)));
         for (double[] row : t.rows()) {
             double[] q = same.next();
             assertArrayEquals(q, java.util.Arrays.copyOf(row, 7), 0);

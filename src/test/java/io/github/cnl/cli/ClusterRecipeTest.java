@@ -56,7 +56,7 @@ class ClusterRecipeTest {
             assertTrue(Files.isRegularFile(dir.resolve("shards").resolve("shard-" + task).resolve("episodes.csv")));
         }
         String merged = run(Map.of("OUT", "shards", "MERGED", "merged"), "bash", CLUSTER.resolve("merge.sh").toString());
-        assertTrue(merged.contains("merged 8 rows from 3 files (0 duplicates dropped); the plan has 8 experiences, all in"),
+        assertTrue(merged.contains("merged 8 rows from 3 files (0 duplicates dropped); the plan has 8 episodes, all in"),
                 merged);
         run(Map.of(), "bash", "-c", "$CNL @" + preset + " --threads 2 --out whole");
 

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.SummaryCsv;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -183,7 +183,7 @@ class CnlCommandTest {
     }
 
     @Test
-    void run_printsOneLinePerExperienceThenMeanAndStd() {
+    void run_printsOneLinePerEpisodeThenMeanAndStd() {
         Result r = cnl("run --joints 2 --episodes 3 --threads 2 " + TINY);
         assertEquals(0, r.code(), r.err());
         List<String> lines = List.of(r.out().split("\\R"));
@@ -219,8 +219,8 @@ class CnlCommandTest {
     void sweep_writesBothFilesAndPrintsTheSummary() throws IOException {
         Result r = cnl("sweep --joints 2,3 --neighborhood 0,4 --episodes 2 --threads 2 " + TINY + " --out " + out());
         assertEquals(0, r.code(), r.err());
-        assertEquals("cnl sweep: running 8 of 8 experiences on 2 threads into " + out(), r.errLines().get(0));
-        assertTrue(r.errLines().get(r.errLines().size() - 1).startsWith("sweep: 8/8 experiences (100%), "),
+        assertEquals("cnl sweep: running 8 of 8 episodes on 2 threads into " + out(), r.errLines().get(0));
+        assertTrue(r.errLines().get(r.errLines().size() - 1).startsWith("sweep: 8/8 episodes (100%), "),
                 "a progress line off a terminal: " + r.err());
         Path episodes = dir.resolve("out").resolve("episodes.csv");
         assertEquals(9, Files.readAllLines(episodes).size());
@@ -230,7 +230,7 @@ class CnlCommandTest {
 
         Result again = cnl("sweep --joints 3,2 --neighborhood 4,0 --episodes 2 " + TINY + " --out " + out());
         assertEquals(0, again.code(), again.err());
-        assertEquals(List.of("cnl sweep: running 0 of 8 experiences on 1 threads into " + out() + " (8 already there)"),
+        assertEquals(List.of("cnl sweep: running 0 of 8 episodes on 1 threads into " + out() + " (8 already there)"),
                 again.errLines());
 
         Result quiet = cnl("sweep --quiet --joints 3,2 --neighborhood 4,0 --episodes 1 " + TINY + " --out " + out());
@@ -254,7 +254,7 @@ class CnlCommandTest {
         }
         Result merge = cnl("merge --out " + dir.resolve("merged") + " " + String.join(" ", inputs));
         assertEquals(0, merge.code(), merge.err());
-        assertTrue(merge.out().contains("merged 4 rows from 2 files (0 duplicates dropped); the plan has 4 experiences,"
+        assertTrue(merge.out().contains("merged 4 rows from 2 files (0 duplicates dropped); the plan has 4 episodes,"
                 + " all in"), merge.out());
         assertEquals(outcomes(dir.resolve("whole")), outcomes(dir.resolve("merged")));
     }
@@ -273,11 +273,11 @@ class CnlCommandTest {
 
     @Test
     void figures_unregisteredWithoutAWriter_callsTheWriterWithOne() throws IOException {
-        CommandLine without = CnlCommand.commandLine(ExperienceRunner.learning(), Optional.empty());
+        CommandLine without = CnlCommand.commandLine(EpisodeRunner.learning(), Optional.empty());
         without.setErr(new PrintWriter(new StringWriter()));
         assertEquals(CnlCommand.USAGE, without.execute("figures", "--in", out()));
         List<Path[]> calls = new ArrayList<>();
-        CommandLine cl = CnlCommand.commandLine(ExperienceRunner.learning(),
+        CommandLine cl = CnlCommand.commandLine(EpisodeRunner.learning(),
                 Optional.of((in, outDir) -> {
                     calls.add(new Path[] {in, outDir});
                     return List.of();
@@ -309,7 +309,7 @@ class CnlCommandTest {
         }
         assertTrue(out.toString().contains("figures:  " + figures), out.toString());
         assertTrue(Files.size(figures.resolve("arm-2-joints-e0-arm.png")) > 1000,
-                "the first experience replayed from its seed and drawn");
+                "the first episode replayed from its seed and drawn");
         assertTrue(Files.isRegularFile(figures.resolve("arm-2-joints-e0-contexts-xy.png")));
     }
 

@@ -73,7 +73,7 @@ class CompareCommandTest {
         for (String line : lines.subList(1, lines.size())) {
             String[] f = line.split(",");
             error.put(f[1] + "/" + f[3] + "/" + f[4], Double.parseDouble(f[6]));
-            assertEquals(seed.computeIfAbsent(f[1] + "/" + f[4], k -> f[5]), f[5], "one seed per experience, any train");
+            assertEquals(seed.computeIfAbsent(f[1] + "/" + f[4], k -> f[5]), f[5], "one seed per episode, any train");
         }
         for (String cell : List.of("2/%s/0", "2/%s/1", "3/%s/0", "3/%s/1")) {
             assertTrue(error.get(cell.formatted("80")) <= error.get(cell.formatted("20")),

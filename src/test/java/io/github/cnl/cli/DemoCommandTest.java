@@ -3,8 +3,8 @@ package io.github.cnl.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.studies.ExperienceRunner;
-import io.github.cnl.studies.LearningExperience;
+import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.LearningEpisode;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;
@@ -21,8 +21,8 @@ class DemoCommandTest {
 
     @Test
     void demo_explainsItsErrorColumn_underTheTable() {
-        // the demo's grid with short experiences, so that the test stays fast
-        ExperienceRunner quick = p -> LearningExperience.run(p.toBuilder().trainingCycles(60).exploitationCycles(10)
+        // the demo's grid with short episodes, so that the test stays fast
+        EpisodeRunner quick = p -> LearningEpisode.run(p.toBuilder().trainingCycles(60).exploitationCycles(10)
                 .build());
         StringWriter out = new StringWriter();
         CommandLine cl = CnlCommand.commandLine(quick, Optional.empty());

@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceBudget;
+import io.github.cnl.studies.EpisodeBudget;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -109,10 +109,10 @@ class InputBoundsTest {
     @Test
     void budget_refusesWhatTheHeapCannotHold_andAcceptsThePapersGrid() {
         Cell paper = ArmStudies.sweepGrid().values(ArmAxes.JOINTS, List.of(30)).build().cells().get(0);
-        ExperienceBudget.check(List.of(paper), 2, 64_000_000L);
+        EpisodeBudget.check(List.of(paper), 2, 64_000_000L);
         Cell wide = ArmStudies.sweepGrid().values(ArmAxes.JOINTS, List.of(1000)).build().cells().get(0);
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> ExperienceBudget.check(List.of(wide), 1, 1_000_000_000L));
+                () -> EpisodeBudget.check(List.of(wide), 1, 1_000_000_000L));
         assertTrue(e.getMessage().startsWith("--joints 1000 --train 1000 --exploit 200 may need up to 4.1 GB"),
                 e.getMessage());
         assertTrue(e.getMessage().contains("more than the 1.0 GB this Java may use"), e.getMessage());

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.persist.LearnerFile;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.arm.ArmModel;
 import io.github.cnl.tasks.arm.ArmModelFile;
@@ -199,7 +199,7 @@ class LearnCommandTest {
                         + " PREDICTIONS.csv, not --goal");
         Path armModel = dir.resolve("arm.json");
         ArmTask arm = ArmTask.planar(2);
-        ArmModelFile.write(armModel, new ArmModel(new Experience(LearnerConfig.builder().perceptions(3).build(), arm,
+        ArmModelFile.write(armModel, new ArmModel(new Episode(LearnerConfig.builder().perceptions(3).build(), arm,
                 Protocol.builder().learningCycles(50).build(), 1).learn().learner(), arm));
         refused(cnl("predict", "--model", armModel.toString(), "--data", query.toString(), "--out", out.toString()),
                 out, armModel + " is a model of a planar arm of 2 joints: give --goal, not --data or --out");

@@ -7,7 +7,7 @@ import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.persist.LearnerFile;
 import io.github.cnl.tasks.Answer;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.TaskLearner;
 import io.github.cnl.tasks.arm.ArmModel;
@@ -41,7 +41,7 @@ class PredictCommandTest {
 
     private static ContextLearner trained(ArmTask task, int cycles) {
         LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
-        return new Experience(config, task, Protocol.builder().learningCycles(cycles).build(), 9).learn().learner();
+        return new Episode(config, task, Protocol.builder().learningCycles(cycles).build(), 9).learn().learner();
     }
 
     /** A 2-joint planar arm of length 50 and a 4-joint spatial arm, each saved as one file. */

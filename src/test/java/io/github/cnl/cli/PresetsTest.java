@@ -4,12 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.experiment.PlannedExperience;
+import io.github.cnl.experiment.PlannedEpisode;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceParameters;
-import io.github.cnl.studies.ExperienceResult;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeParameters;
+import io.github.cnl.studies.EpisodeResult;
+import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -44,13 +44,13 @@ class PresetsTest {
     }
 
     @Test
-    void paperPreset_plansExactlyTheExperiencesOfReproduce(@TempDir Path dir) {
-        Set<ExperienceParameters> planned = new HashSet<>();
-        ExperienceRunner recording = p -> {
+    void paperPreset_plansExactlyTheEpisodesOfReproduce(@TempDir Path dir) {
+        Set<EpisodeParameters> planned = new HashSet<>();
+        EpisodeRunner recording = p -> {
             synchronized (planned) {
                 planned.add(p);
             }
-            return new ExperienceResult(p, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
+            return new EpisodeResult(p, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
         };
         CommandLine cl = CnlCommand.commandLine(recording, Optional.empty());
         cl.setOut(new PrintWriter(new StringWriter()));
@@ -58,8 +58,8 @@ class PresetsTest {
         cl.setErr(new PrintWriter(err));
         int code = cl.execute("@" + PRESETS.resolve("paper.args"), "--out", dir.toString(), "--quiet");
         assertEquals(0, code, err.toString());
-        List<ExperienceParameters> expected = new ArrayList<>();
-        for (PlannedExperience e : ArmStudies.paperPlan(ShardSpec.WHOLE).experiences()) {
+        List<EpisodeParameters> expected = new ArrayList<>();
+        for (PlannedEpisode e : ArmStudies.paperPlan(ShardSpec.WHOLE).episodes()) {
             expected.add(ArmStudies.parameters(e.cell(), e.seed()));
         }
         assertEquals(1620, expected.size());

@@ -8,8 +8,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.reach.ClosedLoop;
 import io.github.cnl.reach.ReachResult;
-import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReachSettings;
+import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherFile;
 import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.VectorSource;
@@ -60,7 +60,7 @@ class ReacherCommandsTest {
     }
 
     @Test
-    void run_savesTheReacherOfItsExperience_andPredictAnswersByItsOpenLoop() throws Exception {
+    void run_savesTheReacherOfItsEpisode_andPredictAnswersByItsOpenLoop() throws Exception {
         Path model = planarModel();
         ReacherModel saved = ReacherFile.read(model);
         assertEquals(ArmTask.planar(3), saved.task());

@@ -8,8 +8,8 @@ import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceParameters;
-import io.github.cnl.studies.LearningExperience;
+import io.github.cnl.studies.EpisodeParameters;
+import io.github.cnl.studies.LearningEpisode;
 import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import java.io.PrintWriter;
@@ -31,7 +31,7 @@ class RunSaveModelTest {
     }
 
     @Test
-    void run_saveModel_writesOneModelPerExperienceThatPredictAnswersFrom(@TempDir Path dir) throws Exception {
+    void run_saveModel_writesOneModelPerEpisodeThatPredictAnswersFrom(@TempDir Path dir) throws Exception {
         Path models = dir.resolve("models");
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
@@ -55,15 +55,15 @@ class RunSaveModelTest {
     }
 
     @Test
-    void run_saveModel_savesExactlyTheLearnerOfTheExperience(@TempDir Path dir) throws Exception {
+    void run_saveModel_savesExactlyTheLearnerOfTheEpisode(@TempDir Path dir) throws Exception {
         Path models = dir.resolve("m");
         int code = execute(new StringWriter(), new StringWriter(), "run", "--joints", "3", "--train", "120",
                 "--exploit", "5", "--episodes", "1", "-q", "--save-model", models.toString());
         assertEquals(0, code);
         Cell cell = ArmStudies.sweepGrid().value(ArmAxes.TRAIN, 120).value(ArmAxes.EXPLOIT, 5).build().cells().get(0);
-        ExperienceParameters p = ArmStudies.parameters(cell, new SeedPlan(0, 1).seed(cell, 0));
+        EpisodeParameters p = ArmStudies.parameters(cell, new SeedPlan(0, 1).seed(cell, 0));
         var saved = ArmModelFile.read(models.resolve("model-3j-e0.json"));
-        assertEquals(LearningExperience.runDetailed(p).learner().snapshot(), saved.learner().snapshot());
+        assertEquals(LearningEpisode.runDetailed(p).learner().snapshot(), saved.learner().snapshot());
     }
 
     @Test

@@ -8,7 +8,7 @@ import io.github.cnl.studies.AnsweredGoals;
 
 /**
  * A toy answer method: each goal is answered by a training posture drawn at random (stream 77 of the
- * experience's seed), whatever the goal. It shows what a new method is: this one file and its
+ * episode's seed), whatever the goal. It shows what a new method is: this one file and its
  * registration ({@link ToyAnswerMethodTest}).
  */
 final class StoredPostureAtRandom implements AnswerMethod {

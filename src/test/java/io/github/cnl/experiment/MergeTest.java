@@ -6,8 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceResult;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeResult;
+import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -16,11 +16,11 @@ import java.util.function.Function;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** Merging the directories of shards, with a fake experience that needs no learner. */
+/** Merging the directories of shards, with a fake episode that needs no learner. */
 class MergeTest {
 
-    /** An experience whose mean error is a function of its seed: fast and deterministic. */
-    private static final ExperienceRunner FAKE = p -> new ExperienceResult(p, Math.abs(p.seed() % 1000) / 1e4, 0, 0, 0,
+    /** An episode whose mean error is a function of its seed: fast and deterministic. */
+    private static final EpisodeRunner FAKE = p -> new EpisodeResult(p, Math.abs(p.seed() % 1000) / 1e4, 0, 0, 0,
             1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
     private static final Function<String, Study> STUDIES = ArmStudies.byName(FAKE, null);
     private static final Study STUDY = ArmStudies.sweep(FAKE);

@@ -25,7 +25,7 @@ class ProgressTest {
     }
 
     @Test
-    void tick_whileALongExperienceRuns_writesALineEveryFewSeconds() {
+    void tick_whileALongEpisodeRuns_writesALineEveryFewSeconds() {
         StringWriter out = new StringWriter();
         AtomicLong now = new AtomicLong();
         Progress p = new Progress(new PrintWriter(out), Progress.Style.LINES, now::get, "run");
@@ -37,7 +37,7 @@ class ProgressTest {
         p.tick();
         now.set(Progress.LINE_SECONDS * SECOND + 1);
         p.tick();
-        assertEquals("run: 0/1 experiences (0%), 0.00/s, 0:05 spent" + System.lineSeparator(), out.toString());
+        assertEquals("run: 0/1 episodes (0%), 0.00/s, 0:05 spent" + System.lineSeparator(), out.toString());
     }
 
     @Test
@@ -101,8 +101,8 @@ class ProgressTest {
         }
         p.finish();
         List<String> lines = out.toString().lines().toList();
-        assertEquals(List.of("compare: 5/10 experiences (50%), 1.00/s, 0:05 spent, ~0:05 left",
-                "compare: 10/10 experiences (100%), 1.00/s, 0:10 spent"), lines);
+        assertEquals(List.of("compare: 5/10 episodes (50%), 1.00/s, 0:05 spent, ~0:05 left",
+                "compare: 10/10 episodes (100%), 1.00/s, 0:10 spent"), lines);
         assertTrue(out.toString().indexOf('\r') < 0, "no carriage return in a log");
     }
 }

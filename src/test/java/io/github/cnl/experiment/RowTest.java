@@ -56,7 +56,7 @@ class RowTest {
 
     @Test
     void checkMember_refusesCellsEpisodesAndSeedsOutsideThePlan() {
-        PlannedExperience first = PLAN.allExperiences().get(0);
+        PlannedEpisode first = PLAN.allEpisodes().get(0);
         Row good = TinySweeps.row(first.cell(), 0, first.seed(), 0.1);
         PLAN.checkMember(good);
         assertTrue(assertThrows(IllegalArgumentException.class,

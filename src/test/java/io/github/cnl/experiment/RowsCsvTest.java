@@ -21,7 +21,7 @@ class RowsCsvTest {
     Path dir;
 
     private static Row row(int index) {
-        PlannedExperience p = PLAN.allExperiences().get(index);
+        PlannedEpisode p = PLAN.allEpisodes().get(index);
         return TinySweeps.row(p.cell(), p.episode(), p.seed(), 0.01 * (index + 1));
     }
 
@@ -55,7 +55,7 @@ class RowsCsvTest {
     }
 
     @Test
-    void read_keptRowWithAValueNoExperienceGives_isRefusedWithItsLineNumber() throws IOException {
+    void read_keptRowWithAValueNoEpisodeGives_isRefusedWithItsLineNumber() throws IOException {
         String[] fields = row(0).toCsvLine().split(",", -1);
         String[][] edits = {{"mean_error", "NaN"}, {"mean_error", "-7.0"}, {"mean_error", "1.0E308"},
             {"mean_error", "1.5"}, {"std_error", "Infinity"}, {"contexts", "-7"}, {"learning_s", "1.0E308"},
@@ -95,7 +95,7 @@ class RowsCsvTest {
     }
 
     @Test
-    void read_sameExperienceTwice_keptOnceIfEqualRefusedIfNot() throws IOException {
+    void read_sameEpisodeTwice_keptOnceIfEqualRefusedIfNot() throws IOException {
         Path same = write(SCHEMA.headerLine() + "\n" + row(0).toCsvLine() + "\n" + row(0).toCsvLine() + "\n");
         assertEquals(1, RowsCsv.read(same, PLAN).rows().size());
         Row changed = TinySweeps.row(row(0).cell(), 0, row(0).seed(), 0.9);

@@ -5,9 +5,9 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.ArrayList;
 import java.util.HashSet;
@@ -33,13 +33,13 @@ class SeedPlanTest {
         for (Axis<?> axis : sweep.columns()) {
             copy(grid, axis, PAPER);
         }
-        List<PlannedExperience> before = plan.experiences(PAPER.cells());
-        List<PlannedExperience> after = plan.experiences(grid.build().cells());
+        List<PlannedEpisode> before = plan.episodes(PAPER.cells());
+        List<PlannedEpisode> after = plan.episodes(grid.build().cells());
         assertEquals(1620, after.size());
         for (int i = 0; i < before.size(); i++) {
             assertEquals(before.get(i).episode(), after.get(i).episode());
             assertEquals(before.get(i).cell().csvFields(), strip(after.get(i).cell()), "cell " + i);
-            assertEquals(before.get(i).seed(), after.get(i).seed(), "seed of experience " + i);
+            assertEquals(before.get(i).seed(), after.get(i).seed(), "seed of episode " + i);
         }
         Cell moved = Grid.builder(extended).value(extraSeeded, 1).build().cells().get(0);
         assertNotEquals(plan.seed(moved, 0), plan.seed(Grid.builder(extended).build().cells().get(0), 0),
@@ -76,7 +76,7 @@ class SeedPlanTest {
         Grid grid = ArmStudies.sweepGrid().parse(ArmAxes.NEIGHBORHOOD, "0,8").parse(ArmAxes.PRECISION, "0.01,0.03")
                 .parse(ArmAxes.TRAIN, "500,1000").parse(ArmAxes.GOALS, "area,radius").build();
         Set<Long> seeds = new HashSet<>();
-        for (PlannedExperience p : plan.experiences(grid.cells())) {
+        for (PlannedEpisode p : plan.episodes(grid.cells())) {
             seeds.add(p.seed());
         }
         assertEquals(3, seeds.size(), "one seed per episode: the same postures and goals in every cell");
@@ -104,13 +104,13 @@ class SeedPlanTest {
     }
 
     @Test
-    void experiences_independentOfListOrderAndOfTheOtherCells() {
+    void episodes_independentOfListOrderAndOfTheOtherCells() {
         SeedPlan plan = new SeedPlan(1, 2);
         List<Cell> a = TinySweeps.grid(List.of(2, 3), List.of(0.0, 4.0)).cells();
         List<Cell> b = TinySweeps.grid(List.of(3, 2), List.of(4.0, 0.0)).cells();
-        assertEquals(plan.experiences(a), plan.experiences(b));
-        assertEquals(8, plan.experiences(a).size());
-        assertEquals(plan.experiences(List.of(a.get(1))), plan.experiences(a).subList(2, 4));
+        assertEquals(plan.episodes(a), plan.episodes(b));
+        assertEquals(8, plan.episodes(a).size());
+        assertEquals(plan.episodes(List.of(a.get(1))), plan.episodes(a).subList(2, 4));
     }
 
     @Test

@@ -7,10 +7,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceParameters;
-import io.github.cnl.studies.ExperienceResult;
-import io.github.cnl.studies.ExperienceRunner;
-import io.github.cnl.studies.LearningExperience;
+import io.github.cnl.studies.EpisodeParameters;
+import io.github.cnl.studies.EpisodeResult;
+import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.LearningEpisode;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -45,11 +45,11 @@ class SweepTest {
     }
 
     @Test
-    void reference_hasOneSortedRowPerExperienceOneSummaryLinePerCellAndItsPlan() throws IOException {
+    void reference_hasOneSortedRowPerEpisodeOneSummaryLinePerCellAndItsPlan() throws IOException {
         List<String> lines = Files.readAllLines(reference.resolve("episodes.csv"));
         assertEquals(9, lines.size());
         assertEquals(ArmStudies.sweepSchema().headerLine(), lines.get(0));
-        List<PlannedExperience> planned = plan(2).allExperiences();
+        List<PlannedEpisode> planned = plan(2).allEpisodes();
         for (int i = 0; i < planned.size(); i++) {
             Row row = plan(2).parseRow(lines.get(i + 1));
             assertEquals(planned.get(i).key(), row.key());
@@ -62,7 +62,7 @@ class SweepTest {
     @Test
     void rows_holdTheLearnersResultForTheDerivedSeed() throws IOException {
         Row row = RowsCsv.read(reference.resolve("episodes.csv"), plan(2)).rows().get(3);
-        ExperienceResult again = LearningExperience.run(ArmStudies.parameters(row.cell(), row.seed()));
+        EpisodeResult again = LearningEpisode.run(ArmStudies.parameters(row.cell(), row.seed()));
         assertEquals(again.meanError(), row.get("mean_error"));
         assertEquals(again.contexts(), row.get("contexts"));
         assertEquals(again.endogenousKept(), row.get("endogenous_kept"));
@@ -107,26 +107,26 @@ class SweepTest {
     }
 
     @Test
-    void resume_afterAFailedExperience_keepsFinishedRowsAndRunsOnlyTheRest() throws Exception {
+    void resume_afterAFailedEpisode_keepsFinishedRowsAndRunsOnlyTheRest() throws Exception {
         AtomicInteger calls = new AtomicInteger();
-        ExperienceRunner failsOnThird = p -> {
+        EpisodeRunner failsOnThird = p -> {
             if (calls.incrementAndGet() == 3) {
                 throw new IllegalStateException("simulated crash");
             }
-            return LearningExperience.run(p);
+            return LearningEpisode.run(p);
         };
-        ExperienceFailure failure = assertThrows(ExperienceFailure.class,
+        EpisodeFailure failure = assertThrows(EpisodeFailure.class,
                 () -> TinySweeps.run(ArmStudies.sweep(failsOnThird), plan(2), dir, 1));
         assertTrue(failure.getMessage().contains("simulated crash"), failure.getMessage());
         assertEquals(2, RowsCsv.read(dir.resolve("episodes.csv"), plan(2)).rows().size());
         assertFalse(Files.exists(dir.resolve(SummaryCsv.FILE_NAME)));
 
-        List<ExperienceParameters> ranAgain = new ArrayList<>();
+        List<EpisodeParameters> ranAgain = new ArrayList<>();
         Sweep.Outcome outcome = TinySweeps.run(ArmStudies.sweep(p -> {
             synchronized (ranAgain) {
                 ranAgain.add(p);
             }
-            return LearningExperience.run(p);
+            return LearningEpisode.run(p);
         }), plan(2), dir, 2);
         assertEquals(6, ranAgain.size());
         assertEquals(6, outcome.ran());
@@ -241,7 +241,7 @@ class SweepTest {
             parts.add(part);
         }
         Path merged = dir.resolve("merged");
-        try (Merge merge = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), null), merged, parts)) {
+        try (Merge merge = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), null), merged, parts)) {
             Merge.Outcome outcome = merge.write();
             assertEquals(8, outcome.rows());
             assertEquals(8, outcome.planned());
@@ -274,8 +274,8 @@ class SweepTest {
 
     @Test
     void prepare_aRefusedCell_createsNothing() {
-        ExperienceRunner any = ExperienceRunner.learning();
-        Study strict = new Study(TinySweeps.STUDY.schema(), new ExperienceFunction() {
+        EpisodeRunner any = EpisodeRunner.learning();
+        Study strict = new Study(TinySweeps.STUDY.schema(), new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
                 return ArmStudies.measures(any.run(ArmStudies.parameters(cell, seed)));

@@ -5,12 +5,12 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.AnswerMethods;
-import io.github.cnl.studies.ExperienceRunner;
-import io.github.cnl.studies.LearningExperience;
+import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.LearningEpisode;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.SpatialArm;
@@ -45,28 +45,28 @@ class TaskAxisTest {
     }
 
     @Test
-    void aSpatialCellIsTheSpatialArmsExperience() {
+    void aSpatialCellIsTheSpatialArmsEpisode() {
         Cell c = cell(ArmTaskKind.SPATIAL, 4);
         long seed = SEEDS.seed(c, 1);
-        ArmTask task = (ArmTask) ArmStudies.experience(c, seed).task();
+        ArmTask task = (ArmTask) ArmStudies.episode(c, seed).task();
         assertTrue(task.arm() instanceof SpatialArm);
-        assertEquals(4 + 2, ArmStudies.experience(c, seed).learner().perceptions());
-        Measures m = ArmStudies.sweep(ExperienceRunner.learning()).function().run(c, seed);
-        assertEquals(ArmStudies.experience(c, seed).run().meanError(), m.get("mean_error"));
+        assertEquals(4 + 2, ArmStudies.episode(c, seed).learner().perceptions());
+        Measures m = ArmStudies.sweep(EpisodeRunner.learning()).function().run(c, seed);
+        assertEquals(ArmStudies.episode(c, seed).run().meanError(), m.get("mean_error"));
     }
 
     @Test
     void aPlanarCellRunsAsBefore() {
         Cell c = cell(ArmTaskKind.PLANAR, 3);
         long seed = SEEDS.seed(c, 0);
-        Measures m = ArmStudies.sweep(ExperienceRunner.learning()).function().run(c, seed);
-        assertEquals(LearningExperience.run(ArmStudies.parameters(c, seed)).meanError(),
+        Measures m = ArmStudies.sweep(EpisodeRunner.learning()).function().run(c, seed);
+        assertEquals(LearningEpisode.run(ArmStudies.parameters(c, seed)).meanError(),
                 m.get("mean_error"));
     }
 
     @Test
     void spatialArmsBelowThreeJointsAndRadiusGoalsAreRefusedBeforeAnyRun() {
-        ExperienceFunction sweep = ArmStudies.sweep(p -> {
+        EpisodeFunction sweep = ArmStudies.sweep(p -> {
             throw new AssertionError("must not run");
         }).function();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
@@ -84,7 +84,7 @@ class TaskAxisTest {
     void aSpatialComparisonRunsEveryMethodOnTheSweepsPosturesAndGoals() {
         Grid grid = ArmStudies.comparisonGrid().values(ArmAxes.JOINTS, List.of(4)).value(ArmAxes.TRAIN, 300)
                 .value(ArmAxes.EXPLOIT, 30).value(ArmAxes.TASK, ArmTaskKind.SPATIAL).build();
-        ExperienceFunction f = ArmStudies.comparison(null).function();
+        EpisodeFunction f = ArmStudies.comparison(null).function();
         java.util.Map<io.github.cnl.studies.AnswerMethod, Double> error = new java.util.HashMap<>();
         for (Cell c : grid.cells()) {
             error.put(c.get(ArmAxes.METHOD), f.run(c, SEEDS.seed(c, 0)).get("mean_error"));
@@ -96,7 +96,7 @@ class TaskAxisTest {
         Cell sweepCell = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 4).value(ArmAxes.TRAIN, 300)
                 .value(ArmAxes.EXPLOIT, 30).value(ArmAxes.TASK, ArmTaskKind.SPATIAL).build().cells().get(0);
         assertEquals(SEEDS.seed(sweepCell, 0), SEEDS.seed(learner, 0));
-        assertEquals(ArmStudies.experience(sweepCell, SEEDS.seed(sweepCell, 0)).run().meanError(),
+        assertEquals(ArmStudies.episode(sweepCell, SEEDS.seed(sweepCell, 0)).run().meanError(),
                 error.get(AnswerMethods.LEARNER_WITHOUT_COOPERATION));
     }
 }

@@ -2,7 +2,7 @@ package io.github.cnl.experiment;
 
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.ExperienceRunner;
+import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -14,7 +14,7 @@ import java.util.List;
 /** Tiny sweeps of the real learner (2 and 3 joints, 50 learning and 20 exploitation cycles) and file helpers. */
 public final class TinySweeps {
 
-    static final Study STUDY = ArmStudies.sweep(ExperienceRunner.learning());
+    static final Study STUDY = ArmStudies.sweep(EpisodeRunner.learning());
 
     private TinySweeps() {
     }

@@ -60,7 +60,7 @@ class AttemptsFigureTest {
         assertEquals("cnl, closed loop", legend.get(8).getLabel());
         String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
         assertTrue(subtitle.startsWith("planar arm, 1000 learning situations, 200 goals uniform over the reachable"
-                + " area; mean \u00b1 std over 2 experiences per point"), subtitle);
+                + " area; mean \u00b1 std over 2 episodes per point"), subtitle);
         assertTrue(subtitle.contains("markers at 0"), subtitle);
     }
 
@@ -117,7 +117,7 @@ class AttemptsFigureTest {
         assertFalse(chart.getXYPlot().getRangeAxis() instanceof LogScaleAxis);
         assertEquals(1.0, chart.getXYPlot().getDataset().getYValue(0, 0), 1e-12, "in percent");
         String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
-        assertTrue(subtitle.startsWith("1000 learning situations; mean \u00b1 std over 1 experience per point"), subtitle);
+        assertTrue(subtitle.startsWith("1000 learning situations; mean \u00b1 std over 1 episode per point"), subtitle);
         assertFalse(subtitle.contains("markers at 0"), subtitle);
         assertTrue(chart.getXYPlot().getDomainAxis().getLowerBound() > 0, "no room for a 0 without open-loop rows");
     }

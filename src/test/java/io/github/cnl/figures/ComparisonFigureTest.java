@@ -55,7 +55,7 @@ class ComparisonFigureTest {
         assertEquals(1.3, d.getYValue(2, 0), 1e-12, "mean of 1.2 % and 1.4 %");
         assertEquals("mean goal error (% of the reach diameter 2L)", chart.getXYPlot().getRangeAxis().getLabel());
         String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
-        assertTrue(subtitle.contains("1 to 2 experiences per point") && subtitle.contains("same postures"), subtitle);
+        assertTrue(subtitle.contains("1 to 2 episodes per point") && subtitle.contains("same postures"), subtitle);
         assertTrue(chart.getXYPlot().getRangeAxis().getLowerBound() < 0, "room under an error of 0");
     }
 

@@ -144,7 +144,7 @@ class SolvedFigureTest {
                 labels);
         String subtitle = ((TextTitle) chart.getSubtitle(0)).getText();
         assertTrue(subtitle.startsWith("panda robot, 40 goals from postures uniform in the joint limits; mean \u00b1 std"
-                + " over 2 experiences per point"), subtitle);
+                + " over 2 episodes per point"), subtitle);
         assertTrue(subtitle.contains("markers at 0"), subtitle);
     }
 

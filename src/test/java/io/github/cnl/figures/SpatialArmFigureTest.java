@@ -7,8 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.PngAssert;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.SpatialArm;
@@ -67,12 +67,12 @@ class SpatialArmFigureTest {
     }
 
     @Test
-    void of_drawsAnExperienceOfTheSpatialTask() throws IOException {
+    void of_drawsAnEpisodeOfTheSpatialTask() throws IOException {
         ArmTask task = ArmTask.spatial(4);
         LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
-        ExperienceTrace trace = new Experience(config, task,
+        EpisodeTrace trace = new Episode(config, task,
                 Protocol.builder().learningCycles(200).exploitationCycles(30).build(), 2).trace();
-        Path png = dir.resolve("experience.png");
+        Path png = dir.resolve("episode.png");
         SpatialArmFigure.of(task, trace, 4, "k_N = 0").build().write(png);
         PngAssert.assertPicture(png, WIDTH, HEIGHT, 50);
     }
@@ -81,7 +81,7 @@ class SpatialArmFigureTest {
     void badInput_isRefused() {
         ArmTask planar = ArmTask.planar(3);
         LearnerConfig config = LearnerConfig.builder().perceptions(planar.perceptions()).build();
-        ExperienceTrace trace = new Experience(config, planar,
+        EpisodeTrace trace = new Episode(config, planar,
                 Protocol.builder().learningCycles(20).exploitationCycles(2).build(), 1).trace();
         assertTrue(assertThrows(IllegalArgumentException.class, () -> SpatialArmFigure.of(planar, trace, 2, ""))
                 .getMessage().startsWith("task must be a spatial arm task"));

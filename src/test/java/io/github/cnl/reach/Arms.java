@@ -16,11 +16,11 @@ final class Arms {
     }
 
     /**
-     * Feeds a learner the first {@code size} postures of the experience with seed {@code seed}
-     * ({@link TrainingSet#forExperience}) and the positions the arm reaches with them.
+     * Feeds a learner the first {@code size} postures of the episode with seed {@code seed}
+     * ({@link TrainingSet#forEpisode}) and the positions the arm reaches with them.
      */
     static void train(ObservationLearner learner, PlanarArm arm, int size, long seed) {
-        TrainingSet data = TrainingSet.forExperience(arm, size, seed);
+        TrainingSet data = TrainingSet.forEpisode(arm, size, seed);
         for (int i = 0; i < data.size(); i++) {
             double[] p = data.posture(i);
             learner.learn(p, arm.position(p));

@@ -21,7 +21,7 @@ class InverseLearnerTest {
         LearnerInverseModel paper = new LearnerInverseModel("learner", arm, parameters);
         InverseLearner mine = new InverseLearner(3, 2, parameters);
         assertEquals(paper.config(), mine.config());
-        paper.train(TrainingSet.forExperience(arm, 300, seed));
+        paper.train(TrainingSet.forEpisode(arm, 300, seed));
         Arms.train(mine, arm, 300, seed);
         for (double[] g : Arms.goals(arm, 30, 1, 52)) {
             assertArrayEquals(paper.solve(new Point2(g[0], g[1])), mine.solve(g));

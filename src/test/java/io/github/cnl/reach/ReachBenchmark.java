@@ -55,7 +55,7 @@ public final class ReachBenchmark {
      */
     private static double[] measure(int n, int goals, int attempts, long base) {
         ThreadMXBean threads = ManagementFactory.getThreadMXBean();
-        ReachExperience ex = new ReachExperience(n, 1000, goals, ReachExperience.seed(base, n, 0));
+        ReachEpisode ex = new ReachEpisode(n, 1000, goals, ReachEpisode.seed(base, n, 0));
         ReachSettings settings = ReachSettings.builder().attempts(attempts).build();
         Parts open = new Parts(ex, settings);
         double sink = 0;
@@ -85,14 +85,14 @@ public final class ReachBenchmark {
             closed.jacobians.nanos / 1e3 / goals, (c1 - c0) / 1e3 / goals, (c3 - c2) / 1e3 / goals};
     }
 
-    /** The reaching parts of one experience, trained, with their learning and Jacobians timed. */
+    /** The reaching parts of one episode, trained, with their learning and Jacobians timed. */
     private static final class Parts {
         final Clock learning = new Clock();
         final Clock jacobians = new Clock();
         final List<ObservationLearner> learners;
         final JacobianExploitation exploitation;
 
-        Parts(ReachExperience ex, ReachSettings settings) {
+        Parts(ReachEpisode ex, ReachSettings settings) {
             int n = ex.arm.joints();
             SampleStore store = new SampleStore(n, 2);
             ForwardModel model = new ForwardModel(n, 2, ForwardModel.Settings.defaults(ex.forwardSeed()));

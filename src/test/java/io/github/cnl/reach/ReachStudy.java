@@ -8,15 +8,15 @@ import java.util.Locale;
 /**
  * The measurement harness of the Jacobian exploitation (not a test): mean goal error in % of the
  * reach diameter, planar arms of equal segments, the paper's exploration, area-uniform goals, on the
- * comparisons' seed plan ({@link ReachExperience}); mean ± standard error over experiences of each
- * experience's mean. Methods: nearest neighbour, the paper's exploitation (the context learner with
+ * comparisons' seed plan ({@link ReachEpisode}); mean ± standard error over episodes of each
+ * episode's mean. Methods: nearest neighbour, the paper's exploitation (the context learner with
  * the best k_N of each arm, as in the baselines preset), the Jacobian open loop from the contexts of
  * the forward model and from the stored samples, and the closed loop (contexts, both learners
  * learning every execution) after 1, 2, 3 and 5 attempts of a 5-attempt loop.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.reach.ReachStudy
  * -Dexec.classpathScope=test}; options as system properties: {@code -Dreach.joints=2,3,6,10,20,30
- * -Dreach.experiences=5 -Dreach.seed=0 -Dreach.train=1000 -Dreach.goals=200}.
+ * -Dreach.episodes=5 -Dreach.seed=0 -Dreach.train=1000 -Dreach.goals=200}.
  */
 public final class ReachStudy {
 
@@ -30,21 +30,21 @@ public final class ReachStudy {
      */
     public static void main(String[] args) {
         int[] joints = Stats.ints(System.getProperty("reach.joints", "2,3,6,10,20,30"));
-        int experiences = Integer.getInteger("reach.experiences", 5);
+        int episodes = Integer.getInteger("reach.episodes", 5);
         long base = Long.getLong("reach.seed", 0);
         int training = Integer.getInteger("reach.train", 1000);
         int goals = Integer.getInteger("reach.goals", 200);
-        System.out.printf(Locale.ROOT, "base seed %d, %d experiences, %d postures, %d goals; E_T in %% of the diameter%n",
-                base, experiences, training, goals);
+        System.out.printf(Locale.ROOT, "base seed %d, %d episodes, %d postures, %d goals; E_T in %% of the diameter%n",
+                base, episodes, training, goals);
         System.out.println("| joints | nearest neighbour | paper (k_N) | jacobian, contexts | jacobian, samples"
                 + " | closed loop 1 | 2 | 3 | 5 | s |");
         System.out.println("|---|---|---|---|---|---|---|---|---|---|");
         for (int n : joints) {
             long t0 = System.nanoTime();
-            double[][] e = new double[9][experiences];
+            double[][] e = new double[9][episodes];
             double kN = paperNeighbourhood(n);
-            for (int x = 0; x < experiences; x++) {
-                ReachExperience ex = new ReachExperience(n, training, goals, ReachExperience.seed(base, n, x));
+            for (int x = 0; x < episodes; x++) {
+                ReachEpisode ex = new ReachEpisode(n, training, goals, ReachEpisode.seed(base, n, x));
                 e[0][x] = ex.meanError(new NearestNeighborInverseModel());
                 e[1][x] = ex.meanError(new LearnerInverseModel("learner", ex.arm, ex.paperParameters(kN)));
                 Reacher contexts = Reacher.builder(n, 2).forwardModel(ForwardModel.Settings.defaults(ex.forwardSeed()))

@@ -11,13 +11,13 @@ import java.util.Locale;
  * starts K, error scale r<sub>0</sub>, fit neighbours k, provider (stored samples, or the forward
  * model's contexts with a k_N and a pooling), on seeds the committed results do not use (default
  * base seed 1000); mean goal error in % of the diameter after each attempt (1 attempt: the open
- * loop, nothing learnt), mean ± standard error over experiences. With {@code -Dtune.census=true}
+ * loop, nothing learnt), mean ± standard error over episodes. With {@code -Dtune.census=true}
  * it prints instead, per arm and k_N, the fraction of the forward model's contexts whose model is
  * not constant after the training.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.reach.ReachTuning
  * -Dexec.classpathScope=test}; options (lists are comma-separated): {@code -Dtune.joints=2,3,6,10,20,30
- * -Dtune.experiences=3 -Dtune.seed=1000 -Dtune.goals=200 -Dtune.damping=3 -Dtune.candidates=3
+ * -Dtune.episodes=3 -Dtune.seed=1000 -Dtune.goals=200 -Dtune.damping=3 -Dtune.candidates=3
  * -Dtune.errorScale=2.5 -Dtune.neighbours=16 -Dtune.provider=samples|contexts -Dtune.kn=0
  * -Dtune.pooling=CENTRES -Dtune.attempts=1}.
  */
@@ -31,11 +31,11 @@ public final class ReachTuning {
      */
     public static void main(String[] args) {
         int[] joints = Stats.ints(System.getProperty("tune.joints", "2,3,6,10,20,30"));
-        int experiences = Integer.getInteger("tune.experiences", 3);
+        int episodes = Integer.getInteger("tune.episodes", 3);
         long base = Long.getLong("tune.seed", 1000);
         int goals = Integer.getInteger("tune.goals", 200);
         if (Boolean.getBoolean("tune.census")) {
-            census(joints, experiences, base, Stats.doubles(System.getProperty("tune.kn", "0,4,8")));
+            census(joints, episodes, base, Stats.doubles(System.getProperty("tune.kn", "0,4,8")));
             return;
         }
         double[] dampings = Stats.doubles(System.getProperty("tune.damping", "3"));
@@ -46,8 +46,8 @@ public final class ReachTuning {
         double kN = Double.parseDouble(System.getProperty("tune.kn", "0"));
         ContextJacobian.Pooling pooling = ContextJacobian.Pooling.valueOf(System.getProperty("tune.pooling", "CENTRES"));
         int attempts = Integer.getInteger("tune.attempts", 1);
-        System.out.printf(Locale.ROOT, "provider %s%s, base seed %d, %d experiences, %d goals%n", provider,
-                provider.equals("contexts") ? " k_N " + kN + " " + pooling : "", base, experiences, goals);
+        System.out.printf(Locale.ROOT, "provider %s%s, base seed %d, %d episodes, %d goals%n", provider,
+                provider.equals("contexts") ? " k_N " + kN + " " + pooling : "", base, episodes, goals);
         for (int n : joints) {
             for (double lambda : dampings) {
                 for (int k : candidates) {
@@ -55,9 +55,9 @@ public final class ReachTuning {
                         for (int fit : neighbors) {
                             ReachSettings settings = ReachSettings.builder().damping(lambda).candidates(k).errorScale(r0)
                                     .attempts(attempts).build();
-                            double[][] e = new double[attempts][experiences];
-                            for (int x = 0; x < experiences; x++) {
-                                ReachExperience ex = new ReachExperience(n, 1000, goals, ReachExperience.seed(base, n, x));
+                            double[][] e = new double[attempts][episodes];
+                            for (int x = 0; x < episodes; x++) {
+                                ReachEpisode ex = new ReachEpisode(n, 1000, goals, ReachEpisode.seed(base, n, x));
                                 double[] m = run(ex, settings, new FitSettings(fit, 0.5, 1e-3), provider, kN, pooling);
                                 for (int a = 0; a < attempts; a++) {
                                     e[a][x] = m[a];
@@ -76,7 +76,7 @@ public final class ReachTuning {
         }
     }
 
-    private static double[] run(ReachExperience ex, ReachSettings settings, FitSettings fit, String provider, double kN,
+    private static double[] run(ReachEpisode ex, ReachSettings settings, FitSettings fit, String provider, double kN,
             ContextJacobian.Pooling pooling) {
         int n = ex.arm.joints();
         SampleStore store = new SampleStore(n, 2);
@@ -113,15 +113,15 @@ public final class ReachTuning {
         return mean;
     }
 
-    private static void census(int[] joints, int experiences, long base, double[] kns) {
+    private static void census(int[] joints, int episodes, long base, double[] kns) {
         System.out.println("fraction of the forward model's contexts with a model that is not constant, after 1000 postures");
         for (int n : joints) {
             StringBuilder row = new StringBuilder(String.format(Locale.ROOT, "n=%2d", n));
             for (double kN : kns) {
-                double[] f = new double[experiences];
+                double[] f = new double[episodes];
                 double contexts = 0;
-                for (int x = 0; x < experiences; x++) {
-                    ReachExperience ex = new ReachExperience(n, 1000, 1, ReachExperience.seed(base, n, x));
+                for (int x = 0; x < episodes; x++) {
+                    ReachEpisode ex = new ReachEpisode(n, 1000, 1, ReachEpisode.seed(base, n, x));
                     ForwardModel m = new ForwardModel(n, 2,
                             ForwardModel.Settings.defaults(ex.forwardSeed()).withNeighborhoodMultiplier(kN));
                     for (int i = 0; i < ex.data.size(); i++) {
@@ -130,7 +130,7 @@ public final class ReachTuning {
                     }
                     ContextCloud cloud = m.contexts();
                     f[x] = cloud.slopedCount() / (double) cloud.size();
-                    contexts += cloud.size() / (double) experiences;
+                    contexts += cloud.size() / (double) episodes;
                 }
                 row.append(String.format(Locale.ROOT, " | k_N %.0f: %s %% sloped, %.0f contexts", kN, Stats.percent(f),
                         contexts));

@@ -32,7 +32,7 @@ class ReachingClaimsTest {
                 long seed = SeededRandom.derive(BASE_SEED, n, e);
                 LearnerInverseModel paper = new LearnerInverseModel("learner", arm,
                         new LearnerInverseModel.Parameters(0.03, paperKn[c], 1, 0.1, LearnerInverseModel.learnerSeed(seed)));
-                paper.train(TrainingSet.forExperience(arm, TRAINING, seed));
+                paper.train(TrainingSet.forEpisode(arm, TRAINING, seed));
                 Reacher reacher = Reacher.builder(n, 2).forwardModel(ForwardModel.Settings.defaults(seed)).build();
                 Arms.train(reacher, arm, TRAINING, seed);
                 for (double[] g : Arms.goals(arm, 100, 1, SeededRandom.derive(seed, 2))) {

@@ -65,7 +65,7 @@ class AnswerMethodsTest {
         assertEquals("posture must have 3 angles, got 2", assertThrows(IllegalArgumentException.class,
                 () -> data.error(0, new double[2])).getMessage());
         double[] first = new First("first").evaluate(cell, data).errors();
-        assertEquals(ComparisonExperience.of(cell, 4).evaluate(new io.github.cnl.tasks.arm.InverseModel() {
+        assertEquals(ComparisonEpisode.of(cell, 4).evaluate(new io.github.cnl.tasks.arm.InverseModel() {
             @Override
             public String name() {
                 return "first";
@@ -79,6 +79,6 @@ class AnswerMethodsTest {
             public double[] solve(io.github.cnl.tasks.arm.Point2 goal) {
                 return data.posture(0);
             }
-        }).get(ComparisonExperience.MEAN_ERROR), java.util.Arrays.stream(first).average().orElseThrow(), 1e-15);
+        }).get(ComparisonEpisode.MEAN_ERROR), java.util.Arrays.stream(first).average().orElseThrow(), 1e-15);
     }
 }

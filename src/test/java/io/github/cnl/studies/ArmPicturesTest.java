@@ -20,7 +20,7 @@ class ArmPicturesTest {
 
     @Test
     void write_drawsTheArmTheContextsAndTheirTable(@TempDir Path dir) throws IOException {
-        ExperienceParameters p = ExperienceParameters.builder().joints(2).trainingCycles(150).exploitationCycles(20)
+        EpisodeParameters p = EpisodeParameters.builder().joints(2).trainingCycles(150).exploitationCycles(20)
                 .seed(4).build();
         List<Path> files = ArmPictures.write(p, dir.resolve("pics"), "tiny");
         assertEquals(List.of("tiny-arm.png", "tiny-contexts-xy.png", "tiny-contexts.csv"),
@@ -42,7 +42,7 @@ class ArmPicturesTest {
 
     @Test
     void severalArms_areDrawnInOrder_eachWithOnePrefix(@TempDir Path dir) throws IOException {
-        ExperienceParameters.Builder tiny = ExperienceParameters.builder().joints(2).trainingCycles(150)
+        EpisodeParameters.Builder tiny = EpisodeParameters.builder().joints(2).trainingCycles(150)
                 .exploitationCycles(20).seed(4);
         List<Path> files = ArmPictures.write(List.of(ArmPictures.picture(tiny.build()),
                 ArmPictures.picture(tiny.neighborhoodMultiplier(8).build())), dir, List.of("a", "b"));

@@ -52,7 +52,7 @@ class ComparisonStudyTest {
     }
 
     @Test
-    void everyMethodOfAnExperience_sharesItsSeed() {
+    void everyMethodOfAnEpisode_sharesItsSeed() {
         Map<String, List<Long>> seeds = outcome.rows().stream().collect(Collectors.groupingBy(
                 r -> r.cell().get(ArmAxes.JOINTS) + "/" + r.episode(), Collectors.mapping(Row::seed, Collectors.toList())));
         assertEquals(4, seeds.size());
@@ -60,7 +60,7 @@ class ComparisonStudyTest {
     }
 
     @Test
-    void learnerRows_areExactlyTheSweepsLearningExperiencesOfTheSameSeed() {
+    void learnerRows_areExactlyTheSweepsLearningEpisodesOfTheSameSeed() {
         for (Row row : outcome.rows()) {
             AnswerMethod m = row.cell().get(ArmAxes.METHOD);
             if (m != AnswerMethods.LEARNER_WITHOUT_COOPERATION && m != AnswerMethods.LEARNER_BEST_NEIGHBORHOOD) {
@@ -72,8 +72,8 @@ class ComparisonStudyTest {
                     .value(ArmAxes.TRAIN, 60).value(ArmAxes.EXPLOIT, 10).build().cells().get(0);
             long seed = plan.seeds().seed(sweepCell, row.episode());
             assertEquals(seed, row.seed(), "the sweep's seed of the same arm");
-            ExperienceParameters p = ArmStudies.parameters(sweepCell, seed);
-            ExperienceResult expected = LearningExperience.run(p);
+            EpisodeParameters p = ArmStudies.parameters(sweepCell, seed);
+            EpisodeResult expected = LearningEpisode.run(p);
             assertEquals(expected.meanError(), row.get("mean_error"), row.toString());
             assertEquals(expected.medianError(), row.get("median_error"));
             assertEquals(expected.stdError(), row.get("std_error"));
@@ -93,7 +93,7 @@ class ComparisonStudyTest {
         TinySweeps.run(ArmStudies.comparison(null), plan.withShard(new ShardSpec(1, 2)), a, 1);
         TinySweeps.run(ArmStudies.comparison(null), plan.withShard(new ShardSpec(2, 2)), b, 1);
         Path merged = shared.resolve("merged");
-        try (Merge m = Merge.prepare(ArmStudies.byName(ExperienceRunner.learning(), null), merged, List.of(a, b))) {
+        try (Merge m = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), null), merged, List.of(a, b))) {
             assertEquals(16, m.write().rows());
         }
         assertEquals(TinySweeps.withoutWallTimes(shared.resolve("one").resolve("compare.csv"), schema),

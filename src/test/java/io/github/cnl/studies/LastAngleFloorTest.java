@@ -14,17 +14,17 @@ import org.junit.jupiter.params.provider.ValueSource;
  * matter (the paper's reading): with θ_1..θ_{n−1} from the answering context, the best θ_n puts
  * the end effector on the circle of radius l_n around joint n at the point nearest the goal, and
  * that floor is still about 30 % below the error of the answers at 20 and 30 joints. The test
- * asserts a cut of more than 20 % (mean − 2 SE over 8 experiences; measured 29-30 %, at least 7
+ * asserts a cut of more than 20 % (mean − 2 SE over 8 episodes; measured 29-30 %, at least 7
  * standard errors clear, at base seeds 2026, 3 and 11; {@code -Dcnl.claims.seed=N} for others).
  */
 class LastAngleFloorTest {
 
     private static final long BASE_SEED = Long.getLong("cnl.claims.seed", 2026);
-    private static final int EXPERIENCES = 8;
+    private static final int EPISODES = 8;
 
-    /** 1 − (error with the best θ_n) / (error as answered), over one experience's goals. */
+    /** 1 − (error with the best θ_n) / (error as answered), over one episode's goals. */
     private static double cut(int joints, long seed) {
-        ExperienceRun run = LearningExperience.runDetailed(ExperienceParameters.builder().joints(joints)
+        EpisodeRun run = LearningEpisode.runDetailed(EpisodeParameters.builder().joints(joints)
                 .precisionRange(0.03).neighborhoodMultiplier(0).seed(seed).build());
         PlanarArm arm = run.arm();
         double last = arm.segmentLength(joints - 1);
@@ -46,13 +46,13 @@ class LastAngleFloorTest {
     @ParameterizedTest
     @ValueSource(ints = {20, 30})
     void aPerfectLastAngle_wouldStillCutTheErrorByMoreThanAFifth(int joints) {
-        double[] cuts = new double[EXPERIENCES];
-        for (int e = 0; e < EXPERIENCES; e++) {
+        double[] cuts = new double[EPISODES];
+        for (int e = 0; e < EPISODES; e++) {
             cuts[e] = cut(joints, SeededRandom.derive(BASE_SEED, e));
         }
         double mean = Arrays.stream(cuts).average().orElseThrow();
-        double se = Math.sqrt(Arrays.stream(cuts).map(c -> (c - mean) * (c - mean)).sum() / (EXPERIENCES - 1)
-                / EXPERIENCES);
+        double se = Math.sqrt(Arrays.stream(cuts).map(c -> (c - mean) * (c - mean)).sum() / (EPISODES - 1)
+                / EPISODES);
         assertTrue(mean - 2 * se > 0.2, joints + " joints: the best last angle cuts the error by " + mean
                 + " ± " + se + " (SE), " + Arrays.toString(cuts));
     }

@@ -38,20 +38,20 @@ class LearnerOptionAxesTest {
         Cell c = cell(grid());
         assertFalse(ArmStudies.learnerOptions(c));
         long seed = SEEDS.seed(c, 0);
-        assertEquals(LearningExperience.learnerConfig(ArmStudies.parameters(c, seed)),
-                ArmStudies.experience(c, seed).learner());
+        assertEquals(LearningEpisode.learnerConfig(ArmStudies.parameters(c, seed)),
+                ArmStudies.episode(c, seed).learner());
         assertEquals("artificial", grid().build().text(ArmAxes.UPDATE_WEIGHTING));
     }
 
     @Test
-    void thePlanarRunnerAndTheTaskGenericExperience_giveTheSameRow() {
-        // a cell with learner options runs the task-generic experience, a paper cell the planar
+    void thePlanarRunnerAndTheTaskGenericEpisode_giveTheSameRow() {
+        // a cell with learner options runs the task-generic episode, a paper cell the planar
         // runner: the same values at the defaults make their rows comparable, pair by pair
         for (double kN : new double[] {0, 8}) {
             Cell c = cell(grid().value(ArmAxes.JOINTS, 3).value(ArmAxes.NEIGHBORHOOD, kN));
             long seed = SEEDS.seed(c, 1);
-            Measures planar = ArmStudies.measures(LearningExperience.run(ArmStudies.parameters(c, seed)));
-            Measures generic = ArmStudies.measures(ArmStudies.experience(c, seed).run());
+            Measures planar = ArmStudies.measures(LearningEpisode.run(ArmStudies.parameters(c, seed)));
+            Measures generic = ArmStudies.measures(ArmStudies.episode(c, seed).run());
             for (Metric m : ArmStudies.SWEEP_METRICS) {
                 if (!m.name().endsWith("_s")) {
                     assertEquals(planar.get(m.name()), generic.get(m.name()), m.name() + " at k_N " + kN);
@@ -68,14 +68,14 @@ class LearnerOptionAxesTest {
         assertTrue(ArmStudies.learnerOptions(options));
         long seed = SEEDS.seed(options, 1);
         assertEquals(SEEDS.seed(paper, 1), seed, "a paired comparison: the same postures and goals");
-        var config = ArmStudies.experience(options, seed).learner();
+        var config = ArmStudies.episode(options, seed).learner();
         assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
         assertEquals(5, config.neighborhoodCap());
         Measures m = ArmStudies.sweep(p -> {
-            throw new AssertionError("a cell with learner options runs its own experience");
+            throw new AssertionError("a cell with learner options runs its own episode");
         }).function().run(options, seed);
-        assertEquals(ArmStudies.experience(options, seed).run().meanError(), m.get("mean_error"));
-        assertNotEquals(ArmStudies.experience(paper, seed).run().meanError(), m.get("mean_error"));
+        assertEquals(ArmStudies.episode(options, seed).run().meanError(), m.get("mean_error"));
+        assertNotEquals(ArmStudies.episode(paper, seed).run().meanError(), m.get("mean_error"));
     }
 
     @Test
@@ -112,15 +112,15 @@ class LearnerOptionAxesTest {
         Cell options = cell(jacobian.value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
                 .value(ArmAxes.NEIGHBORHOOD_CAP, 1));
         Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN));
-        Study sweep = ArmStudies.sweep(ExperienceRunner.learning());
+        Study sweep = ArmStudies.sweep(EpisodeRunner.learning());
         sweep.function().check(options);
-        Reacher reacher = JacobianSweepExperience.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
+        Reacher reacher = JacobianSweepEpisode.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
         for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),
                 reacher.inverseLearner().orElseThrow().config())) {
             assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
             assertEquals(1, config.neighborhoodCap());
         }
-        Reacher plain = JacobianSweepExperience.reacher(paper, PlanarArm.equalSegments(2, 50), 1, 5);
+        Reacher plain = JacobianSweepEpisode.reacher(paper, PlanarArm.equalSegments(2, 50), 1, 5);
         assertEquals(LearnerConfig.NO_NEIGHBORHOOD_CAP, plain.forwardModel().orElseThrow().config().neighborhoodCap());
         long seed = SEEDS.seed(options, 0);
         assertEquals(SEEDS.seed(paper, 0), seed, "a paired comparison: the same postures and goals");

@@ -28,10 +28,10 @@ import org.junit.jupiter.api.TestInstance;
  * over the area). A test name says whether its claim reproduces; a claim that does not is tested
  * for what is measured instead ({@code experiments/REPRODUCTION.md} says which).
  *
- * <p>Every comparison is paired: experience e of every cell has the seed
+ * <p>Every comparison is paired: episode e of every cell has the seed
  * {@code SeededRandom.derive(BASE_SEED, e)}, so the compared cells answer the same goals and, for
  * the same arm, learn from the same postures (a longer training continues the same postures). A
- * difference is asserted on the per-experience differences d_e, by their mean and standard error
+ * difference is asserted on the per-episode differences d_e, by their mean and standard error
  * SE: "above t" means mean − 2 SE &gt; t, "within b" means |mean| + 2 SE &lt; b. Bounds are set in
  * points of the goal error (% of the reach diameter, about 1.5 for these cells).
  *
@@ -45,36 +45,36 @@ import org.junit.jupiter.api.TestInstance;
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class PaperClaimsTest {
 
-    /** The base seed of every experience; {@code -Dcnl.claims.seed=N} reruns the claims on others. */
+    /** The base seed of every episode; {@code -Dcnl.claims.seed=N} reruns the claims on others. */
     private static final long BASE_SEED = Long.getLong("cnl.claims.seed", 2026);
     /** Standard errors an assertion must clear its bound by. */
     private static final double SE_MARGIN = 2;
-    /** Experiences per cell without cooperation and for the cheap cells of 2 and 3 joints. */
+    /** Episodes per cell without cooperation and for the cheap cells of 2 and 3 joints. */
     private static final int MANY = 16;
-    /** Experiences per cooperative cell of 6 joints and more. */
+    /** Episodes per cooperative cell of 6 joints and more. */
     private static final int FEW = 8;
-    /** Experiences per cell at k_N 16 for 2 and 3 joints: slow cells, with margins of 7 SE and more. */
+    /** Episodes per cell at k_N 16 for 2 and 3 joints: slow cells, with margins of 7 SE and more. */
     private static final int SLOW = 6;
     private static final double RHO = 0.03;
 
     private final ExecutorService pool = Executors.newFixedThreadPool(Runtime.getRuntime().availableProcessors());
-    private final Map<String, Future<Outcome>> experiences = new HashMap<>();
+    private final Map<String, Future<Outcome>> episodes = new HashMap<>();
 
     @AfterAll
     void shutdown() {
         pool.shutdownNow();
     }
 
-    /** What a comparison needs of one experience: its seed, goal error (%) and counters. */
+    /** What a comparison needs of one episode: its seed, goal error (%) and counters. */
     private record Outcome(long seed, double errorPercent, double endogenous, double neighborhood) {
 
-        static Outcome of(ExperienceResult r) {
+        static Outcome of(EpisodeResult r) {
             return new Outcome(r.parameters().seed(), 100 * r.meanError(), r.endogenousKept(),
                     r.meanNeighborhoodSize());
         }
     }
 
-    /** The experiences of one cell, submitted at once and awaited when read. */
+    /** The episodes of one cell, submitted at once and awaited when read. */
     private record Cell(String name, List<Future<Outcome>> futures) {
 
         List<Outcome> outcomes() {
@@ -101,21 +101,21 @@ class PaperClaimsTest {
         }
     }
 
-    private synchronized Future<Outcome> experience(String key, Callable<Outcome> work) {
-        return experiences.computeIfAbsent(key, k -> pool.submit(work));
+    private synchronized Future<Outcome> episode(String key, Callable<Outcome> work) {
+        return episodes.computeIfAbsent(key, k -> pool.submit(work));
     }
 
     private static long seed(int e) {
         return SeededRandom.derive(BASE_SEED, e);
     }
 
-    /** The learner on {@code train} postures of an arm of {@code joints}; experiences share their cache. */
+    /** The learner on {@code train} postures of an arm of {@code joints}; episodes share their cache. */
     private Cell learner(int joints, double rho, double kN, int train, int count) {
         List<Future<Outcome>> futures = new ArrayList<>();
         for (int e = 0; e < count; e++) {
-            ExperienceParameters p = ExperienceParameters.builder().joints(joints).precisionRange(rho)
+            EpisodeParameters p = EpisodeParameters.builder().joints(joints).precisionRange(rho)
                     .neighborhoodMultiplier(kN).trainingCycles(train).seed(seed(e)).build();
-            futures.add(experience("learner " + p, () -> Outcome.of(LearningExperience.run(p))));
+            futures.add(episode("learner " + p, () -> Outcome.of(LearningEpisode.run(p))));
         }
         return new Cell(joints + " joints, ρ " + rho + ", k_N " + kN + ", " + train + " situations", futures);
     }
@@ -129,24 +129,24 @@ class PaperClaimsTest {
         List<Future<Outcome>> futures = new ArrayList<>();
         for (int e = 0; e < count; e++) {
             int episode = e;
-            futures.add(experience("nearest " + joints + "/" + e, () -> {
-                ComparisonExperience data = ComparisonExperience.create(PlanarArm.equalSegments(joints),
+            futures.add(episode("nearest " + joints + "/" + e, () -> {
+                ComparisonEpisode data = ComparisonEpisode.create(PlanarArm.equalSegments(joints),
                         seed(episode), 1000, 200, GoalSampling.AREA);
                 return new Outcome(data.seed(),
-                        100 * data.evaluate(new NearestNeighborInverseModel()).get(ComparisonExperience.MEAN_ERROR), 0, 0);
+                        100 * data.evaluate(new NearestNeighborInverseModel()).get(ComparisonEpisode.MEAN_ERROR), 0, 0);
             }));
         }
         return new Cell(joints + " joints, nearest neighbour", futures);
     }
 
-    /** Per-experience differences of goal error (points of %) between paired cells. */
+    /** Per-episode differences of goal error (points of %) between paired cells. */
     private record Paired(String what, double[] d) {
 
         static Paired of(Cell a, Cell b) {
             return mean(a.name() + " minus " + b.name(), List.of(a), b);
         }
 
-        /** The mean of the cells {@code as}, experience by experience, minus {@code b}. */
+        /** The mean of the cells {@code as}, episode by episode, minus {@code b}. */
         static Paired mean(String what, List<Cell> as, Cell b) {
             List<Outcome> base = b.outcomes();
             double[] d = new double[base.size()];
@@ -179,7 +179,7 @@ class PaperClaimsTest {
         }
 
         String describe() {
-            return String.format(Locale.ROOT, "%s (base seed %d): mean %.4f, SE %.4f over %d paired experiences %s",
+            return String.format(Locale.ROOT, "%s (base seed %d): mean %.4f, SE %.4f over %d paired episodes %s",
                     what, BASE_SEED, mean(), standardError(), d.length, Arrays.toString(d));
         }
 

@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.cli.DemoCommand;
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.Row;
@@ -64,7 +64,7 @@ class ProvenanceColumnsTest {
 
     @Test
     void theJacobianExploitation_readsTheNeighbourhoodInTheLearnerThatAnswers() {
-        ExperienceFunction sweep = ArmStudies.sweep(ExperienceRunner.learning()).function();
+        EpisodeFunction sweep = ArmStudies.sweep(EpisodeRunner.learning()).function();
         for (int attempts : List.of(0, 2)) {
             double[] errors = new double[2];
             int i = 0;
@@ -80,7 +80,7 @@ class ProvenanceColumnsTest {
 
     @Test
     void theArmPicture_isOfARowOfItsOwnCsv_answeredByItsExploitation() {
-        ExperienceFunction sweep = ArmStudies.sweep(ExperienceRunner.learning()).function();
+        EpisodeFunction sweep = ArmStudies.sweep(EpisodeRunner.learning()).function();
         for (ArmExploitation exploitation : ArmExploitation.values()) {
             Cell c = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 200)
                     .value(ArmAxes.EXPLOIT, 15).value(ArmAxes.NEIGHBORHOOD, 8.0)

@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.SeedPlan;
 import java.util.List;
@@ -34,13 +34,13 @@ class ReachingMethodsTest {
 
     @Test
     void theClosedLoopLandsCloserWithEachAttemptOnTheSameData() {
-        ExperienceFunction f = ArmStudies.comparison(null).function();
+        EpisodeFunction f = ArmStudies.comparison(null).function();
         double previous = Double.POSITIVE_INFINITY;
         for (Cell c : grid().cells()) {
             if (c.get(ArmAxes.METHOD) == AnswerMethods.CLOSED_LOOP) {
                 double error = 0;
                 for (int e = 0; e < 2; e++) {
-                    error += f.run(c, SEEDS.seed(c, e)).get(ComparisonExperience.MEAN_ERROR);
+                    error += f.run(c, SEEDS.seed(c, e)).get(ComparisonEpisode.MEAN_ERROR);
                 }
                 assertTrue(error < previous, c + ": " + error + " after " + previous);
                 previous = error;

@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.experiment.Cell;
-import io.github.cnl.experiment.ExperienceFunction;
+import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.SeedPlan;
@@ -24,7 +24,7 @@ class SpatialReachingStudiesTest {
 
     @Test
     void theSweep_runsTheClosedLoopOfTheSpatialArm_closerWithMoreAttempts_theSameOnTheSameSeed() {
-        ExperienceFunction sweep = ArmStudies.sweep(p -> {
+        EpisodeFunction sweep = ArmStudies.sweep(p -> {
             throw new AssertionError("a spatial cell does not run through the planar runner");
         }).function();
         double open = 0;
@@ -50,7 +50,7 @@ class SpatialReachingStudiesTest {
                 .values(ArmAxes.METHOD, List.of(AnswerMethods.NEAREST_NEIGHBOUR, AnswerMethods.JACOBIAN,
                         AnswerMethods.CLOSED_LOOP))
                 .values(ArmAxes.ATTEMPTS, List.of(0, 1, 3)).build();
-        ExperienceFunction f = ArmStudies.comparison(null).function();
+        EpisodeFunction f = ArmStudies.comparison(null).function();
         double nearest = 0;
         double jacobian = 0;
         double[] closed = new double[4];
@@ -58,7 +58,7 @@ class SpatialReachingStudiesTest {
             f.check(c);
             double error = 0;
             for (int e = 0; e < 2; e++) {
-                error += f.run(c, SEEDS.seed(c, e)).get(ComparisonExperience.MEAN_ERROR);
+                error += f.run(c, SEEDS.seed(c, e)).get(ComparisonEpisode.MEAN_ERROR);
             }
             AnswerMethod method = c.get(ArmAxes.METHOD);
             if (method == AnswerMethods.NEAREST_NEIGHBOUR) {

@@ -4,7 +4,7 @@ import io.github.cnl.bench.Stats;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.arm.Exploration;
 import io.github.cnl.tasks.arm.InverseKinematicsTask;
 import io.github.cnl.tasks.arm.PlanarArm;
@@ -16,14 +16,14 @@ import java.util.Locale;
 
 /**
  * A plain benchmark harness (not a test) of the speed targets of the learner, one thread, after a
- * JIT warm-up: the wall time of one whole learning experience of the arm study (1000 training and
+ * JIT warm-up: the wall time of one whole learning episode of the arm study (1000 training and
  * 200 exploitation cycles) at 30 joints ρ 3 % k_N 8, 2 joints k_N 8 and 2 joints k_N 16; cooperative
  * cycles per second at n = 3 perceptions k_N 8 after 1000 situations; and the cost of a cooperative
  * cycle after {@code bench.long} situations against its cost after 1000, at n = 3 and n = 31.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.studies.TargetsBenchmark
- * -Dexec.classpathScope=test}; properties: {@code -Dbench.parts=experience,cycles,ratio} (which
- * measures), {@code -Dbench.repeats=5} (experiences per configuration, the median reported),
+ * -Dexec.classpathScope=test}; properties: {@code -Dbench.parts=episode,cycles,ratio} (which
+ * measures), {@code -Dbench.repeats=5} (episodes per configuration, the median reported),
  * {@code -Dbench.long=100000}, {@code -Dbench.ratioJoints=2,30}, {@code -Dbench.window=500},
  * {@code -Dbench.warmup=1} (unmeasured runs of each configuration first: one leaves the JIT still
  * compiling during the first measures, a few dozen measure the compiled steady state),
@@ -50,17 +50,17 @@ public final class TargetsBenchmark {
      * @param args unused; see the class comment for the properties
      */
     public static void main(String[] args) throws ReflectiveOperationException {
-        String parts = System.getProperty("bench.parts", "experience,cycles,ratio");
+        String parts = System.getProperty("bench.parts", "episode,cycles,ratio");
         int repeats = Integer.parseInt(System.getProperty("bench.repeats", "5"));
         int longRun = Integer.parseInt(System.getProperty("bench.long", "100000"));
         int window = Integer.parseInt(System.getProperty("bench.window", "500"));
         int[] ratioJoints = Stats.ints(System.getProperty("bench.ratioJoints", "2,30"));
         String label = System.getProperty("bench.label", "");
         int warmup = Integer.parseInt(System.getProperty("bench.warmup", "1"));
-        if (parts.contains("experience")) {
-            experience(label, 30, 0.03, 8, repeats, warmup);
-            experience(label, 2, 0.03, 8, repeats, warmup);
-            experience(label, 2, 0.03, 16, repeats, warmup);
+        if (parts.contains("episode")) {
+            episode(label, 30, 0.03, 8, repeats, warmup);
+            episode(label, 2, 0.03, 8, repeats, warmup);
+            episode(label, 2, 0.03, 16, repeats, warmup);
         }
         if (parts.contains("cycles")) {
             double[] perSecond = new double[repeats];
@@ -92,14 +92,14 @@ public final class TargetsBenchmark {
         }
     }
 
-    private static void experience(String label, int joints, double rho, double kn, int repeats, int warmup)
+    private static void episode(String label, int joints, double rho, double kn, int repeats, int warmup)
             throws ReflectiveOperationException {
         double[] seconds = new double[repeats];
         for (int r = -warmup; r < repeats; r++) {
-            ExperienceParameters p = ExperienceParameters.builder().joints(joints).precisionRange(rho)
+            EpisodeParameters p = EpisodeParameters.builder().joints(joints).precisionRange(rho)
                     .neighborhoodMultiplier(kn).seed(1000 + Math.max(r, 0)).build();
-            Experience e = LearningExperience.experience(p);
-            Experience configured = new Experience(options(e.learner()), e.task(), e.protocol(), e.seed());
+            Episode e = LearningEpisode.episode(p);
+            Episode configured = new Episode(options(e.learner()), e.task(), e.protocol(), e.seed());
             long t0 = now();
             configured.run();
             long t1 = now();
@@ -107,7 +107,7 @@ public final class TargetsBenchmark {
                 seconds[r] = (t1 - t0) / 1e9;
             }
         }
-        System.out.printf(Locale.ROOT, "%s experience %d joints rho %.2f k_N %.0f: median %.4f s (%s)%n", label,
+        System.out.printf(Locale.ROOT, "%s episode %d joints rho %.2f k_N %.0f: median %.4f s (%s)%n", label,
                 joints, rho, kn, median(seconds), Arrays.toString(round(seconds)));
     }
 

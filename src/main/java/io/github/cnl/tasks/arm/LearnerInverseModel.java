@@ -6,7 +6,7 @@ import io.github.cnl.core.LearnerOptions;
 import io.github.cnl.core.LearnerSnapshot;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import java.util.Objects;
 import java.util.function.UnaryOperator;
 
@@ -17,16 +17,16 @@ import java.util.function.UnaryOperator;
  * only.
  *
  * <p>Given the same training postures in the same order and the same {@link Parameters}, it builds
- * exactly the learner of the paper's experience as the command line runs it ({@code cnl run}), whose
- * learner's seed is {@link #learnerSeed(long)}: {@code SeededRandom.derive(experienceSeed,
- * Experience.LEARNER_STREAM)} (exploration uses {@link Experience#EXPLORATION_STREAM}, goals
- * {@link Experience#GOAL_STREAM}). Training again continues the same learner with more situations.
+ * exactly the learner of the paper's episode as the command line runs it ({@code cnl run}), whose
+ * learner's seed is {@link #learnerSeed(long)}: {@code SeededRandom.derive(episodeSeed,
+ * Episode.LEARNER_STREAM)} (exploration uses {@link Episode#EXPLORATION_STREAM}, goals
+ * {@link Episode#GOAL_STREAM}). Training again continues the same learner with more situations.
  */
 public final class LearnerInverseModel implements InverseModel {
 
     /**
      * The learner's parameters that a comparison chooses; the others keep {@link LearnerConfig}'s
-     * defaults, as in the paper's experience.
+     * defaults, as in the paper's episode.
      *
      * @param precisionRange ρ in (0, 1]
      * @param neighborhoodMultiplier k_N, finite and &ge; 0; 0 turns cooperation off
@@ -74,7 +74,7 @@ public final class LearnerInverseModel implements InverseModel {
         }
 
         /**
-         * The configuration the paper's experience builds from the same values.
+         * The configuration the paper's episode builds from the same values.
          *
          * @param perceptions the task's number of perceptions
          * @return the learner's configuration
@@ -148,12 +148,12 @@ public final class LearnerInverseModel implements InverseModel {
     }
 
     /**
-     * {@return the seed the paper's experience gives the learner: {@code derive(experienceSeed, 3)}}
+     * {@return the seed the paper's episode gives the learner: {@code derive(episodeSeed, 3)}}
      *
-     * @param experienceSeed an experience's seed
+     * @param episodeSeed an episode's seed
      */
-    public static long learnerSeed(long experienceSeed) {
-        return SeededRandom.derive(experienceSeed, Experience.LEARNER_STREAM);
+    public static long learnerSeed(long episodeSeed) {
+        return SeededRandom.derive(episodeSeed, Episode.LEARNER_STREAM);
     }
 
     @Override

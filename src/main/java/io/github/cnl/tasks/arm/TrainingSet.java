@@ -1,7 +1,7 @@
 package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -83,20 +83,20 @@ public final class TrainingSet {
     }
 
     /**
-     * The training postures of the learning experience with seed {@code experienceSeed}: the
+     * The training postures of the learning episode with seed {@code episodeSeed}: the
      * first {@code size} postures of {@code new Exploration(arm.joints(), new SeededRandom(
-     * SeededRandom.derive(experienceSeed, Experience.EXPLORATION_STREAM)))}, the stream the paper's
-     * experience (the command line's {@code run}) learns from.
+     * SeededRandom.derive(episodeSeed, Episode.EXPLORATION_STREAM)))}, the stream the paper's
+     * episode (the command line's {@code run}) learns from.
      *
      * @param arm the arm
      * @param size the number of postures, at least 1
-     * @param experienceSeed the experience's seed
+     * @param episodeSeed the episode's seed
      * @return the training set
      * @throws IllegalArgumentException if {@code size < 1}
      */
-    public static TrainingSet forExperience(PlanarArm arm, int size, long experienceSeed) {
+    public static TrainingSet forEpisode(PlanarArm arm, int size, long episodeSeed) {
         Objects.requireNonNull(arm, "arm");
-        SeededRandom rng = new SeededRandom(SeededRandom.derive(experienceSeed, Experience.EXPLORATION_STREAM));
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(episodeSeed, Episode.EXPLORATION_STREAM));
         return explore(arm, new Exploration(arm.joints(), rng), size);
     }
 

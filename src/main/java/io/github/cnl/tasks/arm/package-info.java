@@ -9,7 +9,7 @@
  * ({@link io.github.cnl.tasks.arm.GoalError}); and the inverse models of a comparison: the learner
  * set up as in the paper ({@link io.github.cnl.tasks.arm.LearnerInverseModel}), nearest neighbour and
  * damped least squares, trained on a {@link io.github.cnl.tasks.arm.TrainingSet}. The paper's
- * experience itself (1000 learning and 200 exploitation cycles, its CSV columns) is the command
+ * episode itself (1000 learning and 200 exploitation cycles, its CSV columns) is the command
  * line's ({@code cnl run}, {@code cnl sweep}); the task-generic {@link io.github.cnl.tasks.Protocol}
  * runs the same protocol on any task.
  *

@@ -3,7 +3,7 @@ package io.github.cnl.bench.tables;
 import io.github.cnl.core.AnswerMode;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.table.TableSettings;
 import io.github.cnl.tasks.table.TableTask;
@@ -41,7 +41,7 @@ public final class TableBenchmark {
         TableTask task = table.task();
         LearnerConfig config = settings.config(task, seed);
         int cycles = table.train().length * settings.passes();
-        return new Experience(config, task, Protocol.builder().learningCycles(cycles).build(), seed).learn()
+        return new Episode(config, task, Protocol.builder().learningCycles(cycles).build(), seed).learn()
                 .learner();
     }
 

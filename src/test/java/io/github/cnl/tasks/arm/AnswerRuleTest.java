@@ -77,7 +77,7 @@ class AnswerRuleTest {
         LearnerInverseModel.Parameters parameters = new LearnerInverseModel.Parameters(0.03, 0, 1, 0.1, 17);
         LearnerInverseModel original = new LearnerInverseModel("original", arm, parameters, AnswerRule.ORIGINAL);
         LearnerInverseModel paper = new LearnerInverseModel("paper", arm, parameters);
-        TrainingSet data = TrainingSet.forExperience(arm, 300, 23);
+        TrainingSet data = TrainingSet.forEpisode(arm, 300, 23);
         original.train(data);
         paper.train(data);
         assertEquals(AnswerRule.ORIGINAL, original.rule());

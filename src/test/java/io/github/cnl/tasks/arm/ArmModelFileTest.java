@@ -1,8 +1,5 @@
 package io.github.cnl.tasks.arm;
 
-import io.github.cnl.persist.InvalidLearnerFileException;
-import io.github.cnl.persist.LearnerFile;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -11,7 +8,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.core.ContextLearner;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.persist.InvalidLearnerFileException.Reason;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.persist.InvalidLearnerFileException;
+import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.arm.AngleUnit;
@@ -35,7 +34,7 @@ class ArmModelFileTest {
     /** A learner of the task trained on 200 postures. */
     static ContextLearner trained(ArmTask task) {
         LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
-        return new Experience(config, task, Protocol.builder().learningCycles(200).build(), 21).learn().learner();
+        return new Episode(config, task, Protocol.builder().learningCycles(200).build(), 21).learn().learner();
     }
 
     private static final ArmTask PLANAR = ArmTask.planar(2, 10, AngleUnit.RADIAN, GoalSampling.RADIUS);

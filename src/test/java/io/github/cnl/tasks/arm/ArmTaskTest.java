@@ -10,8 +10,8 @@ import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceOutcome;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
@@ -111,11 +111,11 @@ class ArmTaskTest {
     }
 
     @Test
-    void spatialExperience_runsThroughTheGenericRunner_farBelowRandomPostures() {
+    void spatialEpisode_runsThroughTheGenericRunner_farBelowRandomPostures() {
         ArmTask task = ArmTask.spatial(4);
         LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).build();
-        Experience e = new Experience(config, task, Protocol.builder().learningCycles(600).exploitationCycles(100).build(), 9);
-        ExperienceOutcome o = e.run();
+        Episode e = new Episode(config, task, Protocol.builder().learningCycles(600).exploitationCycles(100).build(), 9);
+        EpisodeOutcome o = e.run();
         assertEquals(o.withoutTimes(), e.run().withoutTimes());
         VectorSource goals = task.goals(new SeededRandom(1));
         VectorSource postures = task.exploration(new SeededRandom(2));

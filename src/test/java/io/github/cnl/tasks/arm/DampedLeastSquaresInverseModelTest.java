@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -18,7 +18,7 @@ class DampedLeastSquaresInverseModelTest {
         PlanarArm arm = PlanarArm.equalSegments(2, 50);
         double tolerance = 1e-9 * arm.reachableZone().diameter();
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
-        dls.train(TrainingSet.forExperience(arm, 100, 3));
+        dls.train(TrainingSet.forEpisode(arm, 100, 3));
         for (Point2 goal : List.of(new Point2(30, 10), new Point2(-5, 42), new Point2(0.5, -0.25),
                 new Point2(-35, -20))) {
             double[] angles = dls.solve(goal);
@@ -45,8 +45,8 @@ class DampedLeastSquaresInverseModelTest {
     void solve_threeJoints_errorIsPracticallyZeroOnEveryGoal() {
         PlanarArm arm = PlanarArm.equalSegments(3, 50);
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
-        dls.train(TrainingSet.forExperience(arm, 1000, 21));
-        SeededRandom goals = new SeededRandom(SeededRandom.derive(21, Experience.GOAL_STREAM));
+        dls.train(TrainingSet.forEpisode(arm, 1000, 21));
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(21, Episode.GOAL_STREAM));
         for (int i = 0; i < 200; i++) {
             Point2 goal = arm.reachableZone().sample(GoalSampling.AREA, goals);
             double e = GoalError.normalized(goal, arm.endEffector(dls.solve(goal)), arm.reachableZone());
@@ -88,7 +88,7 @@ class DampedLeastSquaresInverseModelTest {
                 () -> new DampedLeastSquaresInverseModel(arm, 10, Double.NaN)).getMessage());
         DampedLeastSquaresInverseModel dls = new DampedLeastSquaresInverseModel(arm);
         assertEquals("data must have 3 joints, got 2", assertThrows(IllegalArgumentException.class,
-                () -> dls.train(TrainingSet.forExperience(PlanarArm.equalSegments(2, 50), 10, 1))).getMessage());
+                () -> dls.train(TrainingSet.forEpisode(PlanarArm.equalSegments(2, 50), 10, 1))).getMessage());
         assertEquals("initial must have 3 angles, got 2", assertThrows(IllegalArgumentException.class,
                 () -> dls.refine(new double[2], Point2.ORIGIN)).getMessage());
         assertThrows(IllegalArgumentException.class,

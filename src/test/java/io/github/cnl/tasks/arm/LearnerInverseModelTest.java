@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
 class LearnerInverseModelTest {
 
     @Test
-    void learnerSeed_derivesFromTheLearnerStreamOfTheExperience() {
+    void learnerSeed_derivesFromTheLearnerStreamOfTheEpisode() {
         LearnerInverseModel.Parameters q = new LearnerInverseModel.Parameters(0.03, 2, 1, 0.1,
                 LearnerInverseModel.learnerSeed(123));
         assertEquals(SeededRandom.derive(123, 3), q.seed());
@@ -24,7 +24,7 @@ class LearnerInverseModelTest {
         PlanarArm arm = PlanarArm.equalSegments(4, 50);
         LearnerInverseModel model = new LearnerInverseModel("learner", arm,
                 new LearnerInverseModel.Parameters(0.03, 0, 1, 0.1, 1));
-        model.train(TrainingSet.forExperience(arm, 100, 2));
+        model.train(TrainingSet.forEpisode(arm, 100, 2));
         double[] angles = model.solve(new Point2(10, -20));
         assertEquals(4, angles.length);
         assertTrue(arm.reachableZone().contains(arm.endEffector(angles)));
@@ -38,7 +38,7 @@ class LearnerInverseModelTest {
         assertEquals("learner must be trained before it solves",
                 assertThrows(IllegalStateException.class, () -> model.solve(Point2.ORIGIN)).getMessage());
         assertEquals("data must have 3 joints, got 2", assertThrows(IllegalArgumentException.class,
-                () -> model.train(TrainingSet.forExperience(PlanarArm.equalSegments(2, 50), 10, 1))).getMessage());
+                () -> model.train(TrainingSet.forEpisode(PlanarArm.equalSegments(2, 50), 10, 1))).getMessage());
         assertThrows(IllegalArgumentException.class, () -> new LearnerInverseModel(" ", arm, q));
         assertThrows(IllegalArgumentException.class,
                 () -> new LearnerInverseModel("learner", PlanarArm.equalSegments(1, 50), q));

@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -16,7 +16,7 @@ class NearestNeighborInverseModelTest {
 
     @Test
     void solve_goalOnATrainingEndPoint_returnsThatPostureWithZeroError() {
-        TrainingSet data = TrainingSet.forExperience(arm, 300, 5);
+        TrainingSet data = TrainingSet.forEpisode(arm, 300, 5);
         NearestNeighborInverseModel nn = new NearestNeighborInverseModel();
         nn.train(data);
         for (int i : new int[] {0, 17, 150, 299}) {
@@ -78,9 +78,9 @@ class NearestNeighborInverseModelTest {
         assertTrue(alpha > 0.5 && bound < 0.05, "alpha = " + alpha + ", bound = " + bound);
 
         NearestNeighborInverseModel nn = new NearestNeighborInverseModel();
-        nn.train(TrainingSet.forExperience(arm, n, 11));
+        nn.train(TrainingSet.forEpisode(arm, n, 11));
         ReachableZone zone = arm.reachableZone();
-        SeededRandom goals = new SeededRandom(SeededRandom.derive(11, Experience.GOAL_STREAM));
+        SeededRandom goals = new SeededRandom(SeededRandom.derive(11, Episode.GOAL_STREAM));
         double meanError = 0;
         for (int i = 0; i < 200; i++) {
             Point2 goal = zone.sample(GoalSampling.AREA, goals);
@@ -101,8 +101,8 @@ class NearestNeighborInverseModelTest {
     @Test
     void train_again_replacesTheData() {
         NearestNeighborInverseModel nn = new NearestNeighborInverseModel();
-        TrainingSet first = TrainingSet.forExperience(arm, 20, 1);
-        TrainingSet second = TrainingSet.forExperience(arm, 20, 2);
+        TrainingSet first = TrainingSet.forEpisode(arm, 20, 1);
+        TrainingSet second = TrainingSet.forEpisode(arm, 20, 2);
         nn.train(first);
         nn.train(second);
         assertEquals(second, nn.data());

@@ -43,17 +43,17 @@ class TrainingSetTest {
     }
 
     @Test
-    void forExperience_drawsTheExplorationStreamOne() {
+    void forEpisode_drawsTheExplorationStreamOne() {
         long seed = 77;
-        TrainingSet t = TrainingSet.forExperience(arm, 50, seed);
+        TrainingSet t = TrainingSet.forEpisode(arm, 50, seed);
         Exploration e = new Exploration(3, new SeededRandom(SeededRandom.derive(seed, 1)));
         for (int i = 0; i < 50; i++) {
             assertArrayEquals(e.nextPosture(), t.posture(i), "posture " + i);
         }
-        assertEquals(t, TrainingSet.forExperience(arm, 50, seed));
-        assertEquals(t.hashCode(), TrainingSet.forExperience(arm, 50, seed).hashCode());
-        assertNotEquals(t, TrainingSet.forExperience(arm, 50, seed + 1));
-        assertNotEquals(t, TrainingSet.forExperience(PlanarArm.equalSegments(3, 60), 50, seed));
+        assertEquals(t, TrainingSet.forEpisode(arm, 50, seed));
+        assertEquals(t.hashCode(), TrainingSet.forEpisode(arm, 50, seed).hashCode());
+        assertNotEquals(t, TrainingSet.forEpisode(arm, 50, seed + 1));
+        assertNotEquals(t, TrainingSet.forEpisode(PlanarArm.equalSegments(3, 60), 50, seed));
     }
 
     @Test
@@ -65,7 +65,7 @@ class TrainingSetTest {
         assertEquals("posture 0 angle 2 must be finite, got NaN", assertThrows(IllegalArgumentException.class,
                 () -> new TrainingSet(arm, List.<double[]>of(new double[] {0, 0, Double.NaN}))).getMessage());
         assertEquals("size must be >= 1, got 0", assertThrows(IllegalArgumentException.class,
-                () -> TrainingSet.forExperience(arm, 0, 1)).getMessage());
+                () -> TrainingSet.forEpisode(arm, 0, 1)).getMessage());
         assertThrows(NullPointerException.class, () -> new TrainingSet(null, List.<double[]>of(new double[3])));
     }
 }

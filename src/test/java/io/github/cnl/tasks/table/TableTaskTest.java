@@ -11,9 +11,9 @@ import io.github.cnl.core.Exploitation;
 import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceOutcome;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeOutcome;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.Protocol;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
@@ -57,7 +57,7 @@ class TableTaskTest {
     void twoOutputsOfFourInputs_predictedFarBelowTheTrainingMean() throws IOException {
         TableTask task = TableTask.of(COLUMNS, table(2000, 1)).withQueries(table(400, 2));
         LearnerConfig config = LearnerConfig.builder().perceptions(4).errorMargin(0.1).precisionRange(0.1).build();
-        TaskLearner learner = new Experience(config, task, Protocol.builder().learningCycles(2000).build(), 7).learn();
+        TaskLearner learner = new Episode(config, task, Protocol.builder().learningCycles(2000).build(), 7).learn();
         TableScore score = task.evaluate(learner::predict);
         assertEquals(List.of("f", "g"), score.outputs());
         assertEquals(400, score.rows());
@@ -84,7 +84,7 @@ class TableTaskTest {
         LearnerConfig config = LearnerConfig.builder().perceptions(4).outputs(2).errorMargins(0.05, 0.03).build();
         Protocol protocol = Protocol.builder().learningCycles(train.rowCount()).exploitationCycles(held.rowCount())
                 .build();
-        ExperienceTrace t = new Experience(config, task, protocol, 9).trace();
+        EpisodeTrace t = new Episode(config, task, protocol, 9).trace();
         ContextLearner learner = t.learner().learner();
         assertEquals(2, learner.outputs(), "one learner of both outputs");
         assertEquals(train.rowCount(), t.outcome().learner().learningCycles());
@@ -111,12 +111,12 @@ class TableTaskTest {
     }
 
     @Test
-    void experience_scoresEachQueryRowByItsMeanAbsoluteError() throws IOException {
+    void episode_scoresEachQueryRowByItsMeanAbsoluteError() throws IOException {
         DataTable train = table(500, 3);
         TableTask task = TableTask.of(COLUMNS, train).withQueries(table(100, 4));
         LearnerConfig config = LearnerConfig.builder().perceptions(4).errorMargin(0.1).precisionRange(0.1).build();
-        Experience e = new Experience(config, task, Protocol.builder().learningCycles(500).exploitationCycles(100).build(), 5);
-        ExperienceOutcome o = e.run();
+        Episode e = new Episode(config, task, Protocol.builder().learningCycles(500).exploitationCycles(100).build(), 5);
+        EpisodeOutcome o = e.run();
         TableScore score = task.evaluate(e.learn()::predict);
         double[] mae = score.meanAbsoluteError();
         assertEquals((mae[0] + mae[1]) / 2, o.meanError(), 1e-12, "each query row once, shuffled");

@@ -19,38 +19,38 @@ import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-class LearningExperienceTest {
+class LearningEpisodeTest {
 
-    private static ExperienceParameters small(long seed) {
-        return ExperienceParameters.builder()
+    private static EpisodeParameters small(long seed) {
+        return EpisodeParameters.builder()
                 .joints(3).trainingCycles(300).exploitationCycles(50).neighborhoodMultiplier(2).seed(seed)
                 .build();
     }
 
     @Test
     void sameSeed_givesIdenticalResults() {
-        ExperienceResult a = LearningExperience.run(small(42));
-        ExperienceResult b = LearningExperience.run(small(42));
+        EpisodeResult a = LearningEpisode.run(small(42));
+        EpisodeResult b = LearningEpisode.run(small(42));
         assertEquals(a.withoutTimes(), b.withoutTimes());
     }
 
     @Test
     void differentSeeds_giveDifferentResults() {
-        ExperienceResult a = LearningExperience.run(small(1));
-        ExperienceResult b = LearningExperience.run(small(2));
+        EpisodeResult a = LearningEpisode.run(small(1));
+        EpisodeResult b = LearningEpisode.run(small(2));
         assertNotEquals(a.meanError(), b.meanError());
     }
 
     @Test
     void detailedRun_hasTheSameResultAsTheRun() {
-        ExperienceParameters p = small(7);
-        assertEquals(LearningExperience.run(p).withoutTimes(), LearningExperience.runDetailed(p).result().withoutTimes());
+        EpisodeParameters p = small(7);
+        assertEquals(LearningEpisode.run(p).withoutTimes(), LearningEpisode.runDetailed(p).result().withoutTimes());
     }
 
     @Test
     void detailedRun_keepsTheTrainingGoalsAndAnswers() {
-        ExperienceParameters p = small(8);
-        ExperienceRun run = LearningExperience.runDetailed(p);
+        EpisodeParameters p = small(8);
+        EpisodeRun run = LearningEpisode.runDetailed(p);
         PlanarArm arm = run.arm();
         ReachableZone zone = arm.reachableZone();
         assertEquals(PlanarArm.equalSegments(3, 50), arm);
@@ -75,7 +75,7 @@ class LearningExperienceTest {
 
     @Test
     void errors_areFractionsOfTheDiameter_andCountersAddUp() {
-        ExperienceResult r = LearningExperience.run(small(3));
+        EpisodeResult r = LearningEpisode.run(small(3));
         assertTrue(r.meanError() >= 0 && r.meanError() <= 1, "mean " + r.meanError());
         assertTrue(r.medianError() >= 0 && r.medianError() <= 1, "median " + r.medianError());
         assertTrue(r.stdError() >= 0 && r.stdError() <= 1, "std " + r.stdError());
@@ -87,25 +87,25 @@ class LearningExperienceTest {
 
     @Test
     void learnerConfig_followsTheParameters() {
-        ExperienceParameters p = ExperienceParameters.builder()
+        EpisodeParameters p = EpisodeParameters.builder()
                 .joints(6).precisionRange(0.01).neighborhoodMultiplier(4).errorMargin(2).endogenousWeight(0.2)
                 .seed(99).build();
-        LearnerConfig c = LearningExperience.learnerConfig(p);
+        LearnerConfig c = LearningEpisode.learnerConfig(p);
         assertEquals(7, c.perceptions());
         assertEquals(2, c.errorMargin());
         assertEquals(0.01, c.precisionRange());
         assertEquals(4, c.neighborhoodMultiplier());
         assertEquals(0.2, c.endogenousWeight());
         assertEquals(0.1, c.learningWeight());
-        assertEquals(SeededRandom.derive(99, LearningExperience.LEARNER_STREAM), c.seed());
+        assertEquals(SeededRandom.derive(99, LearningEpisode.LEARNER_STREAM), c.seed());
     }
 
     @Test
     void twoJoints_thousandCycles_beatsRandomPosturesClearly() {
-        ExperienceParameters p = ExperienceParameters.builder()
+        EpisodeParameters p = EpisodeParameters.builder()
                 .joints(2).precisionRange(0.03).neighborhoodMultiplier(0).trainingCycles(1000)
                 .exploitationCycles(200).seed(11).build();
-        ExperienceResult r = LearningExperience.run(p);
+        EpisodeResult r = LearningEpisode.run(p);
 
         PlanarArm arm = PlanarArm.equalSegments(2, 50);
         ReachableZone zone = arm.reachableZone();
@@ -123,17 +123,17 @@ class LearningExperienceTest {
     }
 
     @Test
-    void learnerInverseModel_trainedOnTheExperiencesPostures_isTheExperiencesLearner() {
-        ExperienceParameters p = ExperienceParameters.builder().joints(3).neighborhoodMultiplier(8).trainingCycles(200)
+    void learnerInverseModel_trainedOnTheEpisodesPostures_isTheEpisodesLearner() {
+        EpisodeParameters p = EpisodeParameters.builder().joints(3).neighborhoodMultiplier(8).trainingCycles(200)
                 .exploitationCycles(30).seed(5).build();
-        ExperienceRun run = LearningExperience.runDetailed(p);
+        EpisodeRun run = LearningEpisode.runDetailed(p);
         PlanarArm arm = run.arm();
         LearnerInverseModel model = new LearnerInverseModel("learner", arm, new LearnerInverseModel.Parameters(
                 p.precisionRange(), p.neighborhoodMultiplier(), p.errorMargin(), p.endogenousWeight(),
                 LearnerInverseModel.learnerSeed(p.seed())));
-        assertEquals(LearningExperience.learnerConfig(p), model.config());
+        assertEquals(LearningEpisode.learnerConfig(p), model.config());
 
-        TrainingSet data = TrainingSet.forExperience(arm, p.trainingCycles(), p.seed());
+        TrainingSet data = TrainingSet.forEpisode(arm, p.trainingCycles(), p.seed());
         assertEquals(run.trainingEndPoints(), data.endPoints());
         model.train(data);
         assertEquals(run.learner().snapshot(), model.snapshot());

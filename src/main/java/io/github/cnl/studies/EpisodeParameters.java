@@ -10,7 +10,7 @@ import io.github.cnl.tasks.arm.PlanarArm;
 import java.util.Objects;
 
 /**
- * The parameters of one learning experience of the arm study (docs/SPECIFICATION.md §11): the arm, the
+ * The parameters of one learning episode of the arm study (docs/SPECIFICATION.md §11): the arm, the
  * learner's parameters, the protocol and the seed. Immutable, validated by {@link #builder()} and
  * by the canonical constructor alike.
  *
@@ -23,9 +23,9 @@ import java.util.Objects;
  * @param trainingCycles the number of exogenous learning situations, at least 1
  * @param exploitationCycles the number of goals asked for, at least 1
  * @param goals how the goals are drawn in the reachable zone
- * @param seed the seed from which every random stream of the experience is derived
+ * @param seed the seed from which every random stream of the episode is derived
  */
-public record ExperienceParameters(
+public record EpisodeParameters(
         int joints,
         double armLength,
         double precisionRange,
@@ -49,10 +49,10 @@ public record ExperienceParameters(
      * @param trainingCycles the number of exogenous learning situations, at least 1
      * @param exploitationCycles the number of goals asked for, at least 1
      * @param goals how the goals are drawn in the reachable zone
-     * @param seed the seed from which every random stream of the experience is derived
+     * @param seed the seed from which every random stream of the episode is derived
      * @throws IllegalArgumentException naming the first parameter out of its range
      */
-    public ExperienceParameters {
+    public EpisodeParameters {
         checkJoints(joints);
         checkArmLength(armLength);
         LearnerOptions.PRECISION_RANGE.check(precisionRange);
@@ -93,8 +93,8 @@ public record ExperienceParameters(
      *
      * @param newSeed the seed of the new parameters
      */
-    public ExperienceParameters withSeed(long newSeed) {
-        return new ExperienceParameters(joints, armLength, precisionRange, neighborhoodMultiplier,
+    public EpisodeParameters withSeed(long newSeed) {
+        return new EpisodeParameters(joints, armLength, precisionRange, neighborhoodMultiplier,
                 errorMargin, endogenousWeight, trainingCycles, exploitationCycles, goals, newSeed);
     }
 
@@ -136,7 +136,7 @@ public record ExperienceParameters(
     }
 
     /**
-     * Builds {@link ExperienceParameters}, starting from the paper's defaults. Each setter checks its
+     * Builds {@link EpisodeParameters}, starting from the paper's defaults. Each setter checks its
      * argument at once and throws {@link IllegalArgumentException} naming it.
      */
     public static final class Builder {
@@ -251,7 +251,7 @@ public record ExperienceParameters(
         /**
          * {@return this builder}
          *
-         * @param seed the seed of the experience
+         * @param seed the seed of the episode
          */
         public Builder seed(long seed) {
             this.seed = seed;
@@ -259,8 +259,8 @@ public record ExperienceParameters(
         }
 
         /** {@return the parameters} */
-        public ExperienceParameters build() {
-            return new ExperienceParameters(joints, armLength, precisionRange, neighborhoodMultiplier,
+        public EpisodeParameters build() {
+            return new EpisodeParameters(joints, armLength, precisionRange, neighborhoodMultiplier,
                     errorMargin, endogenousWeight, trainingCycles, exploitationCycles, goals, seed);
         }
     }

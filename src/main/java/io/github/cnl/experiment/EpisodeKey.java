@@ -4,24 +4,24 @@ import java.util.Comparator;
 import java.util.Objects;
 
 /**
- * What identifies one experience of a plan: its cell and its episode number.
+ * What identifies one episode of a plan: its cell and its episode number.
  *
  * @param cell the configuration
- * @param episode the experience's number within the cell, from 0
+ * @param episode the episode's number within the cell, from 0
  */
-public record ExperienceKey(Cell cell, int episode) implements Comparable<ExperienceKey> {
+public record EpisodeKey(Cell cell, int episode) implements Comparable<EpisodeKey> {
 
-    private static final Comparator<ExperienceKey> ORDER =
-            Comparator.comparing(ExperienceKey::cell).thenComparingInt(ExperienceKey::episode);
+    private static final Comparator<EpisodeKey> ORDER =
+            Comparator.comparing(EpisodeKey::cell).thenComparingInt(EpisodeKey::episode);
 
     /**
      * Validates the key.
      *
      * @param cell the configuration
-     * @param episode the experience's number within the cell, from 0
+     * @param episode the episode's number within the cell, from 0
      * @throws IllegalArgumentException if episode is negative
      */
-    public ExperienceKey {
+    public EpisodeKey {
         Objects.requireNonNull(cell, "cell");
         if (episode < 0) {
             throw new IllegalArgumentException("episode must be >= 0, got " + episode);
@@ -30,7 +30,7 @@ public record ExperienceKey(Cell cell, int episode) implements Comparable<Experi
 
     /** By cell, then episode. */
     @Override
-    public int compareTo(ExperienceKey other) {
+    public int compareTo(EpisodeKey other) {
         return ORDER.compare(this, other);
     }
 

@@ -9,21 +9,21 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * A learning experience in detail, for pictures: its result, the trained learner, the arm, where
+ * A learning episode in detail, for pictures: its result, the trained learner, the arm, where
  * the end effector was in each training posture, the goals asked for and the postures the learner
  * answered with (in radians, one per goal, in the same order).
  *
- * <p>The learner is the live object the experience trained; exploiting it does not change it.
+ * <p>The learner is the live object the episode trained; exploiting it does not change it.
  *
- * @param result the measures of the experience
+ * @param result the measures of the episode
  * @param learner the trained learner
- * @param arm the arm of the experience
+ * @param arm the arm of the episode
  * @param trainingEndPoints the end point of each training posture, in training order (copied)
  * @param goals the goals, in exploitation order (copied)
  * @param reachedPostures the posture answered for each goal, in radians (deep-copied)
  */
-public record ExperienceRun(
-        ExperienceResult result,
+public record EpisodeRun(
+        EpisodeResult result,
         ContextLearner learner,
         PlanarArm arm,
         List<Point2> trainingEndPoints,
@@ -33,15 +33,15 @@ public record ExperienceRun(
     /**
      * Copies the lists and the postures.
      *
-     * @param result the measures of the experience
+     * @param result the measures of the episode
      * @param learner the trained learner
-     * @param arm the arm of the experience
+     * @param arm the arm of the episode
      * @param trainingEndPoints the end point of each training posture, in training order (copied)
      * @param goals the goals, in exploitation order (copied)
      * @param reachedPostures the posture answered for each goal, in radians (deep-copied)
      * @throws IllegalArgumentException if there are not as many postures as goals
      */
-    public ExperienceRun {
+    public EpisodeRun {
         Objects.requireNonNull(result, "result");
         Objects.requireNonNull(learner, "learner");
         Objects.requireNonNull(arm, "arm");
@@ -79,7 +79,7 @@ public record ExperienceRun(
 
     @Override
     public boolean equals(Object o) {
-        if (!(o instanceof ExperienceRun r) || reachedPostures.size() != r.reachedPostures.size()) {
+        if (!(o instanceof EpisodeRun r) || reachedPostures.size() != r.reachedPostures.size()) {
             return false;
         }
         for (int i = 0; i < reachedPostures.size(); i++) {
@@ -102,7 +102,7 @@ public record ExperienceRun(
 
     @Override
     public String toString() {
-        return "ExperienceRun[result=" + result + ", arm=" + arm + ", trainingEndPoints="
+        return "EpisodeRun[result=" + result + ", arm=" + arm + ", trainingEndPoints="
                 + trainingEndPoints.size() + " points, goals=" + goals.size() + " points]";
     }
 }

@@ -3,12 +3,12 @@ package io.github.cnl.experiment;
 import java.util.Objects;
 
 /**
- * One experience that a plan is to run.
+ * One episode that a plan is to run.
  *
  * @param key its cell and episode
  * @param seed its seed, derived by a {@link SeedPlan}
  */
-public record PlannedExperience(ExperienceKey key, long seed) implements Comparable<PlannedExperience> {
+public record PlannedEpisode(EpisodeKey key, long seed) implements Comparable<PlannedEpisode> {
 
     /**
      * Checks that the key is there.
@@ -16,7 +16,7 @@ public record PlannedExperience(ExperienceKey key, long seed) implements Compara
      * @param key its cell and episode
      * @param seed its seed, derived by a {@link SeedPlan}
      */
-    public PlannedExperience {
+    public PlannedEpisode {
         Objects.requireNonNull(key, "key");
     }
 
@@ -32,7 +32,7 @@ public record PlannedExperience(ExperienceKey key, long seed) implements Compara
 
     /** By key. */
     @Override
-    public int compareTo(PlannedExperience other) {
+    public int compareTo(PlannedEpisode other) {
         return key.compareTo(other.key);
     }
 }

@@ -3,7 +3,7 @@ package io.github.cnl.studies;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.Measures;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.GoalError;
 import io.github.cnl.tasks.arm.GoalSampling;
@@ -17,23 +17,23 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * The data of one experience of a comparison, the same for every method: the training postures and
- * the goals. Both come from the experience seed by the streams of {@link LearningExperience}: the
- * postures from {@code derive(seed, 1)} ({@link TrainingSet#forExperience}), the goals from
+ * The data of one episode of a comparison, the same for every method: the training postures and
+ * the goals. Both come from the episode seed by the streams of {@link LearningEpisode}: the
+ * postures from {@code derive(seed, 1)} ({@link TrainingSet#forEpisode}), the goals from
  * {@code derive(seed, 2)}, drawn by {@link ReachableZone#sample} one after the other; so a learner
- * trained on them scores exactly as {@code LearningExperience} with that seed.
+ * trained on them scores exactly as {@code LearningEpisode} with that seed.
  *
- * @param seed the experience's seed
+ * @param seed the episode's seed
  * @param training the training postures and their end points
  * @param goals the goals, at least one (an unmodifiable copy)
  */
-record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals) {
+record ComparisonEpisode(long seed, TrainingSet training, List<Point2> goals) {
 
     /** The metric of the mean goal error, a fraction of the reachable diameter. */
     public static final String MEAN_ERROR = "mean_error";
     /** The metric of the median goal error. */
     public static final String MEDIAN_ERROR = "median_error";
-    /** The metric of the goal errors' sample standard deviation within the experience. */
+    /** The metric of the goal errors' sample standard deviation within the episode. */
     public static final String STD_ERROR = "std_error";
     /** The metric of the training time, in seconds. */
     public static final String TRAIN_S = "train_s";
@@ -43,12 +43,12 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
     /**
      * Checks and copies.
      *
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param training the training postures and their end points
      * @param goals the goals, at least one (copied)
      * @throws IllegalArgumentException if there is no goal
      */
-    public ComparisonExperience {
+    public ComparisonEpisode {
         Objects.requireNonNull(training, "training");
         goals = List.copyOf(goals);
         if (goals.isEmpty()) {
@@ -57,47 +57,47 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
     }
 
     /**
-     * The experience of the given seed.
+     * The episode of the given seed.
      *
      * @param arm the arm
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param trainingSize the number of training postures, &ge; 1
      * @param goalCount the number of goals, &ge; 1
      * @param sampling how goals are spread over the reachable zone
-     * @return the experience
+     * @return the episode
      * @throws IllegalArgumentException if a count is out of range
      */
-    public static ComparisonExperience create(PlanarArm arm, long seed, int trainingSize, int goalCount,
+    public static ComparisonEpisode create(PlanarArm arm, long seed, int trainingSize, int goalCount,
             GoalSampling sampling) {
         Objects.requireNonNull(arm, "arm");
         Objects.requireNonNull(sampling, "sampling");
         if (goalCount < 1) {
             throw new IllegalArgumentException("goalCount must be >= 1, got " + goalCount);
         }
-        TrainingSet training = TrainingSet.forExperience(arm, trainingSize, seed);
-        SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM));
+        TrainingSet training = TrainingSet.forEpisode(arm, trainingSize, seed);
+        SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, Episode.GOAL_STREAM));
         ReachableZone zone = arm.reachableZone();
         List<Point2> goals = new ArrayList<>(goalCount);
         for (int i = 0; i < goalCount; i++) {
             goals.add(zone.sample(sampling, rng));
         }
-        return new ComparisonExperience(seed, training, goals);
+        return new ComparisonEpisode(seed, training, goals);
     }
 
     /**
-     * The experience of a comparison's cell: its arm ({@link ArmAxes#JOINTS}, {@link ArmAxes#ARM_LENGTH}),
+     * The episode of a comparison's cell: its arm ({@link ArmAxes#JOINTS}, {@link ArmAxes#ARM_LENGTH}),
      * {@link ArmAxes#TRAIN} postures and {@link ArmAxes#EXPLOIT} goals drawn by {@link ArmAxes#GOALS}.
      *
      * @param cell the cell
-     * @param seed the experience's seed
-     * @return the experience
+     * @param seed the episode's seed
+     * @return the episode
      */
-    public static ComparisonExperience of(Cell cell, long seed) {
+    public static ComparisonEpisode of(Cell cell, long seed) {
         PlanarArm arm = PlanarArm.equalSegments(cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.ARM_LENGTH));
         return create(arm, seed, cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT), cell.get(ArmAxes.GOALS));
     }
 
-    /** @return the arm of the experience */
+    /** @return the arm of the episode */
     public PlanarArm arm() {
         return training.arm();
     }
@@ -106,7 +106,7 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
      * Trains a fresh model on the training set, asks it every goal and measures the goal errors E_T
      * ({@link GoalError#normalized}) and the times.
      *
-     * @param model an untrained model for this experience's arm
+     * @param model an untrained model for this episode's arm
      * @return {@value #MEAN_ERROR}, {@value #MEDIAN_ERROR}, {@value #STD_ERROR}, {@value #TRAIN_S} and
      *     {@value #QUERY_MS}
      * @throws IllegalStateException if the model answers a goal with the wrong number of angles
@@ -120,7 +120,7 @@ record ComparisonExperience(long seed, TrainingSet training, List<Point2> goals)
      * Trains a fresh model on the training set, asks it every goal and gives the goal errors E_T
      * ({@link GoalError#normalized}) and the times.
      *
-     * @param model an untrained model for this experience's arm
+     * @param model an untrained model for this episode's arm
      * @return every goal's error, the training's time and the mean time of an answer
      * @throws IllegalStateException if the model answers a goal with the wrong number of angles
      */

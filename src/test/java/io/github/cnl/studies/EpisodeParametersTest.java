@@ -8,21 +8,21 @@ import io.github.cnl.tasks.arm.GoalSampling;
 import java.util.function.Consumer;
 import org.junit.jupiter.api.Test;
 
-class ExperienceParametersTest {
+class EpisodeParametersTest {
 
     @Test
     void builder_startsFromThePapersProtocol() {
-        ExperienceParameters p = ExperienceParameters.builder().build();
-        assertEquals(new ExperienceParameters(3, 50, 0.03, 0, 1, 0.1, 1000, 200, GoalSampling.AREA, 0), p);
+        EpisodeParameters p = EpisodeParameters.builder().build();
+        assertEquals(new EpisodeParameters(3, 50, 0.03, 0, 1, 0.1, 1000, 200, GoalSampling.AREA, 0), p);
     }
 
     @Test
     void builder_setsEveryField() {
-        ExperienceParameters p = ExperienceParameters.builder()
+        EpisodeParameters p = EpisodeParameters.builder()
                 .joints(10).armLength(20).precisionRange(0.01).neighborhoodMultiplier(8)
                 .errorMargin(2).endogenousWeight(0.2).trainingCycles(50).exploitationCycles(7)
                 .goals(GoalSampling.RADIUS).seed(-3).build();
-        assertEquals(new ExperienceParameters(10, 20, 0.01, 8, 2, 0.2, 50, 7, GoalSampling.RADIUS, -3), p);
+        assertEquals(new EpisodeParameters(10, 20, 0.01, 8, 2, 0.2, 50, 7, GoalSampling.RADIUS, -3), p);
         assertEquals(p, p.toBuilder().build());
         assertEquals(5, p.withSeed(5).seed());
         assertEquals(p, p.withSeed(5).withSeed(-3));
@@ -42,23 +42,23 @@ class ExperienceParametersTest {
         expectRejected("endogenousWeight", b -> b.endogenousWeight(0));
         expectRejected("trainingCycles", b -> b.trainingCycles(0));
         expectRejected("exploitationCycles", b -> b.exploitationCycles(0));
-        assertThrows(NullPointerException.class, () -> ExperienceParameters.builder().goals(null));
+        assertThrows(NullPointerException.class, () -> EpisodeParameters.builder().goals(null));
     }
 
     @Test
     void constructor_validatesToo() {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> new ExperienceParameters(1, 50, 0.03, 0, 1, 0.1, 1000, 200, GoalSampling.AREA, 0));
+                () -> new EpisodeParameters(1, 50, 0.03, 0, 1, 0.1, 1000, 200, GoalSampling.AREA, 0));
         assertEquals("joints must be >= 2 (a redundant arm), got 1", e.getMessage());
         assertThrows(IllegalArgumentException.class,
-                () -> new ExperienceParameters(3, 50, 0.03, 0, 1, 0.1, 1000, -1, GoalSampling.AREA, 0));
+                () -> new EpisodeParameters(3, 50, 0.03, 0, 1, 0.1, 1000, -1, GoalSampling.AREA, 0));
         assertThrows(NullPointerException.class,
-                () -> new ExperienceParameters(3, 50, 0.03, 0, 1, 0.1, 1000, 200, null, 0));
+                () -> new EpisodeParameters(3, 50, 0.03, 0, 1, 0.1, 1000, 200, null, 0));
     }
 
-    private static void expectRejected(String name, Consumer<ExperienceParameters.Builder> setter) {
+    private static void expectRejected(String name, Consumer<EpisodeParameters.Builder> setter) {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> setter.accept(ExperienceParameters.builder()));
+                () -> setter.accept(EpisodeParameters.builder()));
         assertTrue(e.getMessage().startsWith(name + " must be"), e.getMessage());
     }
 }

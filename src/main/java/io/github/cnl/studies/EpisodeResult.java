@@ -3,11 +3,11 @@ package io.github.cnl.studies;
 import java.util.Objects;
 
 /**
- * What one learning experience measured (docs/SPECIFICATION.md §11): the goal error E<sub>T</sub> over the
+ * What one learning episode measured (docs/SPECIFICATION.md §11): the goal error E<sub>T</sub> over the
  * goals, as a fraction of the reachable diameter, the learner's state and counters at the end of
  * the training, and the wall time of each phase.
  *
- * @param parameters the parameters of the experience
+ * @param parameters the parameters of the episode
  * @param meanError the mean of E<sub>T</sub> over the goals
  * @param medianError the median of E<sub>T</sub> over the goals
  * @param stdError the sample standard deviation of E<sub>T</sub> over the goals (0 for one goal)
@@ -26,8 +26,8 @@ import java.util.Objects;
  * @param learningSeconds wall time of the training phase, in seconds
  * @param exploitationSeconds wall time of the exploitation phase, in seconds
  */
-public record ExperienceResult(
-        ExperienceParameters parameters,
+public record EpisodeResult(
+        EpisodeParameters parameters,
         double meanError,
         double medianError,
         double stdError,
@@ -48,7 +48,7 @@ public record ExperienceResult(
     /**
      * Requires the parameters.
      *
-     * @param parameters the parameters of the experience
+     * @param parameters the parameters of the episode
      * @param meanError the mean of E<sub>T</sub> over the goals
      * @param medianError the median of E<sub>T</sub> over the goals
      * @param stdError the sample standard deviation of E<sub>T</sub> over the goals (0 for one goal)
@@ -67,7 +67,7 @@ public record ExperienceResult(
      * @param learningSeconds wall time of the training phase, in seconds
      * @param exploitationSeconds wall time of the exploitation phase, in seconds
      */
-    public ExperienceResult {
+    public EpisodeResult {
         Objects.requireNonNull(parameters, "parameters");
     }
 
@@ -75,8 +75,8 @@ public record ExperienceResult(
      * {@return this result with both wall times set to 0, so that results of the same seed compare
      *     equal}
      */
-    public ExperienceResult withoutTimes() {
-        return new ExperienceResult(parameters, meanError, medianError, stdError, p95Error, contexts, endogenousKept,
+    public EpisodeResult withoutTimes() {
+        return new EpisodeResult(parameters, meanError, medianError, stdError, p95Error, contexts, endogenousKept,
                 endogenousProposed, meanNeighborhoodSize, contextsCreated, contextsDestroyed, extensions,
                 goodPredictions, badPredictions, failedFits, 0, 0);
     }

@@ -12,22 +12,22 @@ import java.util.List;
 import java.util.function.DoubleFunction;
 
 /**
- * A sweep experience of the planar arm answered by the authors' original exploitation
- * ({@link ArmExploitation#ORIGINAL}): the postures and goals of the paper's experience of the same seed
- * ({@link ComparisonExperience#of}), learnt in training order by the learner the paper's experience
+ * A sweep episode of the planar arm answered by the authors' original exploitation
+ * ({@link ArmExploitation#ORIGINAL}): the postures and goals of the paper's episode of the same seed
+ * ({@link ComparisonEpisode#of}), learnt in training order by the learner the paper's episode
  * builds ({@link LearnerInverseModel.Parameters} with the cell's values and
  * {@link LearnerInverseModel#learnerSeed}), so the learner and its counts are those of the paper's
  * row of the same cell and seed; only the answers differ. Each goal is answered once, by
  * {@link AnswerRule#ORIGINAL}.
  */
-final class OriginalSweepExperience {
+final class OriginalSweepEpisode {
 
-    private OriginalSweepExperience() {
+    private OriginalSweepEpisode() {
     }
 
     /**
      * @param cell a planar sweep cell
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @return its values under the sweep's metric names
      */
     static Measures run(Cell cell, long seed) {
@@ -36,7 +36,7 @@ final class OriginalSweepExperience {
 
     /**
      * @param cell a planar sweep cell
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param rule how the learner answers the goals
      * @return its values under the sweep's metric names
      */
@@ -45,12 +45,12 @@ final class OriginalSweepExperience {
     }
 
     /**
-     * The picture of a cell's experience: its learner's contexts and the postures it answered.
+     * The picture of a cell's episode: its learner's contexts and the postures it answered.
      *
      * @param cell a planar sweep cell
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param subtitle the picture's subtitle, its mean goal error aside
-     * @return the picture, {@code subtitle} given the experience's mean goal error
+     * @return the picture, {@code subtitle} given the episode's mean goal error
      */
     static ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
         Answered a = answer(cell, seed, AnswerRule.ORIGINAL);
@@ -63,7 +63,7 @@ final class OriginalSweepExperience {
     }
 
     private static Answered answer(Cell cell, long seed, AnswerRule rule) {
-        ComparisonExperience data = ComparisonExperience.of(cell, seed);
+        ComparisonEpisode data = ComparisonEpisode.of(cell, seed);
         PlanarArm arm = data.arm();
         LearnerInverseModel model = new LearnerInverseModel("learner", arm, new LearnerInverseModel.Parameters(
                 cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.ERROR_MARGIN),
@@ -86,8 +86,8 @@ final class OriginalSweepExperience {
                 (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
-    /** A cell's experience answered: its data, its trained model, the postures answered and the measures. */
-    private record Answered(ComparisonExperience data, LearnerInverseModel model, List<double[]> postures,
+    /** A cell's episode answered: its data, its trained model, the postures answered and the measures. */
+    private record Answered(ComparisonEpisode data, LearnerInverseModel model, List<double[]> postures,
             Measures measures) {
     }
 }

@@ -17,28 +17,28 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-class ComparisonExperienceTest {
+class ComparisonEpisodeTest {
 
     private final PlanarArm arm = PlanarArm.equalSegments(3, 50);
 
     @Test
     void goals_areTheGoalStreamOfTheSeed() {
-        ComparisonExperience e = ComparisonExperience.create(arm, 31, 40, 25, GoalSampling.RADIUS);
+        ComparisonEpisode e = ComparisonEpisode.create(arm, 31, 40, 25, GoalSampling.RADIUS);
         SeededRandom rng = new SeededRandom(SeededRandom.derive(31, 2));
         List<Point2> expected = new ArrayList<>();
         for (int i = 0; i < 25; i++) {
             expected.add(arm.reachableZone().sample(GoalSampling.RADIUS, rng));
         }
         assertEquals(expected, e.goals());
-        assertEquals(TrainingSet.forExperience(arm, 40, 31), e.training());
+        assertEquals(TrainingSet.forEpisode(arm, 40, 31), e.training());
         assertEquals(arm, e.arm());
     }
 
     @Test
     void sameSeed_sameData_otherSeed_otherData() {
-        ComparisonExperience a = ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.AREA);
-        ComparisonExperience b = ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.AREA);
-        ComparisonExperience c = ComparisonExperience.create(arm, 9, 30, 10, GoalSampling.AREA);
+        ComparisonEpisode a = ComparisonEpisode.create(arm, 8, 30, 10, GoalSampling.AREA);
+        ComparisonEpisode b = ComparisonEpisode.create(arm, 8, 30, 10, GoalSampling.AREA);
+        ComparisonEpisode c = ComparisonEpisode.create(arm, 9, 30, 10, GoalSampling.AREA);
         assertEquals(a, b);
         assertNotEquals(a.training(), c.training());
         assertNotEquals(a.goals(), c.goals());
@@ -49,13 +49,13 @@ class ComparisonExperienceTest {
         Cell cell = ArmStudies.comparisonGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 30)
                 .value(ArmAxes.EXPLOIT, 10).value(ArmAxes.GOALS, GoalSampling.RADIUS)
                 .value(ArmAxes.METHOD, AnswerMethods.NEAREST_NEIGHBOUR).build().cells().get(0);
-        assertEquals(ComparisonExperience.create(arm, 8, 30, 10, GoalSampling.RADIUS), ComparisonExperience.of(cell, 8));
+        assertEquals(ComparisonEpisode.create(arm, 8, 30, 10, GoalSampling.RADIUS), ComparisonEpisode.of(cell, 8));
     }
 
     @Test
     void evaluate_goalsOnTrainingEndPoints_nearestNeighbourScoresZero() {
-        TrainingSet data = TrainingSet.forExperience(arm, 50, 4);
-        Measures m = new ComparisonExperience(4, data, data.endPoints()).evaluate(new NearestNeighborInverseModel());
+        TrainingSet data = TrainingSet.forEpisode(arm, 50, 4);
+        Measures m = new ComparisonEpisode(4, data, data.endPoints()).evaluate(new NearestNeighborInverseModel());
         assertEquals(0.0, m.get("mean_error"));
         assertEquals(0.0, m.get("std_error"));
         assertEquals(List.of("mean_error", "median_error", "std_error", "p95_error", "solved_1mm", "solved_5mm",
@@ -65,7 +65,7 @@ class ComparisonExperienceTest {
 
     @Test
     void evaluate_answerOfTheWrongLength_throws() {
-        ComparisonExperience e = ComparisonExperience.create(arm, 1, 10, 3, GoalSampling.AREA);
+        ComparisonEpisode e = ComparisonEpisode.create(arm, 1, 10, 3, GoalSampling.AREA);
         InverseModel broken = new InverseModel() {
             @Override
             public String name() {
@@ -87,10 +87,10 @@ class ComparisonExperienceTest {
 
     @Test
     void badInput_throws() {
-        TrainingSet data = TrainingSet.forExperience(arm, 5, 1);
+        TrainingSet data = TrainingSet.forEpisode(arm, 5, 1);
         assertEquals("goals must hold >= 1 goal, got 0", assertThrows(IllegalArgumentException.class,
-                () -> new ComparisonExperience(1, data, List.of())).getMessage());
+                () -> new ComparisonEpisode(1, data, List.of())).getMessage());
         assertEquals("goalCount must be >= 1, got 0", assertThrows(IllegalArgumentException.class,
-                () -> ComparisonExperience.create(arm, 1, 5, 0, GoalSampling.AREA)).getMessage());
+                () -> ComparisonEpisode.create(arm, 1, 5, 0, GoalSampling.AREA)).getMessage());
     }
 }

@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One learning experience of any task: a learner configuration, a task, a protocol and a seed.
+ * One learning episode of any task: a learner configuration, a task, a protocol and a seed.
  * {@link #run()} trains a {@link TaskLearner} on {@code protocol.learningCycles()} samples of the
  * task's exploration, then asks it for {@code protocol.exploitationCycles()} goals of the task's
  * goal sampling, each answered once (open loop) and scored by {@link LearningTask#error}.
@@ -16,20 +16,20 @@ import java.util.Objects;
  * <p>Every random stream derives from the seed s: the exploration draws from
  * {@code new SeededRandom(SeededRandom.derive(s, 1))}, the goals from {@code derive(s, 2)}, and the
  * learner's seed is {@code derive(s, 3)} (it replaces the configuration's own seed). The same
- * experience therefore gives the same outcome, wall times aside, whatever else runs beside it.
+ * episode therefore gives the same outcome, wall times aside, whatever else runs beside it.
  *
  * @param learner the learner's configuration, its seed already derived from {@code seed}
  * @param task the task
  * @param protocol the counts of cycles and attempts
- * @param seed the seed from which every random stream of the experience derives
+ * @param seed the seed from which every random stream of the episode derives
  */
-public record Experience(LearnerConfig learner, LearningTask task, Protocol protocol, long seed) {
+public record Episode(LearnerConfig learner, LearningTask task, Protocol protocol, long seed) {
 
-    /** Index of the exploration stream derived from the experience's seed. */
+    /** Index of the exploration stream derived from the episode's seed. */
     public static final long EXPLORATION_STREAM = 1;
-    /** Index of the goal stream derived from the experience's seed. */
+    /** Index of the goal stream derived from the episode's seed. */
     public static final long GOAL_STREAM = 2;
-    /** Index of the learner's seed derived from the experience's seed. */
+    /** Index of the learner's seed derived from the episode's seed. */
     public static final long LEARNER_STREAM = 3;
 
     private static final double NANOS_PER_SECOND = 1e9;
@@ -41,10 +41,10 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
      *     is replaced by {@code SeededRandom.derive(seed, LEARNER_STREAM)}
      * @param task the task
      * @param protocol the counts of cycles and attempts
-     * @param seed the seed from which every random stream of the experience derives
+     * @param seed the seed from which every random stream of the episode derives
      * @throws IllegalArgumentException if the configuration's number of perceptions is not the task's
      */
-    public Experience {
+    public Episode {
         Objects.requireNonNull(learner, "learner");
         Objects.requireNonNull(task, "task");
         Objects.requireNonNull(protocol, "protocol");
@@ -59,33 +59,33 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
     }
 
     /**
-     * {@return this experience with another seed (and the learner's seed derived from it)}
+     * {@return this episode with another seed (and the learner's seed derived from it)}
      *
-     * @param newSeed the seed of the new experience
+     * @param newSeed the seed of the new episode
      */
-    public Experience withSeed(long newSeed) {
-        return new Experience(learner, task, protocol, newSeed);
+    public Episode withSeed(long newSeed) {
+        return new Episode(learner, task, protocol, newSeed);
     }
 
     /**
-     * Runs the experience.
+     * Runs the episode.
      *
      * @return the error statistics, the learner's counters and the wall times
      * @throws IllegalArgumentException if the protocol asks for more than one attempt per goal: the
      *     closed loop is not run here
      */
-    public ExperienceOutcome run() {
+    public EpisodeOutcome run() {
         return execute(false).outcome();
     }
 
     /**
-     * Runs the experience and keeps the learner, the samples, the goals and the answers. Its
+     * Runs the episode and keeps the learner, the samples, the goals and the answers. Its
      * outcome equals that of {@link #run()}, wall times aside.
      *
      * @return the detailed run
      * @throws IllegalArgumentException if the protocol asks for more than one attempt per goal
      */
-    public ExperienceTrace trace() {
+    public EpisodeTrace trace() {
         return execute(true);
     }
 
@@ -111,7 +111,7 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
         }
     }
 
-    private ExperienceTrace execute(boolean detailed) {
+    private EpisodeTrace execute(boolean detailed) {
         if (!protocol.openLoop()) {
             throw new IllegalArgumentException("protocol.attempts = " + protocol.attempts() + " asks for a closed loop;"
                     + " this runner executes each answer once (attempts = 1)");
@@ -143,9 +143,9 @@ public record Experience(LearnerConfig learner, LearningTask task, Protocol prot
         long exploited = System.nanoTime();
 
         SampleSummary summary = SampleSummary.of(errors);
-        ExperienceOutcome outcome = new ExperienceOutcome(summary.mean(), summary.median(), summary.std(), summary.p95(),
+        EpisodeOutcome outcome = new EpisodeOutcome(summary.mean(), summary.median(), summary.std(), summary.p95(),
                 statistics,
                 (learnt - start) / NANOS_PER_SECOND, (exploited - exploitStart) / NANOS_PER_SECOND);
-        return new ExperienceTrace(outcome, taskLearner, samples, goals, answers, detailed ? errors : new double[0]);
+        return new EpisodeTrace(outcome, taskLearner, samples, goals, answers, detailed ? errors : new double[0]);
     }
 }

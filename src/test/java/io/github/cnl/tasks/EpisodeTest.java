@@ -12,7 +12,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /** The generic runner on tasks defined here, outside the library. */
-class ExperienceTest {
+class EpisodeTest {
 
     /** An affine function of two inputs: context agents' local models fit it exactly. */
     private static final FunctionTask PLANE = new FunctionTask(2, List.of(x -> 3 * x[0] - 2 * x[1] + 1));
@@ -20,11 +20,11 @@ class ExperienceTest {
     private static final FunctionTask TWO_OUTPUTS = new FunctionTask(3,
             List.of(x -> x[0] + x[1] * x[2], x -> Math.sin(3 * x[0]) - 2 * x[2]));
 
-    private static Experience experience(FunctionTask task, int cycles, long seed) {
+    private static Episode episode(FunctionTask task, int cycles, long seed) {
         LearnerConfig config = LearnerConfig.builder().perceptions(task.perceptions()).errorMargin(0.02)
                 .precisionRange(0.1).build();
         Protocol protocol = Protocol.builder().learningCycles(cycles).exploitationCycles(300).build();
-        return new Experience(config, task, protocol, seed);
+        return new Episode(config, task, protocol, seed);
     }
 
     /** The mean absolute deviation of output k from its mean over many uniform inputs: predicting a constant. */
@@ -46,7 +46,7 @@ class ExperienceTest {
 
     @Test
     void affineFunction_isLearntFarBelowAConstantPrediction() {
-        ExperienceOutcome o = experience(PLANE, 1500, 5).run();
+        EpisodeOutcome o = episode(PLANE, 1500, 5).run();
         double baseline = constantBaseline(PLANE, 0);
         assertTrue(o.meanError() < baseline / 5, "mean error " + o.meanError() + " vs constant " + baseline);
         assertEquals(1500, o.learner().learningCycles());
@@ -55,7 +55,7 @@ class ExperienceTest {
 
     @Test
     void twoOutputs_bothLearnt_andCountersAddUpOverTheOutputs() {
-        ExperienceTrace t = experience(TWO_OUTPUTS, 2000, 8).trace();
+        EpisodeTrace t = episode(TWO_OUTPUTS, 2000, 8).trace();
         double[][] sums = new double[2][1];
         List<double[]> goals = t.goals();
         for (int g = 0; g < goals.size(); g++) {
@@ -75,8 +75,8 @@ class ExperienceTest {
     }
 
     @Test
-    void sameExperience_sameOutcome_otherSeed_otherOutcome() {
-        Experience e = experience(PLANE, 400, 21);
+    void sameEpisode_sameOutcome_otherSeed_otherOutcome() {
+        Episode e = episode(PLANE, 400, 21);
         assertEquals(e.run().withoutTimes(), e.run().withoutTimes());
         assertEquals(e.run().withoutTimes(), e.trace().outcome().withoutTimes());
         assertNotEquals(e.run().meanError(), e.withSeed(22).run().meanError());
@@ -84,13 +84,13 @@ class ExperienceTest {
 
     @Test
     void trace_learnsTheExplorationStream_andScoresTheGoalStream() {
-        Experience e = experience(PLANE, 300, 33);
-        ExperienceTrace t = e.trace();
-        VectorSource exploration = PLANE.exploration(new SeededRandom(SeededRandom.derive(33, Experience.EXPLORATION_STREAM)));
+        Episode e = episode(PLANE, 300, 33);
+        EpisodeTrace t = e.trace();
+        VectorSource exploration = PLANE.exploration(new SeededRandom(SeededRandom.derive(33, Episode.EXPLORATION_STREAM)));
         for (double[] sample : t.samples()) {
             assertArrayEquals(exploration.next(), sample);
         }
-        VectorSource goals = PLANE.goals(new SeededRandom(SeededRandom.derive(33, Experience.GOAL_STREAM)));
+        VectorSource goals = PLANE.goals(new SeededRandom(SeededRandom.derive(33, Episode.GOAL_STREAM)));
         double[] errors = t.errors();
         double mean = 0;
         for (int g = 0; g < errors.length; g++) {
@@ -107,18 +107,18 @@ class ExperienceTest {
 
     @Test
     void learn_isTheLearningPhaseOfTheRun() {
-        Experience e = experience(TWO_OUTPUTS, 250, 44);
+        Episode e = episode(TWO_OUTPUTS, 250, 44);
         assertEquals(e.run().learner(), e.learn().statistics());
         assertEquals(e.trace().learner().answer(TWO_OUTPUTS.query(new double[] {0.1, 0.2, 0.3})),
                 e.learn().answer(TWO_OUTPUTS.query(new double[] {0.1, 0.2, 0.3})));
     }
 
     @Test
-    void learnerSeed_derivesFromTheExperienceSeed() {
-        Experience e = experience(PLANE, 10, 77);
-        assertEquals(SeededRandom.derive(77, Experience.LEARNER_STREAM), e.learner().seed());
-        assertEquals(SeededRandom.derive(78, Experience.LEARNER_STREAM), e.withSeed(78).learner().seed());
-        assertEquals(SeededRandom.derive(77, Experience.LEARNER_STREAM),
+    void learnerSeed_derivesFromTheEpisodeSeed() {
+        Episode e = episode(PLANE, 10, 77);
+        assertEquals(SeededRandom.derive(77, Episode.LEARNER_STREAM), e.learner().seed());
+        assertEquals(SeededRandom.derive(78, Episode.LEARNER_STREAM), e.withSeed(78).learner().seed());
+        assertEquals(SeededRandom.derive(77, Episode.LEARNER_STREAM),
                 e.trace().learner().learner().config().seed());
     }
 
@@ -126,14 +126,14 @@ class ExperienceTest {
     void configOfAnotherTask_isRefused() {
         LearnerConfig three = LearnerConfig.builder().perceptions(3).build();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> new Experience(three, PLANE, Protocol.paper(), 1));
+                () -> new Episode(three, PLANE, Protocol.paper(), 1));
         assertEquals("learner must have the task's 2 perceptions (x0, x1), got 3", e.getMessage());
     }
 
     @Test
     void closedLoop_isRefusedBeforeAnyWork() {
         LearnerConfig config = LearnerConfig.builder().perceptions(2).build();
-        Experience e = new Experience(config, PLANE, Protocol.builder().attempts(3).build(), 1);
+        Episode e = new Episode(config, PLANE, Protocol.builder().attempts(3).build(), 1);
         IllegalArgumentException x = assertThrows(IllegalArgumentException.class, e::run);
         assertTrue(x.getMessage().startsWith("protocol.attempts = 3 asks for a closed loop"), x.getMessage());
     }

@@ -5,24 +5,24 @@ import java.util.Collection;
 import java.util.Locale;
 
 /**
- * What the experiences of a run may need of the machine, estimated before any work, so that a run
+ * What the episodes of a run may need of the machine, estimated before any work, so that a run
  * the Java heap cannot hold is refused at once with its bound rather than failing mid-run with an
  * {@link OutOfMemoryError}. The estimate is an upper bound: every learning situation may become a
  * context agent, each holding the regression of its local model (d(d + 1)/2 + 8 d doubles for d =
  * perceptions + 2) for each of its learners (one for the paper's exploitation, four with learnt
- * Jacobians), and every goal keeps a few doubles; the experiences of the run's threads run at once.
+ * Jacobians), and every goal keeps a few doubles; the episodes of the run's threads run at once.
  */
-public final class ExperienceBudget {
+public final class EpisodeBudget {
 
     private static final double BYTES_PER_DOUBLE = 8;
     private static final double DOUBLES_PER_GOAL = 16;
     private static final double JACOBIAN_LEARNERS = 4;
 
-    private ExperienceBudget() {
+    private EpisodeBudget() {
     }
 
     /**
-     * The bytes one experience of a cell may need at most.
+     * The bytes one episode of a cell may need at most.
      *
      * @param cell a cell of an arm study (it has the joints, train and exploit axes)
      * @return the estimate, in bytes
@@ -41,11 +41,11 @@ public final class ExperienceBudget {
     }
 
     /**
-     * Refuses a run whose experiences, as many at once as it has threads, may need more than the
+     * Refuses a run whose episodes, as many at once as it has threads, may need more than the
      * heap this Java may use.
      *
-     * @param cells the cells of the experiences to run
-     * @param atOnce how many experiences run at once
+     * @param cells the cells of the episodes to run
+     * @param atOnce how many episodes run at once
      * @param maxMemory the heap this Java may use, in bytes ({@link Runtime#maxMemory()})
      * @throws IllegalArgumentException naming the options, the estimate and the bound
      */
@@ -54,7 +54,7 @@ public final class ExperienceBudget {
             double need = bytes(cell) * Math.max(1, atOnce);
             if (need > maxMemory) {
                 throw new IllegalArgumentException(String.format(Locale.ROOT, "--joints %d --train %d --exploit %d"
-                        + " may need up to %s per experience (every situation a context of %d perceptions)%s, more"
+                        + " may need up to %s per episode (every situation a context of %d perceptions)%s, more"
                         + " than the %s this Java may use: lower them%s, or raise the heap (java -Xmx)",
                         cell.get(ArmAxes.JOINTS), cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT),
                         size(bytes(cell)), cell.get(ArmAxes.JOINTS) + 2, atOnce > 1 ? ", " + atOnce + " at once" : "",
@@ -66,8 +66,8 @@ public final class ExperienceBudget {
     /**
      * {@link #check} against this Java's heap.
      *
-     * @param cells the cells of the experiences to run
-     * @param atOnce how many experiences run at once
+     * @param cells the cells of the episodes to run
+     * @param atOnce how many episodes run at once
      * @throws IllegalArgumentException naming the options, the estimate and the bound
      */
     public static void check(Collection<Cell> cells, int atOnce) {

@@ -4,9 +4,9 @@ import io.github.cnl.core.LearnerConfig;
 import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
-import io.github.cnl.tasks.Experience;
-import io.github.cnl.tasks.ExperienceOutcome;
-import io.github.cnl.tasks.ExperienceTrace;
+import io.github.cnl.tasks.Episode;
+import io.github.cnl.tasks.EpisodeOutcome;
+import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.Angles;
 import io.github.cnl.tasks.arm.ArmTask;
@@ -17,59 +17,59 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One learning experience of the planar arm study (paper §5, docs/SPECIFICATION.md §11), in the terms of
- * {@link ExperienceParameters}: a learner is trained on random postures of an arm of equal
+ * One learning episode of the planar arm study (paper §5, docs/SPECIFICATION.md §11), in the terms of
+ * {@link EpisodeParameters}: a learner is trained on random postures of an arm of equal
  * segments, then asked for postures reaching goals drawn in the reachable zone; each answer is
  * applied once, without correction, and scored by the goal error E<sub>T</sub>. It is the
- * task-generic {@link Experience} of {@link ExperienceParameters#task()}, whose streams it keeps:
+ * task-generic {@link Episode} of {@link EpisodeParameters#task()}, whose streams it keeps:
  * the exploration from {@code SeededRandom.derive(s, 1)}, the goals from {@code derive(s, 2)} and
  * the learner's seed {@code derive(s, 3)}, so the same parameters give the same result, wall times
  * aside. Angles are given to the learner in {@link AngleUnit#CENTIRADIAN}, the unit of the paper's
  * error margin.
  */
-public final class LearningExperience {
+public final class LearningEpisode {
 
-    /** Index of the exploration stream derived from the experience's seed. */
-    public static final long EXPLORATION_STREAM = Experience.EXPLORATION_STREAM;
-    /** Index of the goal stream derived from the experience's seed. */
-    public static final long GOAL_STREAM = Experience.GOAL_STREAM;
-    /** Index of the learner's seed derived from the experience's seed. */
-    public static final long LEARNER_STREAM = Experience.LEARNER_STREAM;
+    /** Index of the exploration stream derived from the episode's seed. */
+    public static final long EXPLORATION_STREAM = Episode.EXPLORATION_STREAM;
+    /** Index of the goal stream derived from the episode's seed. */
+    public static final long GOAL_STREAM = Episode.GOAL_STREAM;
+    /** Index of the learner's seed derived from the episode's seed. */
+    public static final long LEARNER_STREAM = Episode.LEARNER_STREAM;
 
-    private LearningExperience() {
+    private LearningEpisode() {
     }
 
     /**
-     * Runs one learning experience.
+     * Runs one learning episode.
      *
      * @param parameters the arm, the learner's parameters, the protocol and the seed
      * @return the goal errors, the learner's counters at the end of the training and the wall times
      */
-    public static ExperienceResult run(ExperienceParameters parameters) {
-        return result(parameters, experience(parameters).run());
+    public static EpisodeResult run(EpisodeParameters parameters) {
+        return result(parameters, episode(parameters).run());
     }
 
     /**
-     * Runs one learning experience and keeps what pictures need: the learner, the training end
+     * Runs one learning episode and keeps what pictures need: the learner, the training end
      * points, the goals and the postures answered. Its result equals that of
-     * {@link #run(ExperienceParameters)} with the same parameters, wall times aside.
+     * {@link #run(EpisodeParameters)} with the same parameters, wall times aside.
      *
      * @param parameters the arm, the learner's parameters, the protocol and the seed
      * @return the detailed run
      */
-    public static ExperienceRun runDetailed(ExperienceParameters parameters) {
-        return runDetailed(experience(parameters), parameters);
+    public static EpisodeRun runDetailed(EpisodeParameters parameters) {
+        return runDetailed(episode(parameters), parameters);
     }
 
     /**
-     * Runs an experience of the planar study in detail, as {@link #runDetailed(ExperienceParameters)}.
+     * Runs an episode of the planar study in detail, as {@link #runDetailed(EpisodeParameters)}.
      *
-     * @param experience the experience, {@link #experience} of the parameters or that with learner options
+     * @param episode the episode, {@link #episode} of the parameters or that with learner options
      * @param parameters its parameters
      * @return the detailed run
      */
-    static ExperienceRun runDetailed(Experience experience, ExperienceParameters parameters) {
-        ExperienceTrace trace = experience.trace();
+    static EpisodeRun runDetailed(Episode episode, EpisodeParameters parameters) {
+        EpisodeTrace trace = episode.trace();
         ArmTask task = parameters.task();
         PlanarArm arm = PlanarArm.equalSegments(parameters.joints(), parameters.armLength());
         List<Point2> endPoints = new ArrayList<>(parameters.trainingCycles());
@@ -84,31 +84,31 @@ public final class LearningExperience {
         for (Answer answer : trace.answers()) {
             postures.add(task.posture(answer));
         }
-        return new ExperienceRun(result(parameters, trace.outcome()), trace.learner().learner(), arm,
+        return new EpisodeRun(result(parameters, trace.outcome()), trace.learner().learner(), arm,
                 endPoints, goals, postures);
     }
 
     /**
-     * {@return the task-generic experience they stand for: {@link #learnerConfig}, the planar task,
+     * {@return the task-generic episode they stand for: {@link #learnerConfig}, the planar task,
      *     the open-loop protocol and the seed}
      *
-     * @param parameters the parameters of an experience of the planar study
+     * @param parameters the parameters of an episode of the planar study
      */
-    public static Experience experience(ExperienceParameters parameters) {
+    public static Episode episode(EpisodeParameters parameters) {
         Objects.requireNonNull(parameters, "parameters");
-        return new Experience(learnerConfig(parameters), parameters.task(), parameters.protocol(), parameters.seed());
+        return new Episode(learnerConfig(parameters), parameters.task(), parameters.protocol(), parameters.seed());
     }
 
     /**
-     * The learner's configuration for an experience: {@code joints + 1} perceptions, the
+     * The learner's configuration for an episode: {@code joints + 1} perceptions, the
      * parameters' error margin, precision range, neighbourhood multiplier and endogenous weight, a
      * learning weight of {@link LearnerConfig#DEFAULT_LEARNING_WEIGHT} and the seed
      * {@code SeededRandom.derive(seed, LEARNER_STREAM)}; other settings at the learner's defaults.
      *
-     * @param parameters the parameters of the experience
+     * @param parameters the parameters of the episode
      * @return the configuration of its learner
      */
-    public static LearnerConfig learnerConfig(ExperienceParameters parameters) {
+    public static LearnerConfig learnerConfig(EpisodeParameters parameters) {
         Objects.requireNonNull(parameters, "parameters");
         return LearnerConfig.builder()
                 .perceptions(parameters.joints() + 1)
@@ -121,9 +121,9 @@ public final class LearningExperience {
                 .build();
     }
 
-    private static ExperienceResult result(ExperienceParameters p, ExperienceOutcome o) {
+    private static EpisodeResult result(EpisodeParameters p, EpisodeOutcome o) {
         LearnerStatistics s = o.learner();
-        return new ExperienceResult(p, o.meanError(), o.medianError(), o.stdError(), o.p95Error(), s.contextsAlive(),
+        return new EpisodeResult(p, o.meanError(), o.medianError(), o.stdError(), o.p95Error(), s.contextsAlive(),
                 s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(),
                 s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(),
                 o.learningSeconds(), o.exploitationSeconds());

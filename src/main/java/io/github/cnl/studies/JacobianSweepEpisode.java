@@ -11,7 +11,7 @@ import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherModel;
-import io.github.cnl.tasks.Experience;
+import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
@@ -28,43 +28,43 @@ import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 
 /**
- * A sweep experience exploited through learnt Jacobians ({@link ArmExploitation#JACOBIAN}), on the
- * planar or the spatial arm: the postures and goals of the paper's experience of the same seed (for
- * the planar arm {@link ComparisonExperience#of}, for the spatial arm the streams of
- * {@link Experience}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
+ * A sweep episode exploited through learnt Jacobians ({@link ArmExploitation#JACOBIAN}), on the
+ * planar or the spatial arm: the postures and goals of the paper's episode of the same seed (for
+ * the planar arm {@link ComparisonEpisode#of}, for the spatial arm the streams of
+ * {@link Episode}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
  * learnt by a {@link Reacher} whose forward model is seeded from stream {@value #FORWARD_STREAM} of
- * the experience seed and whose inverse learner is the paper's with the cell's parameters (seeded as
- * the paper's learner of that experience); with {@link ArmAxes#ATTEMPTS} 0 each goal is answered by
+ * the episode seed and whose inverse learner is the paper's with the cell's parameters (seeded as
+ * the paper's learner of that episode); with {@link ArmAxes#ATTEMPTS} 0 each goal is answered by
  * the open loop and nothing is executed, with k &ge; 1 it is reached by the closed loop in k
  * executions, each learnt. The error is the answer's (the best landing's after the last attempt), over
  * the reach diameter; the learner's counts are the inverse learner's.
  */
-final class JacobianSweepExperience {
+final class JacobianSweepEpisode {
 
-    /** The stream of the experience seed the forward model's learner is seeded from. */
+    /** The stream of the episode seed the forward model's learner is seeded from. */
     static final long FORWARD_STREAM = 4;
 
-    private JacobianSweepExperience() {
+    private JacobianSweepEpisode() {
     }
 
     /**
      * @param cell a sweep cell, planar or spatial
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @return its values under the sweep's metric names
-     * @throws IllegalArgumentException if the cell does not make a valid experience
+     * @throws IllegalArgumentException if the cell does not make a valid episode
      */
     static Measures run(Cell cell, long seed) {
         return answer(cell, seed).measures;
     }
 
     /**
-     * Runs the experience and gives its reacher, with the task it learnt, once every goal is answered
+     * Runs the episode and gives its reacher, with the task it learnt, once every goal is answered
      * (for k &ge; 1 attempts it has learnt every execution too).
      *
      * @param cell a sweep cell, planar or spatial
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @param learnt receives the reacher and its task
-     * @return the experience's values, as {@link #run(Cell, long)}
+     * @return the episode's values, as {@link #run(Cell, long)}
      */
     static Measures run(Cell cell, long seed, Consumer<ReacherModel> learnt) {
         Answered a = answer(cell, seed);
@@ -73,12 +73,12 @@ final class JacobianSweepExperience {
     }
 
     /**
-     * The picture of a planar cell's experience: its inverse learner's contexts and the postures
+     * The picture of a planar cell's episode: its inverse learner's contexts and the postures
      * answered (the best executed posture of the closed loop).
      *
      * @param cell a planar sweep cell
-     * @param seed the experience's seed
-     * @param subtitle the picture's subtitle, given the experience's mean goal error
+     * @param seed the episode's seed
+     * @param subtitle the picture's subtitle, given the episode's mean goal error
      * @return the picture
      */
     static ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
@@ -129,14 +129,14 @@ final class JacobianSweepExperience {
                 reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
-    /** A cell's experience answered: its data, its reacher, the postures answered and the measures. */
+    /** A cell's episode answered: its data, its reacher, the postures answered and the measures. */
     private record Answered(Data data, Reacher reacher, List<double[]> postures, Measures measures) {
     }
 
     /**
      * @param cell a sweep cell
      * @param arm its arm
-     * @param seed the experience's seed
+     * @param seed the episode's seed
      * @return the cell's reacher: the forward model seeded from stream {@value #FORWARD_STREAM} with
      *     the cell's k_N ({@link ArmAxes#NEIGHBORHOOD}: it is the answering learner's), the
      *     paper's inverse learner with the cell's parameters, both with the cell's learner options
@@ -159,25 +159,25 @@ final class JacobianSweepExperience {
     }
 
     private static Data planar(Cell cell, long seed) {
-        ComparisonExperience experience = ComparisonExperience.of(cell, seed);
-        TrainingSet training = experience.training();
+        ComparisonEpisode episode = ComparisonEpisode.of(cell, seed);
+        TrainingSet training = episode.training();
         List<double[]> postures = new ArrayList<>(training.size());
         for (int i = 0; i < training.size(); i++) {
             postures.add(training.posture(i));
         }
-        List<double[]> goals = new ArrayList<>(experience.goals().size());
-        for (Point2 g : experience.goals()) {
+        List<double[]> goals = new ArrayList<>(episode.goals().size());
+        for (Point2 g : episode.goals()) {
             goals.add(new double[] {g.x(), g.y()});
         }
-        return new Data(ArmStudies.parameters(cell, seed).task(), experience.arm(),
+        return new Data(ArmStudies.parameters(cell, seed).task(), episode.arm(),
                 cell.get(ArmAxes.ARM_LENGTH) / ReachingInverseModel.PAPER_LENGTH, Double.NaN, postures, goals);
     }
 
     private static Data spatial(Cell cell, long seed) {
         KinematicTask task = ArmStudies.kinematicTask(cell);
         VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
-                Experience.EXPLORATION_STREAM)));
-        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Experience.GOAL_STREAM)));
+                Episode.EXPLORATION_STREAM)));
+        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Episode.GOAL_STREAM)));
         List<double[]> postures = new ArrayList<>();
         for (int i = 0; i < cell.get(ArmAxes.TRAIN); i++) {
             postures.add(exploration.next());
@@ -192,7 +192,7 @@ final class JacobianSweepExperience {
 
     /**
      * The task, its arm, its length over the paper's, its 2L in metres (NaN in length units), the
-     * training postures and the goals of one experience.
+     * training postures and the goals of one episode.
      */
     private record Data(LearningTask task, ArmKinematics arm, double lengthScale, double metresPerShare,
             List<double[]> postures, List<double[]> goals) {

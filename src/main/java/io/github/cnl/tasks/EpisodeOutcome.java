@@ -4,7 +4,7 @@ import io.github.cnl.core.LearnerStatistics;
 import java.util.Objects;
 
 /**
- * What one {@link Experience} measured: the statistics of the task's error over the goals, the
+ * What one {@link Episode} measured: the statistics of the task's error over the goals, the
  * learner's counters at the end of the learning, and the wall time of each phase.
  *
  * @param meanError the mean of the error over the goals
@@ -15,7 +15,7 @@ import java.util.Objects;
  * @param learningSeconds wall time of the learning phase, in seconds
  * @param exploitationSeconds wall time of the exploitation phase, in seconds
  */
-public record ExperienceOutcome(
+public record EpisodeOutcome(
         double meanError,
         double medianError,
         double stdError,
@@ -35,12 +35,12 @@ public record ExperienceOutcome(
      * @param learningSeconds wall time of the learning phase, in seconds
      * @param exploitationSeconds wall time of the exploitation phase, in seconds
      */
-    public ExperienceOutcome {
+    public EpisodeOutcome {
         Objects.requireNonNull(learner, "learner");
     }
 
     /** {@return this outcome with both wall times set to 0, so that outcomes of the same seed compare equal} */
-    public ExperienceOutcome withoutTimes() {
-        return new ExperienceOutcome(meanError, medianError, stdError, p95Error, learner, 0, 0);
+    public EpisodeOutcome withoutTimes() {
+        return new EpisodeOutcome(meanError, medianError, stdError, p95Error, learner, 0, 0);
     }
 }

@@ -13,12 +13,12 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * One experience of the reaching studies, on the seed plan of the comparisons: from the experience
- * seed s, training postures from {@code derive(s, 1)} ({@link TrainingSet#forExperience}), goals
+ * One episode of the reaching studies, on the seed plan of the comparisons: from the episode
+ * seed s, training postures from {@code derive(s, 1)} ({@link TrainingSet#forEpisode}), goals
  * from {@code derive(s, 2)} (uniform over the area), the paper's learner seeded with
  * {@code derive(s, 3)}; the forward model's learner is seeded from {@code derive(s, 4)}.
  */
-final class ReachExperience {
+final class ReachEpisode {
 
     /** The stream of the forward model's seed. */
     static final long FORWARD_STREAM = 4;
@@ -28,10 +28,10 @@ final class ReachExperience {
     final List<Point2> goals;
     final long seed;
 
-    ReachExperience(int joints, int training, int goalCount, long seed) {
+    ReachEpisode(int joints, int training, int goalCount, long seed) {
         this.arm = PlanarArm.equalSegments(joints);
         this.seed = seed;
-        this.data = TrainingSet.forExperience(arm, training, seed);
+        this.data = TrainingSet.forEpisode(arm, training, seed);
         SeededRandom rng = new SeededRandom(SeededRandom.derive(seed, 2));
         ReachableZone zone = arm.reachableZone();
         this.goals = new ArrayList<>(goalCount);
@@ -40,7 +40,7 @@ final class ReachExperience {
         }
     }
 
-    /** @return the experience seed of experience {@code e} of an arm, as the comparisons derive it */
+    /** @return the episode seed of episode {@code e} of an arm, as the comparisons derive it */
     static long seed(long base, int joints, int e) {
         return SeededRandom.derive(base, joints, e);
     }

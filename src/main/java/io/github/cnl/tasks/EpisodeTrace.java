@@ -5,15 +5,15 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * An {@link Experience} in detail, for pictures and checks: its outcome, the trained learner, the
+ * An {@link Episode} in detail, for pictures and checks: its outcome, the trained learner, the
  * learning samples in the order they were learnt, the goals and the answers in the order they
- * were asked, and the error of each answer. The learner is the live object the experience
+ * were asked, and the error of each answer. The learner is the live object the episode
  * trained; exploiting it again does not change it. Otherwise immutable: arrays are copied in and
  * out.
  */
-public final class ExperienceTrace {
+public final class EpisodeTrace {
 
-    private final ExperienceOutcome outcome;
+    private final EpisodeOutcome outcome;
     private final TaskLearner learner;
     private final List<double[]> samples;
     private final List<double[]> goals;
@@ -21,9 +21,9 @@ public final class ExperienceTrace {
     private final double[] errors;
 
     /**
-     * A trace of one experience.
+     * A trace of one episode.
      *
-     * @param outcome the measures of the experience
+     * @param outcome the measures of the episode
      * @param learner the trained learner (held, not copied)
      * @param samples the learning samples, in learning order (deep-copied)
      * @param goals the goals, in exploitation order (deep-copied)
@@ -31,7 +31,7 @@ public final class ExperienceTrace {
      * @param errors the error of each answer, in the same order (copied)
      * @throws IllegalArgumentException if there are not as many answers and errors as goals
      */
-    public ExperienceTrace(ExperienceOutcome outcome, TaskLearner learner, List<double[]> samples,
+    public EpisodeTrace(EpisodeOutcome outcome, TaskLearner learner, List<double[]> samples,
             List<double[]> goals, List<Answer> answers, double[] errors) {
         this.outcome = Objects.requireNonNull(outcome, "outcome");
         this.learner = Objects.requireNonNull(learner, "learner");
@@ -45,8 +45,8 @@ public final class ExperienceTrace {
         }
     }
 
-    /** {@return the measures of the experience} */
-    public ExperienceOutcome outcome() {
+    /** {@return the measures of the episode} */
+    public EpisodeOutcome outcome() {
         return outcome;
     }
 
@@ -85,6 +85,6 @@ public final class ExperienceTrace {
 
     @Override
     public String toString() {
-        return "ExperienceTrace[outcome=" + outcome + ", samples=" + samples.size() + ", goals=" + goals.size() + "]";
+        return "EpisodeTrace[outcome=" + outcome + ", samples=" + samples.size() + ", goals=" + goals.size() + "]";
     }
 }
