@@ -2,6 +2,7 @@ package io.github.cnl.cli;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.DirectoryLock;
+import io.github.cnl.experiment.FileErrors;
 import io.github.cnl.experiment.OutputPaths;
 import io.github.cnl.persist.AtomicFile;
 import io.github.cnl.studies.RobotFiles;
@@ -109,7 +110,7 @@ final class BabbleCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             return UserFiles.refuse(spec, e.getMessage());
         } catch (IOException e) {
-            return UserFiles.refuse(spec, UserFiles.unreadable("--postures", postures, e));
+            return UserFiles.refuse(spec, FileErrors.unreadable("--postures", postures, e));
         }
         Map<String, Path> inputs = new HashMap<>();
         inputs.put("--postures", postures);

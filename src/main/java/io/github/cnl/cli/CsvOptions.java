@@ -1,5 +1,6 @@
 package io.github.cnl.cli;
 
+import io.github.cnl.experiment.FileErrors;
 import io.github.cnl.tasks.table.CsvText;
 import java.io.IOException;
 import java.nio.file.Path;
@@ -52,7 +53,7 @@ final class CsvOptions {
         } catch (IllegalArgumentException e) {
             throw new Refused(e.getMessage());
         } catch (IOException e) {
-            throw new Refused(UserFiles.unreadable(option, file, e));
+            throw new Refused(FileErrors.unreadable(option, file, e));
         }
     }
 

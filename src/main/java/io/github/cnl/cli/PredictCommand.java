@@ -2,8 +2,13 @@ package io.github.cnl.cli;
 
 import io.github.cnl.core.AnswerMode;
 import io.github.cnl.core.ContextLearner;
+import io.github.cnl.experiment.FileErrors;
 import io.github.cnl.persist.InvalidLearnerFileException;
 import io.github.cnl.persist.LearnerFile;
+import io.github.cnl.reach.ReachableSet;
+import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.ReacherFile;
+import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.TaskLearner;
@@ -11,12 +16,8 @@ import io.github.cnl.tasks.arm.ArmModel;
 import io.github.cnl.tasks.arm.ArmModelFile;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.catalog.TaskCatalog;
-import io.github.cnl.tasks.table.TableTask;
-import io.github.cnl.reach.Reacher;
-import io.github.cnl.reach.ReacherFile;
-import io.github.cnl.reach.ReacherModel;
-import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.tasks.chain.ChainTask;
+import io.github.cnl.tasks.table.TableTask;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -106,7 +107,7 @@ final class PredictCommand implements Callable<Integer> {
         } catch (InvalidLearnerFileException e) {
             return UserFiles.refuse(spec, e.getMessage());
         } catch (IOException e) {
-            return UserFiles.refuse(spec, UserFiles.unreadable("model file", model, e));
+            return UserFiles.refuse(spec, FileErrors.unreadable("model file", model, e));
         } catch (IllegalStateException e) {
             return UserFiles.refuse(spec, e.getMessage());
         }

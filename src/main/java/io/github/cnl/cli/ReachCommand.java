@@ -1,6 +1,7 @@
 package io.github.cnl.cli;
 
 import io.github.cnl.experiment.DirectoryLock;
+import io.github.cnl.experiment.FileErrors;
 import io.github.cnl.experiment.OutputPaths;
 import io.github.cnl.persist.AtomicFile;
 import io.github.cnl.persist.InvalidLearnerFileException;
@@ -8,6 +9,8 @@ import io.github.cnl.reach.ClosedLoop;
 import io.github.cnl.reach.ReachResult;
 import io.github.cnl.reach.ReacherFile;
 import io.github.cnl.reach.ReacherModel;
+import io.github.cnl.tasks.SampleSummary;
+import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.chain.ChainTask;
 import io.github.cnl.tasks.chain.SolveRates;
 import io.github.cnl.tasks.table.CsvTables;
@@ -16,7 +19,6 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
@@ -102,7 +104,7 @@ final class ReachCommand implements Callable<Integer> {
         } catch (InvalidLearnerFileException e) {
             return UserFiles.refuse(spec, e.getMessage());
         } catch (IOException e) {
-            return UserFiles.refuse(spec, UserFiles.unreadable("model file", model, e));
+            return UserFiles.refuse(spec, FileErrors.unreadable("model file", model, e));
         }
         if (reacher.reacher().situations() == 0) {
             return UserFiles.refuse(spec, model + " holds a reacher that has learnt nothing yet");
@@ -113,7 +115,7 @@ final class ReachCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             return UserFiles.refuse(spec, e.getMessage());
         } catch (IOException e) {
-            return UserFiles.refuse(spec, UserFiles.unreadable("--goals", goals, e));
+            return UserFiles.refuse(spec, FileErrors.unreadable("--goals", goals, e));
         }
         boolean standardOutput = STANDARD_OUTPUT.equals(out.toString());
         Map<String, Path> inputs = new HashMap<>();
@@ -156,7 +158,7 @@ final class ReachCommand implements Callable<Integer> {
             double[] goal = targets.get(g);
             ReachResult r = loop.reach(goal);
             double[] landing = r.position();
-            errors[g] = distance(goal, landing);
+            errors[g] = KinematicDampedLeastSquares.distance(goal, landing);
             List<String> cells = new ArrayList<>();
             for (double v : goal) {
                 cells.add(Double.toString(v));
@@ -203,7 +205,7 @@ final class ReachCommand implements Callable<Integer> {
             return head + String.format(Locale.ROOT, "%.1f %% within 1 mm, %.1f %% within 5 mm, median error %.6f m",
                     100 * rates.solved1mm(), 100 * rates.solved5mm(), rates.medianErrorM());
         }
-        double median = median(errors);
+        double median = SampleSummary.of(errors).median();
         return head + String.format(Locale.ROOT, "median error %s (%.4f %% of the reachable diameter)",
                 PredictCommand.number(median, 6), 100 * median / reacher.reachable().diameter());
     }
@@ -220,22 +222,6 @@ final class ReachCommand implements Callable<Integer> {
             throw new IllegalArgumentException("--goals " + goals + " holds no goal");
         }
         return table.rows();
-    }
-
-    private static double distance(double[] a, double[] b) {
-        double s = 0;
-        for (int i = 0; i < a.length; i++) {
-            double d = a[i] - b[i];
-            s += d * d;
-        }
-        return Math.sqrt(s);
-    }
-
-    private static double median(double[] values) {
-        double[] s = values.clone();
-        Arrays.sort(s);
-        int n = s.length;
-        return n % 2 == 1 ? s[n / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
     }
 
     private static void close(DirectoryLock lock) throws IOException {

@@ -1,5 +1,6 @@
 package io.github.cnl.cli;
 
+import io.github.cnl.experiment.FileErrors;
 import io.github.cnl.persist.InvalidLearnerFileException;
 import io.github.cnl.tasks.table.TableModel;
 import io.github.cnl.tasks.table.TableModelFile;
@@ -28,7 +29,7 @@ final class TableModels {
         } catch (InvalidLearnerFileException e) {
             throw new CsvOptions.Refused(e.getMessage());
         } catch (IOException e) {
-            throw new CsvOptions.Refused(UserFiles.unreadable(option, file, e));
+            throw new CsvOptions.Refused(FileErrors.unreadable(option, file, e));
         } catch (IllegalStateException e) {
             throw new CsvOptions.Refused(e.getMessage());
         }

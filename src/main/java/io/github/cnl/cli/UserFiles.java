@@ -20,9 +20,4 @@ final class UserFiles {
         Cli.warn(spec, Cli.firstLine(message));
         return CnlCommand.USAGE;
     }
-
-    /** Why a file named by {@code what} cannot be read, in one sentence ({@link FileErrors#unreadable}). */
-    static String unreadable(String what, Path file, IOException e) {
-        return FileErrors.unreadable(what, file, e);
-    }
 }

@@ -11,6 +11,7 @@ import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 
 /**
  * The data of one episode of a comparison, the same for every {@link AnswerMethod}: the arm, the
@@ -21,6 +22,8 @@ import java.util.Objects;
  * distance from the goal to the end point of the posture answered over the reach's diameter.
  */
 public final class AnswerData {
+
+    private static final double NANOS_PER_MILLI = 1e6;
 
     private final long seed;
     private final ArmKinematics arm;
@@ -177,6 +180,24 @@ public final class AnswerData {
     /** {@return the goals themselves, not to be changed} */
     double[][] goals() {
         return goals;
+    }
+
+    /**
+     * {@return every goal answered by {@code solver}, its error, and the mean time of an answer}
+     *
+     * @param solver the posture answered to a goal (the goal is not to be changed)
+     * @param trainSeconds the wall time the method's training took
+     */
+    AnsweredGoals answerEach(UnaryOperator<double[]> solver, double trainSeconds) {
+        double[] errors = new double[goals.length];
+        long queryNanos = 0;
+        for (int g = 0; g < errors.length; g++) {
+            long q0 = System.nanoTime();
+            double[] posture = solver.apply(goals[g]);
+            queryNanos += System.nanoTime() - q0;
+            errors[g] = error(g, posture);
+        }
+        return new AnsweredGoals(errors, trainSeconds, queryNanos / NANOS_PER_MILLI / errors.length);
     }
 
     /** {@return the task's 2L in metres for a robot's chain, NaN for a task in length units} */

@@ -12,7 +12,6 @@ import io.github.cnl.tasks.arm.ArmKinematics;
  */
 final class JacobianMethod implements AnswerMethod {
 
-    private static final double NANOS_PER_MILLI = 1e6;
     private static final double NANOS_PER_SECOND = 1e9;
 
     @Override
@@ -56,16 +55,7 @@ final class JacobianMethod implements AnswerMethod {
         }
         long t1 = System.nanoTime();
         ClosedLoop loop = attempts == 0 ? null : reacher.closedLoop(arm::position, ReachableSet.of(arm));
-        double[][] goals = data.goals();
-        double[] errors = new double[goals.length];
-        long queryNanos = 0;
-        for (int g = 0; g < errors.length; g++) {
-            double[] goal = goals[g];
-            long q0 = System.nanoTime();
-            double[] posture = loop == null ? reacher.openLoop().solve(goal) : loop.reach(goal).posture();
-            queryNanos += System.nanoTime() - q0;
-            errors[g] = data.error(g, posture);
-        }
-        return new AnsweredGoals(errors, (t1 - t0) / NANOS_PER_SECOND, queryNanos / NANOS_PER_MILLI / errors.length);
+        return data.answerEach(goal -> loop == null ? reacher.openLoop().solve(goal) : loop.reach(goal).posture(),
+                (t1 - t0) / NANOS_PER_SECOND);
     }
 }

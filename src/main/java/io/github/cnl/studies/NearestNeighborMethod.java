@@ -11,7 +11,6 @@ import java.util.Objects;
  */
 final class NearestNeighborMethod implements AnswerMethod {
 
-    private static final double NANOS_PER_MILLI = 1e6;
 
     @Override
     public String name() {
@@ -34,20 +33,10 @@ final class NearestNeighborMethod implements AnswerMethod {
     static AnsweredGoals answer(AnswerData data, KinematicDampedLeastSquares refine) {
         double[][] postures = data.postures();
         double[][] ends = data.ends();
-        double[][] goals = data.goals();
-        double[] errors = new double[goals.length];
-        long queryNanos = 0;
-        for (int g = 0; g < errors.length; g++) {
-            double[] goal = goals[g];
-            long q0 = System.nanoTime();
+        return data.answerEach(goal -> {
             double[] posture = postures[nearest(ends, goal)];
-            if (refine != null) {
-                posture = refine.solve(posture, goal);
-            }
-            queryNanos += System.nanoTime() - q0;
-            errors[g] = data.error(g, posture);
-        }
-        return new AnsweredGoals(errors, 0, queryNanos / NANOS_PER_MILLI / errors.length);
+            return refine == null ? posture : refine.solve(posture, goal);
+        }, 0);
     }
 
     /** @return the index of the point nearest to the goal, the smallest on a tie */
