@@ -12,7 +12,6 @@ import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Episode;
-import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.ArmTask;
@@ -99,7 +98,7 @@ final class JacobianSweepEpisode {
     private static Answered answer(Cell cell, long seed) {
         Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
         ArmKinematics arm = data.arm;
-        Reacher reacher = reacher(cell, arm, data.lengthScale, seed);
+        Reacher reacher = reacher(cell, arm, ReachingInverseModel.lengthScale(cell, data.task), seed);
         long t0 = System.nanoTime();
         for (double[] p : data.postures) {
             reacher.learn(p, arm.position(p));
@@ -125,7 +124,7 @@ final class JacobianSweepEpisode {
             }
         }
         long t2 = System.nanoTime();
-        return new Answered(data, reacher, postures, ArmStudies.measures(errors, data.metresPerShare,
+        return new Answered(data, reacher, postures, ArmStudies.measures(errors, ArmStudies.metresPerShare(data.task),
                 reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
@@ -169,8 +168,7 @@ final class JacobianSweepEpisode {
         for (Point2 g : episode.goals()) {
             goals.add(new double[] {g.x(), g.y()});
         }
-        return new Data(ArmStudies.parameters(cell, seed).task(), episode.arm(),
-                cell.get(ArmAxes.ARM_LENGTH) / ReachingInverseModel.PAPER_LENGTH, Double.NaN, postures, goals);
+        return new Data(ArmStudies.parameters(cell, seed).task(), episode.arm(), postures, goals);
     }
 
     private static Data spatial(Cell cell, long seed) {
@@ -186,15 +184,10 @@ final class JacobianSweepEpisode {
         for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
             goals.add(goalSource.next());
         }
-        return new Data(task, task.arm(), ReachingInverseModel.lengthScale(cell, task),
-                ArmStudies.metresPerShare(task), postures, goals);
+        return new Data(task, task.arm(), postures, goals);
     }
 
-    /**
-     * The task, its arm, its length over the paper's, its 2L in metres (NaN in length units), the
-     * training postures and the goals of one episode.
-     */
-    private record Data(LearningTask task, ArmKinematics arm, double lengthScale, double metresPerShare,
-            List<double[]> postures, List<double[]> goals) {
+    /** The task, its arm, the training postures and the goals of one episode. */
+    private record Data(KinematicTask task, ArmKinematics arm, List<double[]> postures, List<double[]> goals) {
     }
 }

@@ -90,7 +90,7 @@ final class ReachingInverseModel implements InverseModel {
      *     arm (the damping, the forward model's error margin, both lengths) keep their share of the reach}
      *
      * @param cell the cell
-     * @param task its task, not the planar arm's
+     * @param task its task
      */
     static double lengthScale(Cell cell, KinematicTask task) {
         return task.lengthsInMetres() ? task.arm().totalLength() / PAPER_LENGTH : cell.get(ArmAxes.ARM_LENGTH)
