@@ -471,15 +471,16 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the cell's error margin ε in the unit of the task's output: the axis is in
-     *     centiradians, the spatial arm learns centiradians, a robot's chain radians (ε / 100)}
+     * {@return the cell's error margin ε in the unit of the task's angles ({@link KinematicTask#unit}):
+     *     the axis is in centiradians, as the arms learn them; a robot's chain learns radians (ε / 100)}
      *
      * @param cell a cell of a task that is not the planar arm's
      * @param task its {@link #kinematicTask}
      */
     static double errorMargin(Cell cell, KinematicTask task) {
         double margin = cell.get(ArmAxes.ERROR_MARGIN);
-        return task instanceof ChainTask ? margin / AngleUnit.CENTIRADIAN.perRadian() : margin;
+        return task.unit() == AngleUnit.CENTIRADIAN ? margin
+                : task.unit().toUnit(AngleUnit.CENTIRADIAN.toRadians(margin));
     }
 
     /**

@@ -195,6 +195,7 @@ public final class ArmTask implements KinematicTask {
     }
 
     /** {@return the unit of the angles the learner sees} */
+    @Override
     public AngleUnit unit() {
         return unit;
     }

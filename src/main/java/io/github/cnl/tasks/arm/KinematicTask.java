@@ -29,4 +29,7 @@ public interface KinematicTask extends LearningTask {
      * be told in millimetres; the arms of equal segments are in length units, false}
      */
     boolean lengthsInMetres();
+
+    /** {@return the unit of the angles the learner sees and answers (a prismatic joint's metres as they are)} */
+    AngleUnit unit();
 }

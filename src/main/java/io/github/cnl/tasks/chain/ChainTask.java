@@ -6,6 +6,7 @@ import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
 import io.github.cnl.tasks.VectorSource;
+import io.github.cnl.tasks.arm.AngleUnit;
 import io.github.cnl.tasks.arm.ArmKinematics;
 import io.github.cnl.tasks.arm.JointLimits;
 import io.github.cnl.tasks.arm.KinematicTask;
@@ -122,6 +123,12 @@ public final class ChainTask implements KinematicTask {
     @Override
     public boolean lengthsInMetres() {
         return true;
+    }
+
+    /** {@return radians: the learner sees and answers the joint values as the description gives them} */
+    @Override
+    public AngleUnit unit() {
+        return AngleUnit.RADIAN;
     }
 
     /** {@return the joint limits the samples and goals are drawn within} */
