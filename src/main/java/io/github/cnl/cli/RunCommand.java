@@ -67,7 +67,8 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     @Option(names = "--save-model", paramLabel = "DIR",
             description = "A directory (unlike 'cnl learn --save-model', not a file; created if its parent exists)"
                     + " where each episode's learnt arm model is saved as model-<joints>j-e<episode>.json"
-                    + " (model-<joints>j-spatial-e<episode>.json for --task spatial; one file: the learner and its"
+                    + " (model-<joints>j-spatial-e<episode>.json for --task spatial, model-<joints>j-urdf-e<episode>.json"
+                    + " for --task urdf; one file: the learner and its"
                     + " arm; with --exploitation jacobian the reacher: its learners, samples, settings and task), for"
                     + " 'cnl predict --model' and, for a reacher, 'cnl reach --model'.")
     Path saveModel;
