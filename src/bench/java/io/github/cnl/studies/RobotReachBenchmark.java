@@ -27,7 +27,8 @@ import java.util.Locale;
  * of goals within 1 mm after 5, 10 and 20 executions). Postures are drawn uniformly within the limits,
  * goals are the tips of fresh postures drawn the same way. The open loop's time per goal is measured
  * on goals of their own, before the closed loop learns anything, over 3 rounds after one untimed
- * round of the same goals (the JIT's warm-up); the closed loop's includes its
+ * round of the same goals (the JIT's warm-up); the first answer's time is printed apart (with
+ * {@code chain} Jacobians it includes the fit of the whole chain's structure, cold); the closed loop's includes its
  * learning of every execution and stops at a goal once a landing is within 10 µm.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java
@@ -176,7 +177,9 @@ public final class RobotReachBenchmark {
         for (int g = 0; g < goals; g++) {
             open[g] = openGoals.next();
         }
-        double openSink = 0;
+        long f0 = System.nanoTime();
+        double openSink = reacher.openLoop().solve(open[0])[0];
+        long f1 = System.nanoTime();
         for (double[] goal : open) {
             openSink += reacher.openLoop().solve(goal)[0];
         }
@@ -209,10 +212,10 @@ public final class RobotReachBenchmark {
                     100 * rates.solved1mm(), 100 * rates.solved5mm(), rates.medianErrorM()));
         }
         System.out.printf(Locale.ROOT, "%s: closed loop (%s Jacobians, lambda %.3g, r0 %.3g, K %d) from %d postures, %d goals,"
-                + " within 1 mm / 5 mm after k executions:%s; learning %.1f s, open loop %.3f ms per goal (%s),"
+                + " within 1 mm / 5 mm after k executions:%s; learning %.1f s, first answer %.1f ms, open loop %.3f ms per goal (%s),"
                 + " closed loop %.2f ms per goal, all within limits: %s%n",
                 chain.robot(), provider, settings.damping(), settings.errorScale(), settings.candidates(), count, done, s,
-                (l1 - l0) / 1e9, (o1 - o0) / 1e6 / (3.0 * goals), Double.isFinite(openSink) ? "ok" : "-",
+                (l1 - l0) / 1e9, (f1 - f0) / 1e6, (o1 - o0) / 1e6 / (3.0 * goals), Double.isFinite(openSink) ? "ok" : "-",
                 (t1 - t0) / 1e6 / done, inside[0]);
     }
 

@@ -24,7 +24,18 @@ import java.util.Objects;
  * x<sub>a</sub>), at least {@value #MIN_SUPPORT} rad: the step's shrink then follows how well the
  * structure explains the data. Where the structure does not explain them (a relative miss above
  * {@value #MAX_MISS}: joints that slide, a task that is not a chain's tip), the affine fit is
- * answered instead. Deterministic; not thread-safe; its scratch is allocated once.
+ * answered instead.
+ *
+ * <p>Such a structure holds over the whole joint space, not only around θ<sub>a</sub>. So the
+ * structure is first fitted once, around one of the first stored situations and over the first m
+ * of them (m the largest power of two not above their count, at least twice the neighbours of a
+ * fit); where it explains all m within a relative miss of {@value #WHOLE_MISS} (the RMS miss over
+ * the RMS spread of their positions), every Jacobian is that structure's at the posture asked,
+ * carried there by its own rotations, with support 0: a model of the whole chain, asked again
+ * wherever it is needed, as an exact Jacobian is. It is fitted again when the count reaches the
+ * next power of two, and is a function of the stored situations alone (the same once a reacher is
+ * saved and read again). The local fit answers where it does not explain them. Deterministic; not
+ * thread-safe; its scratch is allocated once.
  */
 final class ChainJacobian implements JacobianProvider {
 
@@ -35,6 +46,10 @@ final class ChainJacobian implements JacobianProvider {
     /** The relative miss at which no further start is tried. */
     private static final double GOOD_MISS = 1e-4;
     private static final int STARTS = 4;
+    /** The relative miss over every situation it was fitted on below which the whole chain's structure is answered. */
+    static final double WHOLE_MISS = 1e-3;
+    /** The situations the whole chain's structure is fitted around, in turn, until one explains them all. */
+    static final int ANCHORS = 4;
     private static final int ITERATIONS = 60;
 
     private final SampleStore samples;
@@ -62,12 +77,26 @@ final class ChainJacobian implements JacobianProvider {
     private final double[] turn = new double[9];
     private final double[] axisTurn = new double[9];
     private final double[] tip = new double[3];
+    private final boolean wholeChain;
+    private int wholeCount = -1;
+    private ChainLines whole;
 
     /**
      * @param samples the stored situations (read at each call, so later additions count)
      * @param settings how many neighbours, their weights and the ridge of the affine fit
      */
     ChainJacobian(SampleStore samples, FitSettings settings) {
+        this(samples, settings, true);
+    }
+
+    /**
+     * @param samples the stored situations (read at each call, so later additions count)
+     * @param settings how many neighbours, their weights and the ridge of the affine fit
+     * @param wholeChain whether the structure of the whole chain is tried first ({@link #wholeChain()}),
+     *     or only the local fit answers
+     */
+    private ChainJacobian(SampleStore samples, FitSettings settings, boolean wholeChain) {
+        this.wholeChain = wholeChain;
         this.samples = Objects.requireNonNull(samples, "samples");
         this.settings = Objects.requireNonNull(settings, "settings");
         if (samples.taskDimension() != 3) {
@@ -110,8 +139,75 @@ final class ChainJacobian implements JacobianProvider {
      */
     @Override
     public LocalJacobian at(double[] posture) {
+        ChainLines whole = wholeChain();
+        if (whole != null) {
+            return new LocalJacobian(whole.jacobian(posture), 0);
+        }
         LocalJacobian chord = affine.at(posture);
+        double miss = fit(JointSpace.wrapped(posture), chord);
+        if (!(miss <= MAX_MISS)) {
+            return chord;
+        }
+        double[][] jacobian = new double[3][n];
+        for (int j = 0; j < n; j++) {
+            double[] w = unitAxis(best, j);
+            double rx = best[6 * n] - best[6 * j + 3];
+            double ry = best[6 * n + 1] - best[6 * j + 4];
+            double rz = best[6 * n + 2] - best[6 * j + 5];
+            jacobian[0][j] = w[1] * rz - w[2] * ry;
+            jacobian[1][j] = w[2] * rx - w[0] * rz;
+            jacobian[2][j] = w[0] * ry - w[1] * rx;
+        }
+        return new LocalJacobian(jacobian, Math.max(MIN_SUPPORT, chord.support() * miss));
+    }
+
+    /**
+     * {@return the structure fitted once over the first m stored situations, m the largest power
+     *     of two not above their count, if it explains all m within {@value #WHOLE_MISS}; null if it
+     *     does not, if m &lt; twice the neighbours of a fit, or for a provider that fits only locally}
+     *     The fit is the local one at each of the first {@value #ANCHORS} situations' postures in turn,
+     *     over those m alone, so that the structure is a function of the stored situations: the same
+     *     after the store is saved and read again, and refitted only when the count reaches the next
+     *     power of two.
+     */
+    private ChainLines wholeChain() {
+        int m = Integer.highestOneBit(samples.size());
+        if (!wholeChain || m < 2 * settings.neighbors()) {
+            return null;
+        }
+        if (m != wholeCount) {
+            wholeCount = m;
+            whole = null;
+            SampleStore first = new SampleStore(n, 3);
+            for (int i = 0; i < m; i++) {
+                first.learn(samples.posture(i), samples.position(i));
+            }
+            ChainJacobian local = new ChainJacobian(first, settings, false);
+            for (int a = 0; a < ANCHORS && whole == null; a++) {
+                ChainLines lines = local.fitLines(first.posture(a));
+                if (lines != null && lines.relativeMiss(first, m) <= WHOLE_MISS) {
+                    whole = lines;
+                }
+            }
+        }
+        return whole;
+    }
+
+    /** {@return the structure fitted around a posture, or null where it does not explain the data (a relative miss above {@value #MAX_MISS})} */
+    private ChainLines fitLines(double[] posture) {
         double[] query = JointSpace.wrapped(posture);
+        return fit(query, affine.at(posture)) <= MAX_MISS ? new ChainLines(n, best, query) : null;
+    }
+
+    /**
+     * Fits the structure to the situations nearest to a posture, from the starts of its chord, into
+     * {@link #best}.
+     *
+     * @param query the posture, wrapped
+     * @param chord the affine fit there
+     * @return the relative miss reached, infinite if the neighbours do not spread
+     */
+    private double fit(double[] query, LocalJacobian chord) {
         selection.reset(Math.min(settings.neighbors(), samples.size()));
         samples.nearestPostures(query, selection);
         int count = selection.size();
@@ -133,7 +229,7 @@ final class ChainJacobian implements JacobianProvider {
             }
         }
         if (!(spread > 0)) {
-            return chord;
+            return Double.POSITIVE_INFINITY;
         }
         double[][] c = chord.view();
         double bestCost = Double.POSITIVE_INFINITY;
@@ -145,21 +241,7 @@ final class ChainJacobian implements JacobianProvider {
                 System.arraycopy(params, 0, best, 0, unknowns);
             }
         }
-        double miss = Math.sqrt(bestCost / spread);
-        if (!(miss <= MAX_MISS)) {
-            return chord;
-        }
-        double[][] jacobian = new double[3][n];
-        for (int j = 0; j < n; j++) {
-            double[] w = unitAxis(best, j);
-            double rx = best[6 * n] - best[6 * j + 3];
-            double ry = best[6 * n + 1] - best[6 * j + 4];
-            double rz = best[6 * n + 2] - best[6 * j + 5];
-            jacobian[0][j] = w[1] * rz - w[2] * ry;
-            jacobian[1][j] = w[2] * rx - w[0] * rz;
-            jacobian[2][j] = w[0] * ry - w[1] * rx;
-        }
-        return new LocalJacobian(jacobian, Math.max(MIN_SUPPORT, chord.support() * miss));
+        return Math.sqrt(bestCost / spread);
     }
 
     /** Sets the parameters to start {@code s}: axes perpendicular to the chord's columns at fixed angles. */
@@ -261,35 +343,13 @@ final class ChainJacobian implements JacobianProvider {
         double s = 0;
         double[] y = tip;
         for (int k = 0; k < count; k++) {
-            predict(p, deltas[k], y);
+            ChainLines.position(p, n, deltas[k], y);
             for (int c = 0; c < 3; c++) {
                 double e = y[c] - targets[k][c];
                 s += weights[k] * e * e;
             }
         }
         return s;
-    }
-
-    /** The tip predicted at offset δ: the anchor's position carried by T<sub>n</sub> first, T<sub>1</sub> last. */
-    private void predict(double[] p, double[] delta, double[] out) {
-        double y0 = p[6 * n];
-        double y1 = p[6 * n + 1];
-        double y2 = p[6 * n + 2];
-        for (int j = n - 1; j >= 0; j--) {
-            double[] w = unitAxis(p, j);
-            double vx = y0 - p[6 * j + 3];
-            double vy = y1 - p[6 * j + 4];
-            double vz = y2 - p[6 * j + 5];
-            double c = Math.cos(delta[j]);
-            double s = Math.sin(delta[j]);
-            double dot = w[0] * vx + w[1] * vy + w[2] * vz;
-            y0 = p[6 * j + 3] + vx * c + (w[1] * vz - w[2] * vy) * s + w[0] * dot * (1 - c);
-            y1 = p[6 * j + 4] + vy * c + (w[2] * vx - w[0] * vz) * s + w[1] * dot * (1 - c);
-            y2 = p[6 * j + 5] + vz * c + (w[0] * vy - w[1] * vx) * s + w[2] * dot * (1 - c);
-        }
-        out[0] = y0;
-        out[1] = y1;
-        out[2] = y2;
     }
 
     /**

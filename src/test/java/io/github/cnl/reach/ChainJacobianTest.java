@@ -16,8 +16,10 @@ import org.junit.jupiter.api.Test;
  * The chain's structure fitted to stored situations: on revolute chains of the tests' own (not the
  * bundled robots) it finds the Jacobian that the local affine fit over the same neighbours misses
  * by half, at stored postures and between them; where the structure does not hold (a sliding
- * joint) it still answers, within the joint limits in the closed loop; the same data give the same
- * answer; a task of other than 3 coordinates is refused.
+ * joint) it still answers, within the joint limits in the closed loop; fitted once over enough
+ * situations it is the whole chain's, exact anywhere and answered with support 0, and a function of
+ * the stored situations alone (whatever was asked before, refitted as they grow); the same data
+ * give the same answer; a task of other than 3 coordinates is refused.
  */
 class ChainJacobianTest {
 
@@ -46,6 +48,45 @@ class ChainJacobianTest {
     }
 
     @Test
+    void overEnoughSituations_theWholeChainsStructure_isExactAnywhere_withSupportZero() {
+        for (String name : new String[] {"offset7", "snake6"}) {
+            ChainTask task = TestChains.task(name);
+            SampleStore store = stored(task, 300, 11);
+            ChainJacobian structured = new ChainJacobian(store, FitSettings.SAMPLES_DEFAULT);
+            VectorSource anywhere = task.exploration(new SeededRandom(12));
+            for (int t = 0; t < 20; t++) {
+                double[] q = anywhere.next();
+                LocalJacobian j = structured.at(q);
+                assertEquals(0, j.support(), name + ": the whole chain's structure holds everywhere");
+                double e = relative(j.matrix(), task.chain().jacobian(q));
+                assertTrue(e < 1e-5, name + ": relative error " + e + " at posture " + t);
+            }
+        }
+    }
+
+    @Test
+    void theWholeChainsStructure_dependsOnTheStoredSituationsOnly_andIsRefittedAsTheyGrow() {
+        ChainTask task = TestChains.task("offset7");
+        SampleStore a = stored(task, 200, 13);
+        SampleStore b = stored(task, 200, 13);
+        ChainJacobian asked = new ChainJacobian(a, FitSettings.SAMPLES_DEFAULT);
+        VectorSource queries = task.exploration(new SeededRandom(14));
+        for (int t = 0; t < 5; t++) {
+            asked.at(queries.next());
+        }
+        VectorSource more = task.exploration(new SeededRandom(15));
+        for (int i = 0; i < 100; i++) {
+            double[] q = more.next();
+            a.learn(q, task.chain().position(q));
+            b.learn(q, task.chain().position(q));
+        }
+        double[] q = queries.next();
+        LocalJacobian later = asked.at(q);
+        assertEquals(new ChainJacobian(b, FitSettings.SAMPLES_DEFAULT).at(q), later);
+        assertEquals(0, later.support());
+    }
+
+    @Test
     void withASlidingJoint_stillAnswers_andTheClosedLoopKeepsWithinTheLimits() {
         ChainTask task = TestChains.task("slider5");
         KinematicChain chain = task.chain();
@@ -56,6 +97,8 @@ class ChainJacobianTest {
             double[] q = postures.next();
             reacher.learn(q, chain.position(q));
         }
+        assertTrue(new ChainJacobian(stored(task, 800, 5), FitSettings.SAMPLES_DEFAULT)
+                .at(postures.next()).support() > 0, "a sliding joint is no revolute chain's structure");
         boolean[] inside = {true};
         ClosedLoop loop = reacher.closedLoop(q -> {
             inside[0] &= chain.jointLimits().contains(q);
