@@ -20,7 +20,8 @@ import java.util.Objects;
  *       corrected Jacobian is fixed by the observations;</li>
  *   <li>the loop stops after A executions, or once a landing is within the tolerance.</li>
  * </ol>
- * An exact Jacobian (support 0, such as {@link ExactJacobian}'s) is asked again at the posture each
+ * A Jacobian of support 0 (a model that holds everywhere: {@link ExactJacobian}'s, or a chain's
+ * structure fitted once, {@link ChainJacobian}) is asked again at the posture each
  * attempt starts from instead, and a step from a posture whose previous step landed no nearer to
  * the goal is at most a quarter as long as that one; a learnt provider is asked only at the start
  * (docs/SPECIFICATION.md §14 says why). A goal outside the reachable zone is replaced by the nearest reachable point, and the result

@@ -3,8 +3,9 @@ package io.github.cnl.reach;
 /**
  * Where the reaching methods get the Jacobian of the forward model θ → x from: the exact one of
  * the arm ({@link ExactJacobian}, for tests), a local fit over the stored situations
- * ({@link SampleJacobian}, the reference) or the context agents of a learnt forward model
- * ({@link ContextJacobian}). An instance is used by one thread at a time.
+ * ({@link SampleJacobian}, the reference), the context agents of a learnt forward model
+ * ({@link ContextJacobian}) or a serial chain's structure fitted to the stored situations
+ * ({@link ChainJacobian}). An instance is used by one thread at a time.
  */
 public interface JacobianProvider {
 

@@ -8,9 +8,10 @@ import java.util.Arrays;
  *
  * @param matrix the d × n matrix, row i column j being ∂x<sub>i</sub>/∂θ<sub>j</sub> in length
  *     units per radian (a defensive copy)
- * @param support the joint-space radius, in radians, of the data the matrix was made of: 0 for an
- *     exact Jacobian (as if made of infinitely dense data), else the distance to the farthest
- *     situation or context the fit used
+ * @param support the joint-space radius, in radians, of the data the matrix was made of: 0 for a
+ *     Jacobian of a model that holds over the whole joint space (the exact one, or a chain's
+ *     structure that explains every stored situation: as if made of infinitely dense data), else
+ *     the distance to the farthest situation or context the fit used
  */
 public record LocalJacobian(double[][] matrix, double support) {
 

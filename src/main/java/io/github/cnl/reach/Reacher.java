@@ -27,9 +27,10 @@ public final class Reacher implements ObservationLearner {
         /** A local fit over the stored situations ({@link SampleJacobian}); no forward model is learnt. */
         SAMPLES,
         /**
-         * The structure of a serial chain of revolute joints (each joint's axis at the start, fitted
-         * to the stored situations around it, {@link ChainJacobian}), the local fit where that
-         * structure does not explain them; 3 task coordinates; no forward model is learnt.
+         * The structure of a serial chain of revolute joints (each joint's axis line, {@link
+         * ChainJacobian}): fitted once over the stored situations and answered anywhere with support
+         * 0 where it explains all of them, else fitted around each posture, else the local affine
+         * fit; 3 task coordinates; no forward model is learnt.
          */
         CHAIN
     }

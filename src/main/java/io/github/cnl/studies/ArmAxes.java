@@ -117,15 +117,17 @@ public final class ArmAxes {
     /**
      * Where the Jacobian methods' Jacobians come from ({@link Reacher.JacobianSource}): the contexts
      * of a forward model learnt by context agents (the default, the paper's agents), a local fit over
-     * the stored situations, or the structure of a serial chain fitted to them (3-D tasks); not in the
+     * the stored situations, or the structure of a serial chain fitted to them (3-D tasks; the default
+     * of a robot's chain, {@code --task urdf}, see {@link ArmStudies#withRobotValues}); not in the
      * seed, so the sources of one plan see the same postures and goals.
      */
     public static final Axis<Reacher.JacobianSource> JACOBIANS = Axis.of("jacobians", Reacher.JacobianSource.class,
             Reacher.JacobianSource.CONTEXTS, false, ArmAxes::jacobianSource, s -> s.name().toLowerCase(Locale.ROOT),
             Comparator.naturalOrder())
             .describedAs("Where the Jacobian methods' Jacobians come from: contexts (a forward model learnt by context"
-                    + " agents), samples (a local fit over the stored situations) or chain (the structure of a serial"
-                    + " chain of revolute joints fitted to them; --task spatial or urdf)");
+                    + " agents; the default), samples (a local fit over the stored situations) or chain (the structure"
+                    + " of a serial chain of revolute joints fitted to them; --task spatial or urdf, the default of"
+                    + " --task urdf)");
 
     private static Reacher.JacobianSource jacobianSource(String text) {
         for (Reacher.JacobianSource s : Reacher.JacobianSource.values()) {

@@ -441,7 +441,8 @@ public final class ArmStudies {
     /**
      * {@return the grid with, for {@code --task urdf}, the robot's own number of movable joints and
      *     total length (metres) as its joints and arm length, unless the joints were given (they are then
-     *     checked against the robot's by {@link #kinematicTask})}
+     *     checked against the robot's by {@link #kinematicTask}), and Jacobians from the chain's
+     *     structure ({@link Reacher.JacobianSource#CHAIN}) unless the Jacobians were given}
      *
      * @param grid a grid of the sweep or of the comparison
      * @param given the names of the axes given on the command line
@@ -466,6 +467,9 @@ public final class ArmStudies {
         ChainTask chain = RobotFiles.chainTask((String) g.values(ArmAxes.URDF).get(0),
                 (String) g.values(ArmAxes.TIP).get(0));
         grid.values(ArmAxes.ARM_LENGTH, List.of(chain.chain().totalLength()));
+        if (!given.contains(ArmAxes.JACOBIANS.name())) {
+            grid.values(ArmAxes.JACOBIANS, List.of(Reacher.JacobianSource.CHAIN));
+        }
         return given.contains(ArmAxes.JOINTS.name()) ? grid : grid.values(ArmAxes.JOINTS,
                 List.of(chain.chain().joints()));
     }

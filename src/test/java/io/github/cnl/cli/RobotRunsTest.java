@@ -106,14 +106,20 @@ class RobotRunsTest {
     }
 
     @Test
-    void theJacobiansOfAChainsStructure_areChosenByOption_andRefusedOnThePlane(@TempDir Path dir) throws IOException {
+    void aRobotsJacobians_comeFromItsChainsStructureByDefault_otherSourcesByOption_andChainIsRefusedOnThePlane(
+            @TempDir Path dir) throws IOException {
         Path target = dir.resolve("chain");
         assertEquals(0, cnl("compare", "--task", "urdf", "--urdf", "ur5e", "--methods", "closed-loop", "--attempts", "3",
-                "--train", "300", "--exploit", "20", "--episodes", "1", "--jacobians", "chain", "-q", "--out",
-                target.toString()), err.toString());
+                "--train", "300", "--exploit", "20", "--episodes", "1", "-q", "--out", target.toString()),
+                err.toString());
         Map<String, String> row = rows(target.resolve("compare.csv")).get(0);
         assertEquals("", row.get("neighborhood"), "no forward model, no k_N: " + row);
         assertTrue(Files.readString(target.resolve("plan.txt")).contains("jacobians=chain\n"));
+        Path contexts = dir.resolve("contexts");
+        assertEquals(0, cnl("compare", "--task", "urdf", "--urdf", "ur5e", "--methods", "jacobian", "--train", "300",
+                "--exploit", "5", "--episodes", "1", "--jacobians", "contexts", "-q", "--out", contexts.toString()),
+                err.toString());
+        assertTrue(Files.readString(contexts.resolve("plan.txt")).contains("jacobians=contexts\n"));
         assertEquals(2, cnl("compare", "--jacobians", "chain", "--out", dir.resolve("plane").toString()));
         assertTrue(err.toString().contains("--jacobians chain fits a chain's structure in 3 task coordinates"),
                 err.toString());
