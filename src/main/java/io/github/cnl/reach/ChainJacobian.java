@@ -29,7 +29,9 @@ import java.util.Objects;
  * <p>Such a structure holds over the whole joint space, not only around θ<sub>a</sub>. So the
  * structure is first fitted once, around one of the first stored situations and over the first m
  * of them (m the largest power of two not above their count, at least twice the neighbours of a
- * fit); where it explains all m within a relative miss of {@value #WHOLE_MISS} (the RMS miss over
+ * fit): the local fit around that situation, fitted again to the first {@value #POLISHED} of the m
+ * with equal weights unless it already explains all m within {@value #EXACT_MISS} (exact data).
+ * Where it explains all m within a relative miss of {@value #WHOLE_MISS} (the RMS miss over
  * the RMS spread of their positions), every Jacobian is that structure's at the posture asked,
  * carried there by its own rotations, with support 0: a model of the whole chain, asked again
  * wherever it is needed, as an exact Jacobian is. It is fitted again when the count reaches the
@@ -47,9 +49,13 @@ final class ChainJacobian implements JacobianProvider {
     private static final double GOOD_MISS = 1e-4;
     private static final int STARTS = 4;
     /** The relative miss over every situation it was fitted on below which the whole chain's structure is answered. */
-    static final double WHOLE_MISS = 1e-3;
+    static final double WHOLE_MISS = 1e-2;
+    /** The relative miss over every situation below which the structure fitted around one of them is not fitted to them again. */
+    static final double EXACT_MISS = 1e-6;
     /** The situations the whole chain's structure is fitted around, in turn, until one explains them all. */
     static final int ANCHORS = 4;
+    /** How many of the first situations the whole chain's structure is fitted to again, with equal weights. */
+    static final int POLISHED = 1024;
     private static final int ITERATIONS = 60;
 
     private final SampleStore samples;
@@ -86,7 +92,7 @@ final class ChainJacobian implements JacobianProvider {
      * @param settings how many neighbours, their weights and the ridge of the affine fit
      */
     ChainJacobian(SampleStore samples, FitSettings settings) {
-        this(samples, settings, true);
+        this(samples, settings, true, settings.neighbors());
     }
 
     /**
@@ -94,8 +100,9 @@ final class ChainJacobian implements JacobianProvider {
      * @param settings how many neighbours, their weights and the ridge of the affine fit
      * @param wholeChain whether the structure of the whole chain is tried first ({@link #wholeChain()}),
      *     or only the local fit answers
+     * @param capacity how many situations a fit may take, at least the neighbours
      */
-    private ChainJacobian(SampleStore samples, FitSettings settings, boolean wholeChain) {
+    private ChainJacobian(SampleStore samples, FitSettings settings, boolean wholeChain, int capacity) {
         this.wholeChain = wholeChain;
         this.samples = Objects.requireNonNull(samples, "samples");
         this.settings = Objects.requireNonNull(settings, "settings");
@@ -106,7 +113,7 @@ final class ChainJacobian implements JacobianProvider {
         this.n = samples.joints();
         this.affine = new SampleJacobian(samples, settings);
         this.selection = new NearestSelection(settings.neighbors());
-        this.capacity = settings.neighbors();
+        this.capacity = capacity;
         this.unknowns = 6 * n + 3;
         this.deltas = new double[capacity][n];
         this.targets = new double[capacity][3];
@@ -182,21 +189,45 @@ final class ChainJacobian implements JacobianProvider {
             for (int i = 0; i < m; i++) {
                 first.learn(samples.posture(i), samples.position(i));
             }
-            ChainJacobian local = new ChainJacobian(first, settings, false);
+            int polished = Math.min(m, POLISHED);
+            ChainJacobian local = new ChainJacobian(first, settings, false, Math.max(settings.neighbors(), polished));
             for (int a = 0; a < ANCHORS && whole == null; a++) {
-                ChainLines lines = local.fitLines(first.posture(a));
-                if (lines != null && lines.relativeMiss(first, m) <= WHOLE_MISS) {
-                    whole = lines;
+                double[] anchor = JointSpace.wrapped(first.posture(a));
+                if (local.fit(anchor, local.affine.at(anchor)) <= MAX_MISS) {
+                    ChainLines lines = new ChainLines(n, local.best, anchor);
+                    if (!(lines.relativeMiss(first, m) <= EXACT_MISS)) {
+                        lines = local.polish(anchor, polished);
+                    }
+                    if (lines.relativeMiss(first, m) <= WHOLE_MISS) {
+                        whole = lines;
+                    }
                 }
             }
         }
         return whole;
     }
 
-    /** {@return the structure fitted around a posture, or null where it does not explain the data (a relative miss above {@value #MAX_MISS})} */
-    private ChainLines fitLines(double[] posture) {
-        double[] query = JointSpace.wrapped(posture);
-        return fit(query, affine.at(posture)) <= MAX_MISS ? new ChainLines(n, best, query) : null;
+    /**
+     * {@return the structure of {@link #best}, fitted again by Levenberg-Marquardt to the first
+     *     {@code count} stored situations with equal weights (all of them carry its information, and
+     *     their noise averages out), from {@link #best} itself}
+     *
+     * @param reference the posture {@link #best} was fitted around, wrapped
+     * @param count how many of the first situations, at most the capacity
+     */
+    private ChainLines polish(double[] reference, int count) {
+        double[] postures = samples.wrappedPosturesView();
+        double[] positions = samples.positionsView();
+        for (int r = 0; r < count; r++) {
+            for (int j = 0; j < n; j++) {
+                deltas[r][j] = JointSpace.wrappedDifference(postures[r * n + j], reference[j]);
+            }
+            System.arraycopy(positions, r * 3, targets[r], 0, 3);
+            weights[r] = 1;
+        }
+        System.arraycopy(best, 0, params, 0, unknowns);
+        solve(count);
+        return new ChainLines(n, params, reference);
     }
 
     /**

@@ -18,7 +18,8 @@ import org.junit.jupiter.api.Test;
  * by half, at stored postures and between them; where the structure does not hold (a sliding
  * joint) it still answers, within the joint limits in the closed loop; fitted once over enough
  * situations it is the whole chain's, exact anywhere and answered with support 0, and a function of
- * the stored situations alone (whatever was asked before, refitted as they grow); the same data
+ * the stored situations alone (whatever was asked before, refitted as they grow), and found
+ * through millimetres of noise; the same data
  * give the same answer; a task of other than 3 coordinates is refused.
  */
 class ChainJacobianTest {
@@ -61,6 +62,32 @@ class ChainJacobianTest {
                 double e = relative(j.matrix(), task.chain().jacobian(q));
                 assertTrue(e < 1e-5, name + ": relative error " + e + " at posture " + t);
             }
+        }
+    }
+
+    @Test
+    void withNoisyPositions_theWholeChainsStructure_isFittedToAllOfThem_andItsJacobianIsNearlyExact() {
+        ChainTask task = TestChains.task("offset7");
+        KinematicChain chain = task.chain();
+        SampleStore store = new SampleStore(chain.joints(), 3);
+        VectorSource postures = task.exploration(new SeededRandom(16));
+        java.util.Random noise = new java.util.Random(17);
+        for (int i = 0; i < 1100; i++) {
+            double[] q = postures.next();
+            double[] x = chain.position(q);
+            for (int c = 0; c < 3; c++) {
+                x[c] += 1e-3 * noise.nextGaussian();
+            }
+            store.learn(q, x);
+        }
+        ChainJacobian structured = new ChainJacobian(store, FitSettings.SAMPLES_DEFAULT);
+        VectorSource anywhere = task.exploration(new SeededRandom(18));
+        for (int t = 0; t < 10; t++) {
+            double[] q = anywhere.next();
+            LocalJacobian j = structured.at(q);
+            assertEquals(0, j.support(), "millimetres of noise on a chain of a metre still make its structure");
+            double e = relative(j.matrix(), chain.jacobian(q));
+            assertTrue(e < 1e-2, "relative error " + e + " at posture " + t);
         }
     }
 
