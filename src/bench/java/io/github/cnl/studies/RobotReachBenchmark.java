@@ -34,7 +34,7 @@ import java.util.Locale;
  * <p>Run with {@code mvn -o -q -B test-compile exec:java
  * -Dexec.mainClass=io.github.cnl.studies.RobotReachBenchmark -Dexec.classpathScope=test}; options:
  * {@code -Drobots.names=iiwa14,panda,ur5e -Drobots.parts=fk,dls,loop -Drobots.postures=3000
- * -Drobots.goals=1000 -Drobots.loopGoals=200 -Drobots.seed=0 -Drobots.provider=samples|contexts|chain
+ * -Drobots.goals=1000 -Drobots.loopGoals=200 -Drobots.seed=0 -Drobots.provider=chain|samples|contexts
  * -Drobots.damping=0.1 -Drobots.errorScale=2.5 -Drobots.candidates=3 (lists of dampings and error scales are swept) -Drobots.margin=0.01 -Drobots.seconds=60} (the closed
  * loop stops at the first goal past that many seconds per robot).
  */
@@ -145,7 +145,7 @@ public final class RobotReachBenchmark {
         int goals = Integer.getInteger("robots.loopGoals", 200);
         long seed = Long.getLong("robots.seed", 0);
         double seconds = Double.parseDouble(System.getProperty("robots.seconds", "60"));
-        String provider = System.getProperty("robots.provider", "samples");
+        String provider = System.getProperty("robots.provider", "chain");
         double diameter = 2 * chain.totalLength();
         ReachSettings settings = ReachSettings.builder()
                 .damping(damping).errorScale(errorScale)
