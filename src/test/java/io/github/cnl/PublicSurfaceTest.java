@@ -109,12 +109,12 @@ class PublicSurfaceTest {
             "figures.ArmFigure$Builder", "figures.ComparisonFigures", "figures.ComparisonProtocol",
             "figures.ComparisonRow", "figures.ConfidenceRange", "figures.ContextProjectionFigure",
             "figures.FigureWriter", "figures.PaperFigures", "figures.SnapshotCsv", "figures.SpatialArmFigure",
-            "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmExploitation", "studies.ArmPictures",
+            "figures.SpatialArmFigure$Builder", "studies.ArmAxes", "studies.ArmPictures",
             "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.RobotFiles", "studies.ArmTaskKind", "studies.BestNeighborhoods",
             "studies.AnswerData", "studies.AnswerMethod", "studies.AnswerMethods",
             "studies.AnswerMethods$Builder", "studies.AnsweredGoals", "studies.EpisodeBudget", "studies.EpisodeParameters",
             "studies.EpisodeParameters$Builder", "studies.EpisodeResult", "studies.EpisodeRun",
-            "studies.EpisodeRunner", "studies.LearningEpisode");
+            "studies.ExploitationMethod", "studies.LearningEpisode", "studies.LearntModel");
 
     @Test
     void publicTypes_areExactlyTheStableAndTheMarkedInternalOnes() {

@@ -3,7 +3,6 @@ package io.github.cnl.cli;
 import io.github.cnl.figures.FigureWriter;
 import io.github.cnl.figures.PaperFigures;
 import io.github.cnl.studies.AnswerMethods;
-import io.github.cnl.studies.EpisodeRunner;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -18,7 +17,7 @@ import picocli.CommandLine;
 
 /**
  * The {@code cnl} command line ({@code java -jar target/cnl-cli.jar}): one entry point whose
- * subcommands are listed in {@link #subcommands(EpisodeRunner, Optional, AnswerMethods)}.
+ * subcommands are listed in {@link #subcommands(Optional, AnswerMethods)}.
  *
  * <p>Exit codes: 0 done; 2 bad usage (unknown option, value out of range, malformed list, output not
  * writable), with one line on standard error and nothing written; 1 failure while running (an
@@ -56,9 +55,9 @@ public final class CnlCommand implements Callable<Integer> {
 
     private static final String LOG_FORMAT = "java.util.logging.SimpleFormatter.format";
 
-    /** {@return the command line with the arm study's episode and the figures, when available} */
+    /** {@return the command line with the built-in methods and exploitations and the figures, when available} */
     public static CommandLine commandLine() {
-        return commandLine(EpisodeRunner.learning(), figures());
+        return commandLine(figures());
     }
 
     /** @return the paper's figures ({@link PaperFigures#writeAll(java.nio.file.Path, java.nio.file.Path)}) */
@@ -69,53 +68,49 @@ public final class CnlCommand implements Callable<Integer> {
     /**
      * The subcommands, in the order {@code cnl --help} lists them.
      *
-     * @param runner runs one episode
      * @param figures draws the figures, if available
-     * @param methods the methods {@code compare} and {@code merge} read
+     * @param methods the methods {@code compare} reads and the exploitations {@code --exploitation} reads
      * @return one instance of each subcommand
      */
-    static List<Object> subcommands(EpisodeRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
+    static List<Object> subcommands(Optional<FigureWriter> figures, AnswerMethods methods) {
         List<Object> commands = new ArrayList<>();
-        commands.add(new RunCommand(runner));
-        commands.add(new SweepCommand(runner));
+        commands.add(new RunCommand(methods));
+        commands.add(new SweepCommand(methods));
         commands.add(new MergeCommand(methods));
         figures.ifPresent(f -> commands.add(new FiguresCommand(f)));
-        commands.add(new ReproduceCommand(runner, figures));
+        commands.add(new ReproduceCommand(methods, figures));
         commands.add(new CompareCommand(methods));
         commands.add(new LearnCommand());
         commands.add(new PredictCommand());
         commands.add(new ReachCommand());
         commands.add(new ScoreCommand());
         commands.add(new BabbleCommand());
-        commands.add(new DemoCommand(runner, figures));
+        commands.add(new DemoCommand(methods, figures));
         return commands;
     }
 
     /**
-     * The command line with a given episode runner: what tests use to run tiny configurations.
+     * The command line with the built-in methods and exploitations.
      *
-     * @param runner runs one episode
      * @param figures draws the figures, if available
      * @return the configured command line
      */
-    static CommandLine commandLine(EpisodeRunner runner, Optional<FigureWriter> figures) {
-        return commandLine(runner, figures, AnswerMethods.builtIn());
+    static CommandLine commandLine(Optional<FigureWriter> figures) {
+        return commandLine(figures, AnswerMethods.builtIn());
     }
 
     /**
-     * The command line with a given episode runner and a registry of answer methods: how methods
-     * other than the built-in ones are compared.
+     * The command line with a registry of answer methods and exploitations: how methods other than the
+     * built-in ones are compared and swept, and how tests run tiny configurations.
      *
-     * @param runner runs one episode
      * @param figures draws the figures, if available
-     * @param methods the methods {@code compare --methods} reads
+     * @param methods the methods {@code compare --methods} reads and the exploitations {@code --exploitation} reads
      * @return the configured command line
      */
-    static CommandLine commandLine(EpisodeRunner runner, Optional<FigureWriter> figures, AnswerMethods methods) {
-        Objects.requireNonNull(runner, "runner");
+    static CommandLine commandLine(Optional<FigureWriter> figures, AnswerMethods methods) {
         Objects.requireNonNull(methods, "methods");
         CommandLine cl = new CommandLine(new CnlCommand());
-        for (Object sub : subcommands(runner, figures, methods)) {
+        for (Object sub : subcommands(figures, methods)) {
             CommandLine.Model.CommandSpec spec = CommandLine.Model.CommandSpec.forAnnotatedObject(sub);
             if (sub instanceof AxisOptions.Command command) {
                 AxisOptions.add(spec, command);

@@ -5,11 +5,11 @@ import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.figures.FigureWriter;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
-import io.github.cnl.studies.ArmExploitation;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.ExploitationMethod;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -59,17 +59,17 @@ public final class DemoCommand implements Callable<Integer> {
     @Mixin
     ExecutionOptions execution;
 
-    private final EpisodeRunner runner;
+    private final AnswerMethods methods;
     private final Optional<FigureWriter> figures;
 
     /**
-     * A demo that runs its episodes with {@code runner} and draws with {@code figures}.
+     * A demo that runs its episodes by a registry's exploitations and draws with {@code figures}.
      *
-     * @param runner runs one episode
+     * @param methods the exploitations {@code --exploitation} reads
      * @param figures draws the figures, if the figures are available
      */
-    public DemoCommand(EpisodeRunner runner, Optional<FigureWriter> figures) {
-        this.runner = Objects.requireNonNull(runner, "runner");
+    public DemoCommand(AnswerMethods methods, Optional<FigureWriter> figures) {
+        this.methods = Objects.requireNonNull(methods, "methods");
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
@@ -85,21 +85,26 @@ public final class DemoCommand implements Callable<Integer> {
      * @param kind the arm of the demo
      */
     public static Plan demoPlan(ArmTaskKind kind) {
-        return demoPlan(kind, ArmExploitation.PAPER, 0);
+        return demoPlan(kind, AnswerMethods.PAPER_EXPLOITATION, 0);
     }
 
     /**
      * {@return {@link #demoPlan(ArmTaskKind)} with that exploitation and attempts}
      *
      * @param kind the arm of the demo
-     * @param exploitation how goals are answered
+     * @param exploitation how goals are answered, a built-in exploitation
      * @param attempts executions per goal, &ge; 0 (0: not executed)
      * @throws IllegalArgumentException if attempts is negative
      */
-    public static Plan demoPlan(ArmTaskKind kind, ArmExploitation exploitation, int attempts) {
+    public static Plan demoPlan(ArmTaskKind kind, ExploitationMethod exploitation, int attempts) {
+        return demoPlan(AnswerMethods.builtIn(), kind, exploitation, attempts);
+    }
+
+    private static Plan demoPlan(AnswerMethods methods, ArmTaskKind kind, ExploitationMethod exploitation,
+            int attempts) {
         int joints = kind == ArmTaskKind.PLANAR ? 3 : 4;
-        return new Plan(ArmStudies.sweepGrid().value(ArmAxes.TASK, kind).value(ArmAxes.EXPLOITATION, exploitation)
-                .value(ArmAxes.ATTEMPTS, attempts).values(ArmAxes.JOINTS, List.of(joints))
+        return new Plan(ArmStudies.sweepGrid(methods).value(ArmAxes.TASK, kind)
+                .value(methods.exploitationAxis(), exploitation).value(ArmAxes.ATTEMPTS, attempts).values(ArmAxes.JOINTS, List.of(joints))
                 .values(ArmAxes.PRECISION, List.of(0.03)).values(ArmAxes.NEIGHBORHOOD, List.of(0.0, 8.0)).build(),
                 new SeedPlan(0, 3), ShardSpec.WHOLE);
     }
@@ -116,14 +121,14 @@ public final class DemoCommand implements Callable<Integer> {
         Plan plan;
         try {
             kind = ArmAxes.TASK.parse(task);
-            plan = demoPlan(kind, ArmAxes.EXPLOITATION.parse(exploitation.trim().toLowerCase(java.util.Locale.ROOT)),
+            plan = demoPlan(methods, kind, methods.exploitationAxis().parse(exploitation.trim()),
                     ArmAxes.ATTEMPTS.parse(attempts.trim()));
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
         Path out = Cli.out(spec, this.out);
         try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
-            SweepExecution.run(spec, ArmStudies.sweep(runner), plan, out, true, execution);
+            SweepExecution.run(spec, ArmStudies.sweep(methods), plan, out, true, execution);
             spec.commandLine().getOut().println(ERROR_NOTE);
             spec.commandLine().getOut().flush();
             if (figures.isPresent()) {
@@ -138,7 +143,7 @@ public final class DemoCommand implements Callable<Integer> {
                 } else {
                     spec.commandLine().getOut().println("arm:      not drawn: the 3-D arm's picture shows the"
                             + " paper's exploitation only, not --exploitation "
-                            + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
+                            + AnswerMethods.exploitationOf(cell).name());
                 }
             }
         }
@@ -146,13 +151,13 @@ public final class DemoCommand implements Callable<Integer> {
     }
 
     /**
-     * {@return whether its 3-D picture shows its own answers: only for the paper's exploitation (for
-     *     another the demo says it does not draw it)}
+     * {@return whether its 3-D picture shows its own answers ({@link ExploitationMethod#drawsSpatialArm()}:
+     *     the paper's exploitation's; for another the demo says it does not draw it)}
      *
      * @param cell the demo's pictured cell of the spatial arm
      */
     public static boolean drawsSpatialArm(Cell cell) {
-        return cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.PAPER;
+        return AnswerMethods.exploitationOf(cell).drawsSpatialArm();
     }
 
     /**

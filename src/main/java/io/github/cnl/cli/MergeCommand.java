@@ -5,7 +5,6 @@ import io.github.cnl.experiment.Merge;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
@@ -54,7 +53,7 @@ final class MergeCommand implements Callable<Integer> {
         Path dir = Cli.out(spec, out);
         Merge merge;
         try {
-            merge = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), methods, CompareCommand.chartWriter()), dir,
+            merge = Merge.prepare(ArmStudies.byName(methods, CompareCommand.chartWriter()), dir,
                     inputs);
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);

@@ -4,7 +4,7 @@ import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.figures.FigureWriter;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.EpisodeParameters;
-import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.AnswerMethods;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -41,15 +41,15 @@ final class ReproduceCommand implements Callable<Integer> {
     @Mixin
     ExecutionOptions execution;
 
-    private final EpisodeRunner runner;
+    private final AnswerMethods methods;
     private final Optional<FigureWriter> figures;
 
     /**
-     * @param runner runs one episode
+     * @param methods the exploitations the sweep reads (the paper's runs)
      * @param figures draws the figures, if the figures are available
      */
-    public ReproduceCommand(EpisodeRunner runner, Optional<FigureWriter> figures) {
-        this.runner = Objects.requireNonNull(runner, "runner");
+    public ReproduceCommand(AnswerMethods methods, Optional<FigureWriter> figures) {
+        this.methods = Objects.requireNonNull(methods, "methods");
         this.figures = Objects.requireNonNull(figures, "figures");
     }
 
@@ -64,7 +64,7 @@ final class ReproduceCommand implements Callable<Integer> {
         }
         Path out = Cli.out(spec, this.out);
         try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
-            SweepExecution.run(spec, ArmStudies.sweep(runner), ArmStudies.paperPlan(part), out, false, execution);
+            SweepExecution.run(spec, ArmStudies.sweep(methods), ArmStudies.paperPlan(methods, part), out, false, execution);
             if (part.isWhole()) {
                 draw(out);
             }

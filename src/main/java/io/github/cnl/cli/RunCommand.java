@@ -4,7 +4,6 @@ import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.EpisodeFunction;
 import io.github.cnl.experiment.Grid;
-import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.PlannedEpisode;
@@ -14,21 +13,12 @@ import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.StudyDirectory;
 import io.github.cnl.experiment.SweepRunner;
-import io.github.cnl.reach.ReacherFile;
-import io.github.cnl.reach.ReacherModel;
+import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
-import io.github.cnl.studies.ArmExploitation;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
 import io.github.cnl.studies.EpisodeBudget;
-import io.github.cnl.studies.EpisodeRun;
-import io.github.cnl.studies.EpisodeRunner;
-import io.github.cnl.studies.LearningEpisode;
-import io.github.cnl.tasks.Episode;
-import io.github.cnl.tasks.EpisodeTrace;
-import io.github.cnl.tasks.arm.ArmModel;
-import io.github.cnl.tasks.arm.ArmModelFile;
-import io.github.cnl.tasks.arm.ArmTask;
+import io.github.cnl.studies.LearntModel;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
@@ -76,21 +66,21 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     @Mixin
     ExecutionOptions execution;
 
-    private final EpisodeRunner runner;
+    private final AnswerMethods methods;
 
-    /** @param runner runs one episode */
-    public RunCommand(EpisodeRunner runner) {
-        this.runner = Objects.requireNonNull(runner, "runner");
+    /** @param methods the exploitations {@code --exploitation} reads */
+    public RunCommand(AnswerMethods methods) {
+        this.methods = Objects.requireNonNull(methods, "methods");
     }
 
     @Override
     public Schema schema() {
-        return ArmStudies.sweepSchema();
+        return ArmStudies.sweepSchema(methods);
     }
 
     @Override
     public Grid.Builder defaults() {
-        return ArmStudies.sweepGrid();
+        return ArmStudies.sweepGrid(methods);
     }
 
     @Override
@@ -110,10 +100,10 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         try {
             planned = new Plan(AxisOptions.read(spec, this).build(), SweepCommand.seeds(episodes, seed),
                     ShardSpec.WHOLE).episodes();
-            ArmStudies.sweep(runner).function().check(planned.get(0).cell());
-            if (saveModel != null && planned.get(0).cell().get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
-                throw new IllegalArgumentException("--save-model saves the paper's learner (--exploitation paper) or"
-                        + " the reacher (--exploitation jacobian), not --exploitation original");
+            Cell cell = planned.get(0).cell();
+            ArmStudies.sweep(methods).function().check(cell);
+            if (saveModel != null) {
+                AnswerMethods.exploitationOf(cell).checkSaving(cell);
             }
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
@@ -124,7 +114,7 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         } catch (IllegalArgumentException e) {
             throw Cli.usage(spec, e);
         }
-        EpisodeFunction function = ArmStudies.sweep(runner).function();
+        EpisodeFunction function = ArmStudies.sweep(methods).function();
         DirectoryLock saving = null;
         if (saveModel != null) {
             try {
@@ -157,48 +147,16 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     }
 
     /**
-     * The sweep's episodes that also save each learner with its arm task, named by its episode: a
-     * planar cell through the runner's study on the detailed run of its parameters, a spatial cell
-     * on the trace of its episode (the same outcome as its run, wall times aside), a cell of
-     * {@link ArmExploitation#JACOBIAN} as its reacher once every goal is answered.
+     * The sweep's episodes that also save each episode's learnt model, named by its episode: each cell's
+     * exploitation runs it and gives its model ({@link io.github.cnl.studies.ExploitationMethod#runSaving}).
      */
     private EpisodeFunction savingModels(List<PlannedEpisode> planned) {
         Map<Long, PlannedEpisode> episodeOfSeed = new HashMap<>();
         for (PlannedEpisode e : planned) {
             episodeOfSeed.put(e.seed(), e);
         }
-        EpisodeFunction planar = ArmStudies.sweep(p -> {
-            EpisodeRun run = LearningEpisode.runDetailed(p);
-            save(episodeOfSeed.get(p.seed()), new ArmModel(run.learner(), p.task()));
-            return run.result();
-        }).function();
-        return new EpisodeFunction() {
-            @Override
-            public Measures run(Cell cell, long seed) {
-                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN) {
-                    return ArmStudies.jacobian(cell, seed, reacher -> saveReacher(episodeOfSeed.get(seed),
-                            reacher));
-                }
-                if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR && !ArmStudies.learnerOptions(cell)) {
-                    return planar.run(cell, seed);
-                }
-                Episode episode = ArmStudies.episode(cell, seed);
-                EpisodeTrace trace = episode.trace();
-                save(episodeOfSeed.get(seed), new ArmModel(trace.learner().learner(), (ArmTask) episode.task()));
-                return ArmStudies.measures(trace.outcome());
-            }
-
-            @Override
-            public void check(Cell cell) {
-                planar.check(cell);
-                if (cell.get(ArmAxes.TASK) == ArmTaskKind.URDF
-                        && cell.get(ArmAxes.EXPLOITATION) != ArmExploitation.JACOBIAN) {
-                    throw new IllegalArgumentException("--save-model with --task urdf saves the reacher of"
-                            + " --exploitation jacobian (a robot's model answers through its learnt Jacobians); got"
-                            + " --exploitation " + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
-                }
-            }
-        };
+        return (cell, seed) -> AnswerMethods.exploitationOf(cell).runSaving(cell, seed,
+                model -> save(episodeOfSeed.get(seed), model));
     }
 
     /**
@@ -214,19 +172,10 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
         return "model-" + cell.get(ArmAxes.JOINTS) + "j" + task + "-e" + episode.episode() + ".json";
     }
 
-    private void saveReacher(PlannedEpisode episode, ReacherModel model) {
+    private void save(PlannedEpisode episode, LearntModel model) {
         Path file = saveModel.resolve(modelName(episode));
         try {
-            ReacherFile.write(file, model);
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
-        }
-    }
-
-    private void save(PlannedEpisode episode, ArmModel model) {
-        Path file = saveModel.resolve(modelName(episode));
-        try {
-            ArmModelFile.write(file, model);
+            model.write(file);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot save " + file + ": " + e.getMessage(), e);
         }

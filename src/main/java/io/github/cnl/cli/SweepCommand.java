@@ -5,7 +5,7 @@ import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.EpisodeRunner;
+import io.github.cnl.studies.AnswerMethods;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.Set;
@@ -53,21 +53,21 @@ final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
     @Mixin
     ExecutionOptions execution;
 
-    private final EpisodeRunner runner;
+    private final AnswerMethods methods;
 
-    /** @param runner runs one episode */
-    public SweepCommand(EpisodeRunner runner) {
-        this.runner = Objects.requireNonNull(runner, "runner");
+    /** @param methods the exploitations {@code --exploitation} reads */
+    public SweepCommand(AnswerMethods methods) {
+        this.methods = Objects.requireNonNull(methods, "methods");
     }
 
     @Override
     public Schema schema() {
-        return ArmStudies.sweepSchema();
+        return ArmStudies.sweepSchema(methods);
     }
 
     @Override
     public Grid.Builder defaults() {
-        return ArmStudies.sweepGrid();
+        return ArmStudies.sweepGrid(methods);
     }
 
     @Override
@@ -85,7 +85,7 @@ final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
             throw Cli.usage(spec, e);
         }
         try (AutoCloseable logging = Cli.quietLogging(execution.quiet)) {
-            SweepExecution.run(spec, ArmStudies.sweep(runner), plan, Cli.out(spec, out), false, execution);
+            SweepExecution.run(spec, ArmStudies.sweep(methods), plan, Cli.out(spec, out), false, execution);
         }
         return 0;
     }

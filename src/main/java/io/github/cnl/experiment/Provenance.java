@@ -57,6 +57,23 @@ public record Provenance(String name, Axis<?> setting, Function<Cell, String> te
     }
 
     /**
+     * {@return whether it is the same column: of the same setting (whose text the setting gives), or
+     *     derived under the same name by the same function}
+     *
+     * @param o another object
+     */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Provenance p && name.equals(p.name) && setting == p.setting
+                && (setting != null || text.equals(p.text));
+    }
+
+    @Override
+    public int hashCode() {
+        return name.hashCode() * 31 + (setting == null ? text.hashCode() : setting.hashCode());
+    }
+
+    /**
      * {@return the column's text for it}
      *
      * @param cell a cell of the study

@@ -45,16 +45,16 @@ public final class AnswerData {
     }
 
     /**
-     * The data of a comparison's cell: its arm ({@link ArmAxes#TASK}, {@link ArmAxes#JOINTS},
+     * The data of a comparison's or a sweep's cell: its arm ({@link ArmAxes#TASK}, {@link ArmAxes#JOINTS},
      * {@link ArmAxes#ARM_LENGTH}, the robot), {@link ArmAxes#TRAIN} postures and {@link ArmAxes#EXPLOIT}
-     * goals.
+     * goals; an {@link ExploitationMethod} of one's own may learn and answer them.
      *
-     * @param cell a comparison's cell
+     * @param cell a comparison's or a sweep's cell
      * @param seed the episode's seed
      * @return the data
      * @throws IllegalArgumentException if the cell does not make a task
      */
-    static AnswerData of(Cell cell, long seed) {
+    public static AnswerData of(Cell cell, long seed) {
         if (cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR) {
             ComparisonEpisode e = ComparisonEpisode.of(cell, seed);
             PlanarArm arm = e.arm();
@@ -201,7 +201,7 @@ public final class AnswerData {
     }
 
     /** {@return the task's 2L in metres for a robot's chain, NaN for a task in length units} */
-    double metresPerShare() {
+    public double metresPerShare() {
         return planar != null ? Double.NaN : ArmStudies.metresPerShare(task);
     }
 }

@@ -65,7 +65,7 @@ public final class ArmAxes {
     /** Learning cycles: training postures, at least 1. */
     public static final Axis<Integer> TRAIN = Axis.ints("train", 1000, false, v -> v >= 1, ">= 1")
             .describedAs("Learning cycles (training postures)");
-    /** ArmExploitation cycles: goals, at least 1. */
+    /** Exploitation cycles: goals, at least 1. */
     public static final Axis<Integer> EXPLOIT = Axis.ints("exploit", 200, false, v -> v >= 1, ">= 1")
             .describedAs("Exploitation cycles (goals)");
     /** How goals are drawn: uniform over the reachable area, or uniform radius. */
@@ -77,15 +77,11 @@ public final class ArmAxes {
      */
     public static final Axis<AnswerMethod> METHOD = AnswerMethods.builtIn().axis();
     /**
-     * How goals are answered: the paper's exploitation (default), through learnt Jacobians, or the
-     * original implementation's; not in the seed.
+     * How a sweep's goals are answered ({@link ExploitationMethod}), written by its name: the paper's
+     * exploitation (default), through learnt Jacobians, or the original implementation's; not in the
+     * seed: the exploitation axis of the built-in registry ({@link AnswerMethods#exploitationAxis()}).
      */
-    public static final Axis<ArmExploitation> EXPLOITATION = Axis.enums("exploitation", ArmExploitation.class,
-            ArmExploitation.PAPER, false)
-            .describedAs("Exploitation: paper (the paper's, from a stored context), jacobian (damped least squares"
-                    + " on local Jacobians of a forward model learnt by context agents) or original"
-                    + " (the authors' implementation's: the context chosen with the stale angles of the last"
-                    + " training posture, a last angle outside [-pi, pi) decoded to pi; planar arm)");
+    public static final Axis<ExploitationMethod> EXPLOITATION = AnswerMethods.builtIn().exploitationAxis();
     /**
      * Executions per goal, the one attempts convention of every study: 0 for an answer that is not
      * executed (every method but the closed loop), k &ge; 1 for a closed loop of k executions, each

@@ -19,7 +19,6 @@ import io.github.cnl.experiment.Study;
 import io.github.cnl.experiment.SummaryCsv;
 import io.github.cnl.experiment.Sweep;
 import io.github.cnl.reach.Reacher;
-import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.EpisodeTrace;
@@ -34,7 +33,6 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.Set;
-import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 import java.util.function.Function;
 import java.util.function.UnaryOperator;
@@ -61,33 +59,21 @@ public final class ArmStudies {
     private static final List<String> COUNTERS = List.of("contexts", "endogenous_kept", "endogenous_proposed",
             "mean_neighborhood", "created", "destroyed", "extensions", "good", "bad", "failed_fits");
 
-    private static final Schema SWEEP_SCHEMA = new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS,
-            ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN,
-            ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT, ArmAxes.GOALS), concat(List.of(ArmAxes.TASK,
-            ArmAxes.EXPLOITATION, ArmAxes.ATTEMPTS), ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP,
-            ArmAxes.JACOBIANS)),
-            SWEEP_METRICS, Schema.EVERY_CELL, concat(List.of(Provenance.of(ArmAxes.TASK),
-                    Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.ATTEMPTS)), learnerOptionProvenance()));
+    private static final Schema SWEEP_SCHEMA = sweepSchema(ArmAxes.EXPLOITATION);
 
     /** The column of a comparison's row that says which k_N its learner took, empty for a method without one. */
     public static final String LEARNER_NEIGHBORHOOD = "neighborhood";
-
-    private static final List<Axis<?>> COMPARE_SETTINGS = concat(List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
-            ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT, ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD,
-            ArmAxes.TASK, ArmAxes.EXPLOITATION), ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP,
-            ArmAxes.JACOBIANS));
 
     private static final List<Metric> COMPARE_METRICS = comparisonMetrics();
 
     /** The attempts convention of a comparison, one instance so that a registry's schemas are equal. */
     private static final UnaryOperator<Cell> ATTEMPTS_OF_METHOD = ArmStudies::attemptsOfMethod;
 
-    private static final List<Provenance> COMPARE_PROVENANCE = concat(List.of(Provenance.of(ArmAxes.TASK),
-            Provenance.of(ArmAxes.EXPLOITATION), Provenance.of(ArmAxes.PRECISION),
-            Provenance.derived(LEARNER_NEIGHBORHOOD, c -> AnswerMethods.of(c).neighborhood(c)),
-            Provenance.of(ArmAxes.ERROR_MARGIN), Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT)), learnerOptionProvenance());
+    /** The learner's k_N of a comparison's row, one instance so that a registry's schemas are equal. */
+    private static final Provenance NEIGHBORHOOD_OF_METHOD = Provenance.derived(LEARNER_NEIGHBORHOOD,
+            c -> AnswerMethods.of(c).neighborhood(c));
 
-    private static final Schema COMPARE_SCHEMA = comparisonSchema(ArmAxes.METHOD);
+    private static final Schema COMPARE_SCHEMA = comparisonSchema(ArmAxes.METHOD, ArmAxes.EXPLOITATION);
 
     /** The closed loop's attempt counts a comparison writes by default. */
     public static final List<Integer> COMPARE_ATTEMPT_COUNTS = List.of(0, 1, 2, 3, 5);
@@ -123,6 +109,25 @@ public final class ArmStudies {
     }
 
     /**
+     * {@return the sweep's schema of a registry's exploitations, as {@link #sweepSchema()} but for its
+     *     exploitation axis ({@link AnswerMethods#exploitationAxis()}); the schemas of one registry are equal}
+     *
+     * @param methods the registry
+     */
+    public static Schema sweepSchema(AnswerMethods methods) {
+        return methods == AnswerMethods.builtIn() ? SWEEP_SCHEMA : sweepSchema(methods.exploitationAxis());
+    }
+
+    private static Schema sweepSchema(Axis<ExploitationMethod> exploitation) {
+        return new Schema(SWEEP, "episodes.csv", List.of(ArmAxes.JOINTS, ArmAxes.ARM_LENGTH, ArmAxes.PRECISION,
+                ArmAxes.NEIGHBORHOOD, ArmAxes.ERROR_MARGIN, ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.TRAIN, ArmAxes.EXPLOIT,
+                ArmAxes.GOALS), concat(List.of(ArmAxes.TASK, exploitation, ArmAxes.ATTEMPTS),
+                ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP, ArmAxes.JACOBIANS)),
+                SWEEP_METRICS, Schema.EVERY_CELL, concat(List.of(Provenance.of(ArmAxes.TASK),
+                        Provenance.of(exploitation), Provenance.of(ArmAxes.ATTEMPTS)), learnerOptionProvenance()));
+    }
+
+    /**
      * {@return the comparison's schema of the built-in methods: method, joints, attempts and learning
      *     situations (train) as columns, the rest of the protocol and the learners' values as settings}
      */
@@ -137,48 +142,50 @@ public final class ArmStudies {
      * @param methods the registry
      */
     public static Schema comparisonSchema(AnswerMethods methods) {
-        return methods == AnswerMethods.builtIn() ? COMPARE_SCHEMA : comparisonSchema(methods.axis());
+        return methods == AnswerMethods.builtIn() ? COMPARE_SCHEMA : comparisonSchema(methods.axis(),
+                methods.exploitationAxis());
     }
 
-    private static Schema comparisonSchema(Axis<AnswerMethod> method) {
+    private static Schema comparisonSchema(Axis<AnswerMethod> method, Axis<ExploitationMethod> exploitation) {
+        List<Axis<?>> settings = concat(List.of(ArmAxes.ARM_LENGTH, ArmAxes.PRECISION, ArmAxes.ERROR_MARGIN,
+                ArmAxes.ENDOGENOUS_WEIGHT, ArmAxes.EXPLOIT, ArmAxes.GOALS, ArmAxes.BEST_NEIGHBORHOOD, ArmAxes.TASK,
+                exploitation), ArmAxes.learnerOptionAxes(), List.of(ArmAxes.URDF, ArmAxes.TIP, ArmAxes.JACOBIANS));
+        List<Provenance> provenance = concat(List.of(Provenance.of(ArmAxes.TASK), Provenance.of(exploitation),
+                Provenance.of(ArmAxes.PRECISION), NEIGHBORHOOD_OF_METHOD, Provenance.of(ArmAxes.ERROR_MARGIN),
+                Provenance.of(ArmAxes.ENDOGENOUS_WEIGHT)), learnerOptionProvenance());
         return new Schema(COMPARE, "compare.csv", List.of(method, ArmAxes.JOINTS, ArmAxes.ATTEMPTS, ArmAxes.TRAIN),
-                COMPARE_SETTINGS, COMPARE_METRICS, ATTEMPTS_OF_METHOD, COMPARE_PROVENANCE);
+                settings, COMPARE_METRICS, ATTEMPTS_OF_METHOD, provenance);
+    }
+
+    /** {@return the sweep study of the built-in exploitations, {@link #sweep(AnswerMethods)}} */
+    public static Study sweep() {
+        return sweep(AnswerMethods.builtIn());
     }
 
     /**
-     * The sweep study: each episode is the task-generic {@link Episode} of its cell
-     * ({@link #episode}); a planar cell runs through {@code runner} on the cell's
-     * {@link #parameters} ({@link EpisodeRunner#learning()} runs that same {@link Episode}),
-     * a spatial cell runs its {@link Episode} directly; a cell of {@link ArmExploitation#JACOBIAN},
-     * planar or spatial, runs {@link JacobianSweepEpisode}. Its output beside {@code episodes.csv}
-     * is {@code summary.csv}.
+     * The sweep study of a registry's exploitations: each episode is run by the cell's exploitation
+     * ({@link ExploitationMethod#run}; the paper's is the task-generic {@link Episode} of the cell,
+     * {@link #episode}), which also checks the cell. Its output beside {@code episodes.csv} is
+     * {@code summary.csv}.
      *
-     * @param runner runs one learning episode of the planar arm, {@link EpisodeRunner#learning()}
-     *     but in tests
+     * @param methods the exploitations its exploitation axis reads ({@link #sweepSchema(AnswerMethods)})
      * @return the study
      */
-    public static Study sweep(EpisodeRunner runner) {
-        Objects.requireNonNull(runner, "runner");
+    public static Study sweep(AnswerMethods methods) {
+        Objects.requireNonNull(methods, "methods");
         EpisodeFunction function = new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
-                if (jacobian(cell)) {
-                    return JacobianSweepEpisode.run(cell, seed);
-                }
-                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL) {
-                    return OriginalSweepEpisode.run(cell, seed);
-                }
-                return planar(cell) && !learnerOptions(cell) ? measures(runner.run(parameters(cell, seed)))
-                        : measuresOf(episode(cell, seed));
+                return AnswerMethods.exploitationOf(cell).run(cell, seed);
             }
 
             @Override
             public void check(Cell cell) {
-                checkExploitation(cell);
+                checkExploitation(cell, methods);
                 episode(cell, 0);
             }
         };
-        return new Study(SWEEP_SCHEMA, function, List.of(new SummaryCsv()));
+        return new Study(sweepSchema(methods), function, List.of(new SummaryCsv()));
     }
 
     /**
@@ -211,15 +218,15 @@ public final class ArmStudies {
 
             @Override
             public void check(Cell cell) {
-                if (jacobian(cell)) {
-                    throw new IllegalArgumentException("--exploitation jacobian is not read by compare: --method says"
-                            + " how each method answers (jacobian, closed-loop); compare reads --exploitation paper or"
-                            + " original, how the learner methods answer");
+                ExploitationMethod exploitation = AnswerMethods.exploitationOf(cell);
+                if (exploitation.learnerRule().isEmpty()) {
+                    throw new IllegalArgumentException("--exploitation " + exploitation.name() + " is not read by"
+                            + " compare: --method says how each method answers; compare reads --exploitation "
+                            + AnswerMethods.names(methods.exploitations().stream()
+                                    .filter(e -> e.learnerRule().isPresent()).toList())
+                            + ", how the learner methods answer");
                 }
-                if (cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL && !planar(cell)) {
-                    throw new IllegalArgumentException("--exploitation original is for the planar arm only (--task"
-                            + " planar)");
-                }
+                exploitation.check(cell);
                 if (!planar(cell)) {
                     kinematicTask(cell);
                 }
@@ -253,10 +260,6 @@ public final class ArmStudies {
         EpisodeTrace trace = episode.trace();
         EpisodeOutcome o = trace.outcome();
         return measures(trace.errors(), metresPerShare(task), o.learner(), o.learningSeconds(), o.exploitationSeconds());
-    }
-
-    private static boolean jacobian(Cell cell) {
-        return cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN;
     }
 
     /**
@@ -306,16 +309,17 @@ public final class ArmStudies {
         }
     }
 
-    private static void checkExploitation(Cell cell) {
+    private static void checkExploitation(Cell cell, AnswerMethods methods) {
         checkJacobians(cell);
-        ArmExploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
-        String name = ArmAxes.EXPLOITATION.format(exploitation);
-        if (exploitation == ArmExploitation.ORIGINAL && !planar(cell)) {
-            throw new IllegalArgumentException("--exploitation " + name + " is for the planar arm only (--task planar)");
-        }
-        if (!jacobian(cell) && cell.get(ArmAxes.ATTEMPTS) != 0) {
-            throw new IllegalArgumentException("--attempts must be 0 with --exploitation " + name + " (its answer is"
-                    + " not executed; only jacobian executes, in a closed loop of k >= 1 attempts), got "
+        ExploitationMethod exploitation = AnswerMethods.exploitationOf(cell);
+        exploitation.check(cell);
+        if (!exploitation.executes() && cell.get(ArmAxes.ATTEMPTS) != 0) {
+            List<ExploitationMethod> executing = methods.exploitations().stream().filter(ExploitationMethod::executes)
+                    .toList();
+            String which = executing.isEmpty() ? "no exploitation executes" : "only " + AnswerMethods.names(executing)
+                    + (executing.size() == 1 ? " executes" : " execute");
+            throw new IllegalArgumentException("--attempts must be 0 with --exploitation " + exploitation.name()
+                    + " (its answer is not executed; " + which + ", in a closed loop of k >= 1 attempts), got "
                     + cell.get(ArmAxes.ATTEMPTS));
         }
     }
@@ -350,54 +354,27 @@ public final class ArmStudies {
     }
 
     /**
-     * Runs a sweep cell of {@link ArmExploitation#JACOBIAN} and gives its reacher, with the task it
-     * learnt, once every goal is answered: what {@code cnl run --save-model} saves.
-     *
-     * @param cell a sweep cell of {@link ArmExploitation#JACOBIAN}, planar or spatial
-     * @param seed the episode's seed
-     * @param learnt receives the reacher and its task
-     * @return the episode's values, the same as the sweep's run of the cell
-     * @throws IllegalArgumentException if the cell is not of {@link ArmExploitation#JACOBIAN} or does
-     *     not make a valid episode
-     */
-    public static Measures jacobian(Cell cell, long seed, Consumer<ReacherModel> learnt) {
-        Objects.requireNonNull(learnt, "learnt");
-        if (!jacobian(cell)) {
-            throw new IllegalArgumentException("the cell's exploitation must be jacobian, got "
-                    + ArmAxes.EXPLOITATION.format(cell.get(ArmAxes.EXPLOITATION)));
-        }
-        return JacobianSweepEpisode.run(cell, seed, learnt);
-    }
-
-    /**
      * The picture of one learnt planar arm of a sweep row: the row's episode run again, answered
-     * by the cell's exploitation, so that its subtitle's mean goal error is the row's.
+     * by the cell's exploitation ({@link ExploitationMethod#picture}), so that its subtitle's mean goal
+     * error is the row's; the subtitle names an exploitation other than the default.
      *
      * @param cell a planar cell of the sweep
      * @param seed the row's seed
      * @return the picture
-     * @throws IllegalArgumentException if the cell is not of the planar arm
+     * @throws IllegalArgumentException if the cell is not of the planar arm, or its exploitation draws no picture
      */
     public static ArmPictures.Picture picture(Cell cell, long seed) {
         if (!planar(cell)) {
             throw new IllegalArgumentException("the arm picture is of the planar arm, got --task "
                     + ArmAxes.TASK.format(cell.get(ArmAxes.TASK)));
         }
-        ArmExploitation exploitation = cell.get(ArmAxes.EXPLOITATION);
-        String how = exploitation == ArmExploitation.PAPER ? "" : "; " + ArmAxes.EXPLOITATION.format(exploitation)
-                + " exploitation" + (cell.get(ArmAxes.ATTEMPTS) > 0 ? ", " + cell.get(ArmAxes.ATTEMPTS) + " attempts"
-                        : "");
+        ExploitationMethod exploitation = AnswerMethods.exploitationOf(cell);
+        Object byDefault = cell.schema().axes().get(cell.schema().indexOf(ArmAxes.EXPLOITATION.name())).defaultValue();
+        String how = exploitation == byDefault ? "" : "; " + exploitation.name() + " exploitation"
+                + (cell.get(ArmAxes.ATTEMPTS) > 0 ? ", " + cell.get(ArmAxes.ATTEMPTS) + " attempts" : "");
         DoubleFunction<String> subtitle = error -> ArmPictures.subtitle(cell.get(ArmAxes.JOINTS),
                 cell.get(ArmAxes.PRECISION), cell.get(ArmAxes.NEIGHBORHOOD), cell.get(ArmAxes.TRAIN), error) + how;
-        if (jacobian(cell)) {
-            return JacobianSweepEpisode.picture(cell, seed, subtitle);
-        }
-        if (exploitation == ArmExploitation.ORIGINAL) {
-            return OriginalSweepEpisode.picture(cell, seed, subtitle);
-        }
-        EpisodeRun run = LearningEpisode.runDetailed(episode(cell, seed), parameters(cell, seed));
-        return new ArmPictures.Picture(run.arm(), run.learner().snapshot(), run.trainingEndPoints(), run.goals(),
-                run.reachedPostures(), subtitle.apply(run.result().meanError()));
+        return exploitation.picture(cell, seed, subtitle);
     }
 
     /**
@@ -488,27 +465,26 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the study of a name, or null for an unknown name (for {@link Merge})}
+     * {@return the study of a name, of the built-in methods and exploitations, or null for an unknown
+     *     name (for {@link Merge})}
      *
-     * @param runner runs one learning episode for the sweep
      * @param chart draws the comparison's rows, or null
      */
-    public static Function<String, Study> byName(EpisodeRunner runner, ResultWriter chart) {
-        return byName(runner, AnswerMethods.builtIn(), chart);
+    public static Function<String, Study> byName(ResultWriter chart) {
+        return byName(AnswerMethods.builtIn(), chart);
     }
 
     /**
-     * {@return the study of a name, the comparison's of a registry's methods, or null for an unknown
-     *     name (for {@link Merge})}
+     * {@return the study of a name, the sweep's of a registry's exploitations and the comparison's of its
+     *     methods, or null for an unknown name (for {@link Merge})}
      *
-     * @param runner runs one learning episode for the sweep
-     * @param methods the comparison's methods
+     * @param methods the registry
      * @param chart draws the comparison's rows, or null
      */
-    public static Function<String, Study> byName(EpisodeRunner runner, AnswerMethods methods, ResultWriter chart) {
+    public static Function<String, Study> byName(AnswerMethods methods, ResultWriter chart) {
         Objects.requireNonNull(methods, "methods");
         return name -> switch (name) {
-            case SWEEP -> sweep(runner);
+            case SWEEP -> sweep(methods);
             case COMPARE -> comparison(methods, chart);
             default -> null;
         };
@@ -529,22 +505,6 @@ public final class ArmStudies {
                 cell.get(ArmAxes.GOALS), seed);
     }
 
-    /**
-     * {@return its values under the sweep's metric names}
-     *
-     * @param r a learning episode's result
-     */
-    public static Measures measures(EpisodeResult r) {
-        double[] counters = {r.contexts(), r.endogenousKept(), r.endogenousProposed(), r.meanNeighborhoodSize(),
-            r.contextsCreated(), r.contextsDestroyed(), r.extensions(), r.goodPredictions(), r.badPredictions(),
-            r.failedFits()};
-        Measures.Builder b = Measures.builder().put("mean_error", r.meanError()).put("median_error", r.medianError())
-                .put("std_error", r.stdError());
-        GoalErrorMetrics.put(b, r.p95Error());
-        return counters(b, counters).put("learning_s", r.learningSeconds()).put("exploitation_s",
-                r.exploitationSeconds()).build();
-    }
-
     private static Measures.Builder counters(Measures.Builder b, double[] counters) {
         for (int i = 0; i < counters.length; i++) {
             b.put(COUNTERS.get(i), counters[i]);
@@ -553,7 +513,8 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return its values under the sweep's metric names, as {@link #measures(EpisodeResult)}}
+     * {@return its values under the sweep's metric names: the goal errors' statistics, the learner's
+     *     counters and the two wall times}
      *
      * @param o an episode's outcome
      */
@@ -565,7 +526,8 @@ public final class ArmStudies {
     }
 
     /**
-     * {@return the sweep's measures of an episode whose every goal error is known}
+     * {@return the sweep's measures of an episode whose every goal error is known: what an
+     *     {@link ExploitationMethod} of one's own gives}
      *
      * @param errors every goal's error, a share of 2L
      * @param metresPerShare the task's 2L in metres for a robot's chain, NaN otherwise
@@ -573,7 +535,7 @@ public final class ArmStudies {
      * @param learningSeconds the learning's wall time
      * @param exploitationSeconds the exploitation's wall time
      */
-    static Measures measures(double[] errors, double metresPerShare, LearnerStatistics s, double learningSeconds,
+    public static Measures measures(double[] errors, double metresPerShare, LearnerStatistics s, double learningSeconds,
             double exploitationSeconds) {
         SampleSummary summary = SampleSummary.of(errors);
         Measures.Builder b = Measures.builder().put("mean_error", summary.mean()).put("median_error", summary.median())
@@ -607,6 +569,15 @@ public final class ArmStudies {
     }
 
     /**
+     * {@return a grid builder of the sweep of a registry's exploitations, every axis at its default}
+     *
+     * @param methods the registry
+     */
+    public static Grid.Builder sweepGrid(AnswerMethods methods) {
+        return Grid.builder(sweepSchema(methods));
+    }
+
+    /**
      * The paper's grid (§4): joints 2, 3, 6, 10, 20, 30; ρ 0.01 and 0.03; k_N 0, 2, ..., 16; the
      * other axes at their defaults (ε 1, endogenous weight 0.1, 1000 learning and 200 exploitation
      * cycles, goals uniform over the area).
@@ -614,7 +585,11 @@ public final class ArmStudies {
      * @return the grid of 108 cells
      */
     public static Grid paperGrid() {
-        return sweepGrid().values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
+        return paperGrid(AnswerMethods.builtIn());
+    }
+
+    private static Grid paperGrid(AnswerMethods methods) {
+        return sweepGrid(methods).values(ArmAxes.JOINTS, List.of(2, 3, 6, 10, 20, 30))
                 .values(ArmAxes.PRECISION, List.of(0.01, 0.03))
                 .values(ArmAxes.NEIGHBORHOOD, Arrays.asList(0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0)).build();
     }
@@ -625,7 +600,17 @@ public final class ArmStudies {
      * @param shard the part to run
      */
     public static Plan paperPlan(ShardSpec shard) {
-        return new Plan(paperGrid(), new SeedPlan(0, PAPER_EPISODES), shard);
+        return paperPlan(AnswerMethods.builtIn(), shard);
+    }
+
+    /**
+     * {@return the paper's plan, as {@link #paperPlan(ShardSpec)}, in the sweep of a registry's exploitations}
+     *
+     * @param methods the registry
+     * @param shard the part to run
+     */
+    public static Plan paperPlan(AnswerMethods methods, ShardSpec shard) {
+        return new Plan(paperGrid(methods), new SeedPlan(0, PAPER_EPISODES), shard);
     }
 
     /**

@@ -9,14 +9,14 @@ import java.util.Locale;
  * the Java heap cannot hold is refused at once with its bound rather than failing mid-run with an
  * {@link OutOfMemoryError}. The estimate is an upper bound: every learning situation may become a
  * context agent, each holding the regression of its local model (d(d + 1)/2 + 8 d doubles for d =
- * perceptions + 2) for each of its learners (one for the paper's exploitation, four with learnt
- * Jacobians), and every goal keeps a few doubles; the episodes of the run's threads run at once.
+ * perceptions + 2) for each of its learners (the sweep exploitation's {@link ExploitationMethod#learners()}:
+ * one for the paper's, four with learnt Jacobians; four in a comparison), and every goal keeps a few doubles; the episodes of the run's threads run at once.
  */
 public final class EpisodeBudget {
 
     private static final double BYTES_PER_DOUBLE = 8;
     private static final double DOUBLES_PER_GOAL = 16;
-    private static final double JACOBIAN_LEARNERS = 4;
+    private static final double COMPARISON_LEARNERS = 4;
 
     private EpisodeBudget() {
     }
@@ -35,9 +35,8 @@ public final class EpisodeBudget {
     }
 
     private static double learners(Cell cell) {
-        boolean jacobians = cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.JACOBIAN
-                || cell.schema().name().equals(ArmStudies.COMPARE);
-        return jacobians ? JACOBIAN_LEARNERS : 1;
+        return cell.schema().name().equals(ArmStudies.COMPARE) ? COMPARISON_LEARNERS
+                : AnswerMethods.exploitationOf(cell).learners();
     }
 
     /**

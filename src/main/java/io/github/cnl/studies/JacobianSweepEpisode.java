@@ -10,6 +10,7 @@ import io.github.cnl.reach.ReachResult;
 import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
+import io.github.cnl.reach.ReacherFile;
 import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.VectorSource;
@@ -27,8 +28,9 @@ import java.util.function.Consumer;
 import java.util.function.DoubleFunction;
 
 /**
- * A sweep episode exploited through learnt Jacobians ({@link ArmExploitation#JACOBIAN}), on the
- * planar or the spatial arm: the postures and goals of the paper's episode of the same seed (for
+ * The exploitation through learnt Jacobians: damped least squares on local Jacobians of a forward
+ * model learnt by context agents, on the planar or the spatial arm or a robot's chain. A sweep
+ * cell's episode takes the postures and goals of the paper's episode of the same seed (for
  * the planar arm {@link ComparisonEpisode#of}, for the spatial arm the streams of
  * {@link Episode}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
  * learnt by a {@link Reacher} whose forward model is seeded from stream {@value #FORWARD_STREAM} of
@@ -36,38 +38,56 @@ import java.util.function.DoubleFunction;
  * the paper's learner of that episode); with {@link ArmAxes#ATTEMPTS} 0 each goal is answered by
  * the open loop and nothing is executed, with k &ge; 1 it is reached by the closed loop in k
  * executions, each learnt. The error is the answer's (the best landing's after the last attempt), over
- * the reach diameter; the learner's counts are the inverse learner's.
+ * the reach diameter; the learner's counts are the inverse learner's. Its learnt model is the
+ * reacher with its task ({@link ReacherFile}).
  */
-final class JacobianSweepEpisode {
+final class JacobianSweepEpisode implements ExploitationMethod {
 
     /** The stream of the episode seed the forward model's learner is seeded from. */
     static final long FORWARD_STREAM = 4;
 
-    private JacobianSweepEpisode() {
+    /** The context learners an episode keeps, at most, for the memory estimate. */
+    private static final int LEARNERS = 4;
+
+    @Override
+    public String name() {
+        return "jacobian";
     }
 
-    /**
-     * @param cell a sweep cell, planar or spatial
-     * @param seed the episode's seed
-     * @return its values under the sweep's metric names
-     * @throws IllegalArgumentException if the cell does not make a valid episode
-     */
-    static Measures run(Cell cell, long seed) {
+    @Override
+    public String description() {
+        return "damped least squares on local Jacobians of a forward model learnt by context agents";
+    }
+
+    @Override
+    public Measures run(Cell cell, long seed) {
         return answer(cell, seed).measures;
+    }
+
+    @Override
+    public boolean executes() {
+        return true;
+    }
+
+    @Override
+    public int learners() {
+        return LEARNERS;
+    }
+
+    /** Saves every cell's reacher. */
+    @Override
+    public void checkSaving(Cell cell) {
     }
 
     /**
      * Runs the episode and gives its reacher, with the task it learnt, once every goal is answered
      * (for k &ge; 1 attempts it has learnt every execution too).
-     *
-     * @param cell a sweep cell, planar or spatial
-     * @param seed the episode's seed
-     * @param learnt receives the reacher and its task
-     * @return the episode's values, as {@link #run(Cell, long)}
      */
-    static Measures run(Cell cell, long seed, Consumer<ReacherModel> learnt) {
+    @Override
+    public Measures runSaving(Cell cell, long seed, Consumer<LearntModel> learnt) {
         Answered a = answer(cell, seed);
-        learnt.accept(new ReacherModel(a.reacher, a.data.task));
+        ReacherModel model = new ReacherModel(a.reacher, a.data.task);
+        learnt.accept(file -> ReacherFile.write(file, model));
         return a.measures;
     }
 
@@ -80,7 +100,8 @@ final class JacobianSweepEpisode {
      * @param subtitle the picture's subtitle, given the episode's mean goal error
      * @return the picture
      */
-    static ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
+    @Override
+    public ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
         Answered a = answer(cell, seed);
         PlanarArm arm = (PlanarArm) a.data.arm;
         List<Point2> ends = new ArrayList<>();

@@ -16,7 +16,8 @@ import java.util.Objects;
 /**
  * The context learner, open loop: without cooperation (k_N = 0) or with the best k_N of the arm
  * ({@link ArmAxes#BEST_NEIGHBORHOOD}). On the planar arm a {@link LearnerInverseModel} answering by the
- * cell's {@link ArmAxes#EXPLOITATION} (the original's rule, else the paper's); on another arm the
+ * rule of the cell's exploitation ({@link ExploitationMethod#learnerRule()}: the paper's or the
+ * original's); on another arm the
  * task-generic {@link Episode} of the same postures and goals (the paper's rule).
  */
 final class LearnerMethod implements AnswerMethod {
@@ -69,15 +70,14 @@ final class LearnerMethod implements AnswerMethod {
     }
 
     /**
-     * {@return the planar arm's untrained learner of this method, answering by the cell's exploitation}
+     * {@return the planar arm's untrained learner of this method, answering by the cell's exploitation's rule}
      *
      * @param cell the comparison's cell
      * @param arm the planar arm
      * @param episodeSeed the episode's seed (the learner takes {@link LearnerInverseModel#learnerSeed})
      */
     LearnerInverseModel model(Cell cell, PlanarArm arm, long episodeSeed) {
-        AnswerRule rule = cell.get(ArmAxes.EXPLOITATION) == ArmExploitation.ORIGINAL ? AnswerRule.ORIGINAL
-                : AnswerRule.PAPER;
+        AnswerRule rule = AnswerMethods.exploitationOf(cell).learnerRule().orElseThrow();
         return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
                 neighborhood(cell, arm.joints()), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
                 LearnerInverseModel.learnerSeed(episodeSeed)), rule, config -> ArmStudies.withOptions(config, cell));

@@ -9,29 +9,56 @@ import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.function.DoubleFunction;
 
 /**
- * A sweep episode of the planar arm answered by the authors' original exploitation
- * ({@link ArmExploitation#ORIGINAL}): the postures and goals of the paper's episode of the same seed
+ * The authors' original implementation's exploitation ({@link AnswerRule#ORIGINAL}), of the planar
+ * arm only: as the paper's, but the context is chosen with the angle perceptions holding the stale
+ * values of the last training posture, and a predicted last angle outside [−π, π) is decoded to π.
+ * A sweep cell's episode takes the postures and goals of the paper's episode of the same seed
  * ({@link ComparisonEpisode#of}), learnt in training order by the learner the paper's episode
  * builds ({@link LearnerInverseModel.Parameters} with the cell's values and
  * {@link LearnerInverseModel#learnerSeed}), so the learner and its counts are those of the paper's
  * row of the same cell and seed; only the answers differ. Each goal is answered once, by
- * {@link AnswerRule#ORIGINAL}.
+ * {@link AnswerRule#ORIGINAL}. It saves no model.
  */
-final class OriginalSweepEpisode {
+final class OriginalSweepEpisode implements ExploitationMethod {
 
-    private OriginalSweepEpisode() {
+    @Override
+    public String name() {
+        return "original";
     }
 
-    /**
-     * @param cell a planar sweep cell
-     * @param seed the episode's seed
-     * @return its values under the sweep's metric names
-     */
-    static Measures run(Cell cell, long seed) {
+    @Override
+    public String description() {
+        return "the authors' implementation's: the context chosen with the stale angles of the last training"
+                + " posture, a last angle outside [-pi, pi) decoded to pi; planar arm";
+    }
+
+    @Override
+    public Measures run(Cell cell, long seed) {
         return run(cell, seed, AnswerRule.ORIGINAL);
+    }
+
+    /** Refuses a cell that is not of the planar arm. */
+    @Override
+    public void check(Cell cell) {
+        if (cell.get(ArmAxes.TASK) != ArmTaskKind.PLANAR) {
+            throw new IllegalArgumentException("--exploitation " + name() + " is for the planar arm only (--task"
+                    + " planar)");
+        }
+    }
+
+    @Override
+    public Optional<AnswerRule> learnerRule() {
+        return Optional.of(AnswerRule.ORIGINAL);
+    }
+
+    @Override
+    public void checkSaving(Cell cell) {
+        throw new IllegalArgumentException("--save-model saves the paper's learner (--exploitation paper) or the"
+                + " reacher (--exploitation jacobian), not --exploitation " + name());
     }
 
     /**
@@ -40,7 +67,7 @@ final class OriginalSweepEpisode {
      * @param rule how the learner answers the goals
      * @return its values under the sweep's metric names
      */
-    static Measures run(Cell cell, long seed, AnswerRule rule) {
+    Measures run(Cell cell, long seed, AnswerRule rule) {
         return answer(cell, seed, rule).measures();
     }
 
@@ -52,7 +79,8 @@ final class OriginalSweepEpisode {
      * @param subtitle the picture's subtitle, its mean goal error aside
      * @return the picture, {@code subtitle} given the episode's mean goal error
      */
-    static ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
+    @Override
+    public ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
         Answered a = answer(cell, seed, AnswerRule.ORIGINAL);
         List<Point2> ends = new ArrayList<>();
         for (int i = 0; i < a.data.training().size(); i++) {

@@ -4,7 +4,8 @@
  * of inverse models ({@code compare.csv}), both defined on the axes of {@code ArmAxes} and wired in
  * {@code ArmStudies}. A learning episode of the paper's planar arm is an
  * {@code EpisodeParameters} run by {@code LearningEpisode}; the methods a comparison trains
- * are the {@code AnswerMethod}s of a registry, {@code AnswerMethods}.
+ * are the {@code AnswerMethod}s of a registry, {@code AnswerMethods}, which also holds the
+ * {@code ExploitationMethod}s a sweep's cells are answered by ({@code --exploitation}).
  *
  * <p><b>Not part of the stable API</b>: the public types of this package are public for the command line and the figures
  * only, and may change in any release.

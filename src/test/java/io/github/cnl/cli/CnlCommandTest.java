@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.SummaryCsv;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -273,11 +272,11 @@ class CnlCommandTest {
 
     @Test
     void figures_unregisteredWithoutAWriter_callsTheWriterWithOne() throws IOException {
-        CommandLine without = CnlCommand.commandLine(EpisodeRunner.learning(), Optional.empty());
+        CommandLine without = CnlCommand.commandLine(Optional.empty());
         without.setErr(new PrintWriter(new StringWriter()));
         assertEquals(CnlCommand.USAGE, without.execute("figures", "--in", out()));
         List<Path[]> calls = new ArrayList<>();
-        CommandLine cl = CnlCommand.commandLine(EpisodeRunner.learning(),
+        CommandLine cl = CnlCommand.commandLine(
                 Optional.of((in, outDir) -> {
                     calls.add(new Path[] {in, outDir});
                     return List.of();

@@ -3,8 +3,8 @@ package io.github.cnl.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.cnl.studies.EpisodeRunner;
-import io.github.cnl.studies.LearningEpisode;
+import io.github.cnl.studies.AnswerMethods;
+import io.github.cnl.studies.ArmAxes;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;
@@ -22,10 +22,10 @@ class DemoCommandTest {
     @Test
     void demo_explainsItsErrorColumn_underTheTable() {
         // the demo's grid with short episodes, so that the test stays fast
-        EpisodeRunner quick = p -> LearningEpisode.run(p.toBuilder().trainingCycles(60).exploitationCycles(10)
-                .build());
+        AnswerMethods quick = PaperStandIn.registry((cell, seed) -> AnswerMethods.PAPER_EXPLOITATION.run(
+                cell.with(ArmAxes.TRAIN, 60).with(ArmAxes.EXPLOIT, 10), seed));
         StringWriter out = new StringWriter();
-        CommandLine cl = CnlCommand.commandLine(quick, Optional.empty());
+        CommandLine cl = CnlCommand.commandLine(Optional.empty(), quick);
         cl.setOut(new PrintWriter(out, true));
         cl.setErr(new PrintWriter(new StringWriter(), true));
         assertEquals(0, cl.execute("demo", "--out", dir.resolve("demo").toString()));

@@ -6,10 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.experiment.PlannedEpisode;
 import io.github.cnl.experiment.ShardSpec;
+import io.github.cnl.experiment.TinySweeps;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.EpisodeParameters;
-import io.github.cnl.studies.EpisodeResult;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -46,13 +45,12 @@ class PresetsTest {
     @Test
     void paperPreset_plansExactlyTheEpisodesOfReproduce(@TempDir Path dir) {
         Set<EpisodeParameters> planned = new HashSet<>();
-        EpisodeRunner recording = p -> {
+        CommandLine cl = CnlCommand.commandLine(Optional.empty(), PaperStandIn.registry((cell, seed) -> {
             synchronized (planned) {
-                planned.add(p);
+                planned.add(ArmStudies.parameters(cell, seed));
             }
-            return new EpisodeResult(p, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
-        };
-        CommandLine cl = CnlCommand.commandLine(recording, Optional.empty());
+            return TinySweeps.measures(0);
+        }));
         cl.setOut(new PrintWriter(new StringWriter()));
         StringWriter err = new StringWriter();
         cl.setErr(new PrintWriter(err));

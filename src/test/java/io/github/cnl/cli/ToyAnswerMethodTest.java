@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.AnswerMethods;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -26,7 +25,7 @@ class ToyAnswerMethodTest {
     private final StringWriter err = new StringWriter();
 
     private int compare(AnswerMethods methods, String... args) {
-        CommandLine cli = CnlCommand.commandLine(EpisodeRunner.learning(), Optional.empty(), methods);
+        CommandLine cli = CnlCommand.commandLine(Optional.empty(), methods);
         cli.setOut(new PrintWriter(out, true));
         cli.setErr(new PrintWriter(err, true));
         String[] all = new String[args.length + 1];

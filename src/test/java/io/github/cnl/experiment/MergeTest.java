@@ -6,8 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.EpisodeResult;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -20,10 +18,10 @@ import org.junit.jupiter.api.io.TempDir;
 class MergeTest {
 
     /** An episode whose mean error is a function of its seed: fast and deterministic. */
-    private static final EpisodeRunner FAKE = p -> new EpisodeResult(p, Math.abs(p.seed() % 1000) / 1e4, 0, 0, 0,
-            1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0);
-    private static final Function<String, Study> STUDIES = ArmStudies.byName(FAKE, null);
-    private static final Study STUDY = ArmStudies.sweep(FAKE);
+    private static final Study STUDY = TinySweeps.sweep((cell, seed) -> TinySweeps.measures(Math.abs(seed % 1000)
+            / 1e4));
+    private static final Function<String, Study> STUDIES = name -> name.equals(ArmStudies.SWEEP) ? STUDY
+            : ArmStudies.byName(null).apply(name);
 
     @TempDir
     Path dir;

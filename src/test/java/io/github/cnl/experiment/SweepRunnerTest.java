@@ -5,15 +5,13 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.EpisodeRunner;
-import io.github.cnl.studies.LearningEpisode;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
 class SweepRunnerTest {
 
-    private static final EpisodeFunction LEARNING = ArmStudies.sweep(EpisodeRunner.learning()).function();
+    private static final EpisodeFunction LEARNING = ArmStudies.sweep().function();
 
     private static List<PlannedEpisode> tiny() {
         return new SeedPlan(3, 2).episodes(TinySweeps.grid(List.of(2), List.of(0.0, 4.0)).cells());
@@ -30,14 +28,13 @@ class SweepRunnerTest {
     @Test
     void run_failure_namesTheEpisode() {
         PlannedEpisode second = tiny().get(1);
-        EpisodeRunner failing = p -> {
-            if (p.seed() == second.seed()) {
+        EpisodeFunction failing = (cell, seed) -> {
+            if (seed == second.seed()) {
                 throw new IllegalStateException("boom");
             }
-            return LearningEpisode.run(p);
+            return LEARNING.run(cell, seed);
         };
-        EpisodeFailure e = assertThrows(EpisodeFailure.class, () -> new SweepRunner(
-                ArmStudies.sweep(failing).function(), 1).run(tiny(), row -> { }, Progress.silent()));
+        EpisodeFailure e = assertThrows(EpisodeFailure.class, () -> new SweepRunner(failing, 1).run(tiny(), row -> { }, Progress.silent()));
         assertTrue(e.getMessage().contains("episode=1") && e.getMessage().contains("boom"), e.getMessage());
     }
 

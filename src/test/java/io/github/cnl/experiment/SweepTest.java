@@ -9,7 +9,6 @@ import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.EpisodeParameters;
 import io.github.cnl.studies.EpisodeResult;
-import io.github.cnl.studies.EpisodeRunner;
 import io.github.cnl.studies.LearningEpisode;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -24,6 +23,9 @@ import org.junit.jupiter.api.io.TempDir;
 
 /** Sweeps of the real learner on tiny configurations, into directories. */
 class SweepTest {
+
+    /** The sweep's episode of the built-in exploitations, which the tests' functions wrap. */
+    private static final EpisodeFunction PAPER = TinySweeps.STUDY.function();
 
     @TempDir
     static Path shared;
@@ -109,24 +111,24 @@ class SweepTest {
     @Test
     void resume_afterAFailedEpisode_keepsFinishedRowsAndRunsOnlyTheRest() throws Exception {
         AtomicInteger calls = new AtomicInteger();
-        EpisodeRunner failsOnThird = p -> {
+        EpisodeFunction failsOnThird = (cell, seed) -> {
             if (calls.incrementAndGet() == 3) {
                 throw new IllegalStateException("simulated crash");
             }
-            return LearningEpisode.run(p);
+            return PAPER.run(cell, seed);
         };
         EpisodeFailure failure = assertThrows(EpisodeFailure.class,
-                () -> TinySweeps.run(ArmStudies.sweep(failsOnThird), plan(2), dir, 1));
+                () -> TinySweeps.run(TinySweeps.sweep(failsOnThird), plan(2), dir, 1));
         assertTrue(failure.getMessage().contains("simulated crash"), failure.getMessage());
         assertEquals(2, RowsCsv.read(dir.resolve("episodes.csv"), plan(2)).rows().size());
         assertFalse(Files.exists(dir.resolve(SummaryCsv.FILE_NAME)));
 
         List<EpisodeParameters> ranAgain = new ArrayList<>();
-        Sweep.Outcome outcome = TinySweeps.run(ArmStudies.sweep(p -> {
+        Sweep.Outcome outcome = TinySweeps.run(TinySweeps.sweep((cell, seed) -> {
             synchronized (ranAgain) {
-                ranAgain.add(p);
+                ranAgain.add(ArmStudies.parameters(cell, seed));
             }
-            return LearningEpisode.run(p);
+            return PAPER.run(cell, seed);
         }), plan(2), dir, 2);
         assertEquals(6, ranAgain.size());
         assertEquals(6, outcome.ran());
@@ -137,7 +139,7 @@ class SweepTest {
     @Test
     void rerun_complete_runsNothingAndChangesNothing() throws Exception {
         copyReferenceTo(dir);
-        Sweep.Outcome outcome = TinySweeps.run(ArmStudies.sweep(p -> {
+        Sweep.Outcome outcome = TinySweeps.run(TinySweeps.sweep((cell, seed) -> {
             throw new AssertionError("nothing should run");
         }), plan(2), dir, 1);
         assertEquals(8, outcome.reused());
@@ -241,7 +243,7 @@ class SweepTest {
             parts.add(part);
         }
         Path merged = dir.resolve("merged");
-        try (Merge merge = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), null), merged, parts)) {
+        try (Merge merge = Merge.prepare(ArmStudies.byName(null), merged, parts)) {
             Merge.Outcome outcome = merge.write();
             assertEquals(8, outcome.rows());
             assertEquals(8, outcome.planned());
@@ -274,11 +276,10 @@ class SweepTest {
 
     @Test
     void prepare_aRefusedCell_createsNothing() {
-        EpisodeRunner any = EpisodeRunner.learning();
         Study strict = new Study(TinySweeps.STUDY.schema(), new EpisodeFunction() {
             @Override
             public Measures run(Cell cell, long seed) {
-                return ArmStudies.measures(any.run(ArmStudies.parameters(cell, seed)));
+                return PAPER.run(cell, seed);
             }
 
             @Override

@@ -9,7 +9,6 @@ import io.github.cnl.studies.AnswerMethods;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.ArmTaskKind;
-import io.github.cnl.studies.EpisodeRunner;
 import io.github.cnl.studies.LearningEpisode;
 import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.GoalSampling;
@@ -51,7 +50,7 @@ class TaskAxisTest {
         ArmTask task = (ArmTask) ArmStudies.episode(c, seed).task();
         assertTrue(task.arm() instanceof SpatialArm);
         assertEquals(4 + 2, ArmStudies.episode(c, seed).learner().perceptions());
-        Measures m = ArmStudies.sweep(EpisodeRunner.learning()).function().run(c, seed);
+        Measures m = ArmStudies.sweep().function().run(c, seed);
         assertEquals(ArmStudies.episode(c, seed).run().meanError(), m.get("mean_error"));
     }
 
@@ -59,16 +58,14 @@ class TaskAxisTest {
     void aPlanarCellRunsAsBefore() {
         Cell c = cell(ArmTaskKind.PLANAR, 3);
         long seed = SEEDS.seed(c, 0);
-        Measures m = ArmStudies.sweep(EpisodeRunner.learning()).function().run(c, seed);
+        Measures m = ArmStudies.sweep().function().run(c, seed);
         assertEquals(LearningEpisode.run(ArmStudies.parameters(c, seed)).meanError(),
                 m.get("mean_error"));
     }
 
     @Test
     void spatialArmsBelowThreeJointsAndRadiusGoalsAreRefusedBeforeAnyRun() {
-        EpisodeFunction sweep = ArmStudies.sweep(p -> {
-            throw new AssertionError("must not run");
-        }).function();
+        EpisodeFunction sweep = ArmStudies.sweep().function();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> sweep.check(cell(ArmTaskKind.SPATIAL, 2)));
         assertTrue(e.getMessage().contains("joints must be in [3, 30]"), e.getMessage());

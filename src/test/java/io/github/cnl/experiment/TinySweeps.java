@@ -2,7 +2,6 @@ package io.github.cnl.experiment;
 
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
-import io.github.cnl.studies.EpisodeRunner;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -14,9 +13,31 @@ import java.util.List;
 /** Tiny sweeps of the real learner (2 and 3 joints, 50 learning and 20 exploitation cycles) and file helpers. */
 public final class TinySweeps {
 
-    static final Study STUDY = ArmStudies.sweep(EpisodeRunner.learning());
+    static final Study STUDY = ArmStudies.sweep();
 
     private TinySweeps() {
+    }
+
+    /**
+     * {@return the sweep's study, its schema and outputs, whose episodes are run by a test's function}
+     *
+     * @param episodes runs an episode in the test's stead
+     */
+    static Study sweep(EpisodeFunction episodes) {
+        return new Study(ArmStudies.sweepSchema(), episodes, STUDY.outputs());
+    }
+
+    /**
+     * {@return a value for every metric of the sweep, 0 but the mean error}
+     *
+     * @param meanError the mean error
+     */
+    public static Measures measures(double meanError) {
+        Measures.Builder b = Measures.builder();
+        for (Metric m : ArmStudies.SWEEP_METRICS) {
+            b.put(m.name(), m.name().equals("mean_error") ? meanError : 0);
+        }
+        return b.build();
     }
 
     /** 2 and 3 joints, k_N 0 and 4, 50 learning and 20 exploitation cycles: 4 cells. */

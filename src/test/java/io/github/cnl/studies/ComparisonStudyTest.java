@@ -93,7 +93,7 @@ class ComparisonStudyTest {
         TinySweeps.run(ArmStudies.comparison(null), plan.withShard(new ShardSpec(1, 2)), a, 1);
         TinySweeps.run(ArmStudies.comparison(null), plan.withShard(new ShardSpec(2, 2)), b, 1);
         Path merged = shared.resolve("merged");
-        try (Merge m = Merge.prepare(ArmStudies.byName(EpisodeRunner.learning(), null), merged, List.of(a, b))) {
+        try (Merge m = Merge.prepare(ArmStudies.byName(null), merged, List.of(a, b))) {
             assertEquals(16, m.write().rows());
         }
         assertEquals(TinySweeps.withoutWallTimes(shared.resolve("one").resolve("compare.csv"), schema),

@@ -11,7 +11,6 @@ import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Measures;
-import io.github.cnl.experiment.Metric;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.reach.Reacher;
@@ -44,18 +43,23 @@ class LearnerOptionAxesTest {
     }
 
     @Test
-    void thePlanarRunnerAndTheTaskGenericEpisode_giveTheSameRow() {
-        // a cell with learner options runs the task-generic episode, a paper cell the planar
-        // runner: the same values at the defaults make their rows comparable, pair by pair
+    void thePlanarStudysEpisodeAndTheSweepsRow_giveTheSameValues() {
+        // the sweep runs the task-generic episode of every cell: a planar cell's row holds the values
+        // of the planar study's episode of its parameters, pair by pair
         for (double kN : new double[] {0, 8}) {
             Cell c = cell(grid().value(ArmAxes.JOINTS, 3).value(ArmAxes.NEIGHBORHOOD, kN));
             long seed = SEEDS.seed(c, 1);
-            Measures planar = ArmStudies.measures(LearningEpisode.run(ArmStudies.parameters(c, seed)));
-            Measures generic = ArmStudies.measures(ArmStudies.episode(c, seed).run());
-            for (Metric m : ArmStudies.SWEEP_METRICS) {
-                if (!m.name().endsWith("_s")) {
-                    assertEquals(planar.get(m.name()), generic.get(m.name()), m.name() + " at k_N " + kN);
-                }
+            EpisodeResult planar = LearningEpisode.run(ArmStudies.parameters(c, seed));
+            Measures row = ArmStudies.sweep().function().run(c, seed);
+            double[] expected = {planar.meanError(), planar.medianError(), planar.stdError(), planar.contexts(),
+                planar.endogenousKept(), planar.endogenousProposed(), planar.meanNeighborhoodSize(),
+                planar.contextsCreated(), planar.contextsDestroyed(), planar.extensions(), planar.goodPredictions(),
+                planar.badPredictions(), planar.failedFits()};
+            List<String> names = List.of("mean_error", "median_error", "std_error", "contexts", "endogenous_kept",
+                    "endogenous_proposed", "mean_neighborhood", "created", "destroyed", "extensions", "good", "bad",
+                    "failed_fits");
+            for (int i = 0; i < expected.length; i++) {
+                assertEquals(expected[i], row.get(names.get(i)), names.get(i) + " at k_N " + kN);
             }
         }
     }
@@ -71,9 +75,7 @@ class LearnerOptionAxesTest {
         var config = ArmStudies.episode(options, seed).learner();
         assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
         assertEquals(5, config.neighborhoodCap());
-        Measures m = ArmStudies.sweep(p -> {
-            throw new AssertionError("a cell with learner options runs its own episode");
-        }).function().run(options, seed);
+        Measures m = ArmStudies.sweep().function().run(options, seed);
         assertEquals(ArmStudies.episode(options, seed).run().meanError(), m.get("mean_error"));
         assertNotEquals(ArmStudies.episode(paper, seed).run().meanError(), m.get("mean_error"));
     }
@@ -108,11 +110,11 @@ class LearnerOptionAxesTest {
 
     @Test
     void jacobianExploitation_givesTheOptionsToBothOfItsLearners_andChangesItsRows() {
-        Grid.Builder jacobian = grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN);
+        Grid.Builder jacobian = grid().value(ArmAxes.EXPLOITATION, AnswerMethods.JACOBIAN_EXPLOITATION);
         Cell options = cell(jacobian.value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS)
                 .value(ArmAxes.NEIGHBORHOOD_CAP, 1));
-        Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN));
-        Study sweep = ArmStudies.sweep(EpisodeRunner.learning());
+        Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, AnswerMethods.JACOBIAN_EXPLOITATION));
+        Study sweep = ArmStudies.sweep();
         sweep.function().check(options);
         Reacher reacher = JacobianSweepEpisode.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
         for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),

@@ -64,13 +64,13 @@ class ProvenanceColumnsTest {
 
     @Test
     void theJacobianExploitation_readsTheNeighbourhoodInTheLearnerThatAnswers() {
-        EpisodeFunction sweep = ArmStudies.sweep(EpisodeRunner.learning()).function();
+        EpisodeFunction sweep = ArmStudies.sweep().function();
         for (int attempts : List.of(0, 2)) {
             double[] errors = new double[2];
             int i = 0;
             for (double kN : List.of(0.0, 8.0)) {
                 Cell c = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 300)
-                        .value(ArmAxes.EXPLOIT, 20).value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN)
+                        .value(ArmAxes.EXPLOIT, 20).value(ArmAxes.EXPLOITATION, AnswerMethods.JACOBIAN_EXPLOITATION)
                         .value(ArmAxes.ATTEMPTS, attempts).value(ArmAxes.NEIGHBORHOOD, kN).build().cells().get(0);
                 errors[i++] = sweep.run(c, SEEDS.seed(c, 0)).get("mean_error");
             }
@@ -80,8 +80,8 @@ class ProvenanceColumnsTest {
 
     @Test
     void theArmPicture_isOfARowOfItsOwnCsv_answeredByItsExploitation() {
-        EpisodeFunction sweep = ArmStudies.sweep(EpisodeRunner.learning()).function();
-        for (ArmExploitation exploitation : ArmExploitation.values()) {
+        EpisodeFunction sweep = ArmStudies.sweep().function();
+        for (ExploitationMethod exploitation : AnswerMethods.builtIn().exploitations()) {
             Cell c = ArmStudies.sweepGrid().value(ArmAxes.JOINTS, 3).value(ArmAxes.TRAIN, 200)
                     .value(ArmAxes.EXPLOIT, 15).value(ArmAxes.NEIGHBORHOOD, 8.0)
                     .value(ArmAxes.EXPLOITATION, exploitation).build().cells().get(0);
@@ -94,9 +94,9 @@ class ProvenanceColumnsTest {
         }
         assertTrue(DemoCommand.drawsSpatialArm(DemoCommand.pictured(DemoCommand.demoPlan(ArmTaskKind.SPATIAL))));
         assertFalse(DemoCommand.drawsSpatialArm(DemoCommand.pictured(DemoCommand.demoPlan(ArmTaskKind.SPATIAL,
-                ArmExploitation.JACOBIAN, 0))), "the 3-D picture shows the paper's answers only: not drawn for jacobian");
-        Plan demo = DemoCommand.demoPlan(ArmTaskKind.PLANAR, ArmExploitation.JACOBIAN, 0);
+                AnswerMethods.JACOBIAN_EXPLOITATION, 0))), "the 3-D picture shows the paper's answers only: not drawn for jacobian");
+        Plan demo = DemoCommand.demoPlan(ArmTaskKind.PLANAR, AnswerMethods.JACOBIAN_EXPLOITATION, 0);
         assertEquals(8.0, DemoCommand.pictured(demo).get(ArmAxes.NEIGHBORHOOD));
-        assertEquals(ArmExploitation.JACOBIAN, DemoCommand.pictured(demo).get(ArmAxes.EXPLOITATION));
+        assertEquals(AnswerMethods.JACOBIAN_EXPLOITATION, DemoCommand.pictured(demo).get(ArmAxes.EXPLOITATION));
     }
 }

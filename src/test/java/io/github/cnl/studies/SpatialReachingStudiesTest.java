@@ -18,15 +18,13 @@ class SpatialReachingStudiesTest {
 
     private static Cell sweepCell(int attempts) {
         return ArmStudies.sweepGrid().value(ArmAxes.TASK, ArmTaskKind.SPATIAL).value(ArmAxes.JOINTS, 4)
-                .value(ArmAxes.TRAIN, 300).value(ArmAxes.EXPLOIT, 30).value(ArmAxes.EXPLOITATION, ArmExploitation.JACOBIAN)
+                .value(ArmAxes.TRAIN, 300).value(ArmAxes.EXPLOIT, 30).value(ArmAxes.EXPLOITATION, AnswerMethods.JACOBIAN_EXPLOITATION)
                 .value(ArmAxes.ATTEMPTS, attempts).build().cells().get(0);
     }
 
     @Test
     void theSweep_runsTheClosedLoopOfTheSpatialArm_closerWithMoreAttempts_theSameOnTheSameSeed() {
-        EpisodeFunction sweep = ArmStudies.sweep(p -> {
-            throw new AssertionError("a spatial cell does not run through the planar runner");
-        }).function();
+        EpisodeFunction sweep = ArmStudies.sweep().function();
         double open = 0;
         double closed = 0;
         for (int e = 0; e < 2; e++) {
