@@ -113,7 +113,7 @@ class PublicSurfaceTest {
             "studies.ArmPictures$Picture", "studies.ArmStudies", "studies.RobotFiles", "studies.ArmTaskKind", "studies.BestNeighborhoods",
             "studies.AnswerData", "studies.AnswerMethod", "studies.AnswerMethods",
             "studies.AnswerMethods$Builder", "studies.AnsweredGoals", "studies.EpisodeBudget", "studies.EpisodeParameters",
-            "studies.EpisodeParameters$Builder", "studies.EpisodeResult", "studies.EpisodeRun",
+            "studies.EpisodeParameters$Builder", "studies.EpisodeRun",
             "studies.ExploitationMethod", "studies.LearningEpisode", "studies.LearntModel");
 
     @Test

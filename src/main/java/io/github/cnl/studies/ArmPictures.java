@@ -68,7 +68,7 @@ public final class ArmPictures {
         EpisodeRun run = LearningEpisode.runDetailed(parameters);
         return new Picture(run.arm(), run.learner().snapshot(), run.trainingEndPoints(), run.goals(),
                 run.reachedPostures(), subtitle(run.arm().joints(), parameters.precisionRange(),
-                        parameters.neighborhoodMultiplier(), parameters.trainingCycles(), run.result().meanError()));
+                        parameters.neighborhoodMultiplier(), parameters.trainingCycles(), run.outcome().meanError()));
     }
 
     /**

@@ -1,6 +1,7 @@
 package io.github.cnl.studies;
 
 import io.github.cnl.core.ContextLearner;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
 import java.util.ArrayList;
@@ -9,13 +10,13 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * A learning episode in detail, for pictures: its result, the trained learner, the arm, where
+ * A learning episode in detail, for pictures: its outcome, the trained learner, the arm, where
  * the end effector was in each training posture, the goals asked for and the postures the learner
  * answered with (in radians, one per goal, in the same order).
  *
  * <p>The learner is the live object the episode trained; exploiting it does not change it.
  *
- * @param result the measures of the episode
+ * @param outcome the episode's outcome, that of its task-generic episode
  * @param learner the trained learner
  * @param arm the arm of the episode
  * @param trainingEndPoints the end point of each training posture, in training order (copied)
@@ -23,7 +24,7 @@ import java.util.Objects;
  * @param reachedPostures the posture answered for each goal, in radians (deep-copied)
  */
 public record EpisodeRun(
-        EpisodeResult result,
+        EpisodeOutcome outcome,
         ContextLearner learner,
         PlanarArm arm,
         List<Point2> trainingEndPoints,
@@ -33,7 +34,7 @@ public record EpisodeRun(
     /**
      * Copies the lists and the postures.
      *
-     * @param result the measures of the episode
+     * @param outcome the episode's outcome, that of its task-generic episode
      * @param learner the trained learner
      * @param arm the arm of the episode
      * @param trainingEndPoints the end point of each training posture, in training order (copied)
@@ -42,7 +43,7 @@ public record EpisodeRun(
      * @throws IllegalArgumentException if there are not as many postures as goals
      */
     public EpisodeRun {
-        Objects.requireNonNull(result, "result");
+        Objects.requireNonNull(outcome, "outcome");
         Objects.requireNonNull(learner, "learner");
         Objects.requireNonNull(arm, "arm");
         trainingEndPoints = List.copyOf(trainingEndPoints);
@@ -87,13 +88,13 @@ public record EpisodeRun(
                 return false;
             }
         }
-        return result.equals(r.result) && learner == r.learner && arm.equals(r.arm)
+        return outcome.equals(r.outcome) && learner == r.learner && arm.equals(r.arm)
                 && trainingEndPoints.equals(r.trainingEndPoints) && goals.equals(r.goals);
     }
 
     @Override
     public int hashCode() {
-        int h = Objects.hash(result, System.identityHashCode(learner), arm, trainingEndPoints, goals);
+        int h = Objects.hash(outcome, System.identityHashCode(learner), arm, trainingEndPoints, goals);
         for (double[] posture : reachedPostures) {
             h = 31 * h + Arrays.hashCode(posture);
         }
@@ -102,7 +103,7 @@ public record EpisodeRun(
 
     @Override
     public String toString() {
-        return "EpisodeRun[result=" + result + ", arm=" + arm + ", trainingEndPoints="
+        return "EpisodeRun[outcome=" + outcome + ", arm=" + arm + ", trainingEndPoints="
                 + trainingEndPoints.size() + " points, goals=" + goals.size() + " points]";
     }
 }

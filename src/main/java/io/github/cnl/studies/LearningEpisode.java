@@ -1,7 +1,6 @@
 package io.github.cnl.studies;
 
 import io.github.cnl.core.LearnerConfig;
-import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.tasks.Answer;
 import io.github.cnl.tasks.Episode;
@@ -43,15 +42,16 @@ public final class LearningEpisode {
      * Runs one learning episode.
      *
      * @param parameters the arm, the learner's parameters, the protocol and the seed
-     * @return the goal errors, the learner's counters at the end of the training and the wall times
+     * @return the outcome of its task-generic episode ({@link #episode}): the goal errors, the learner's
+     *     counters at the end of the training and the wall times
      */
-    public static EpisodeResult run(EpisodeParameters parameters) {
-        return result(parameters, episode(parameters).run());
+    public static EpisodeOutcome run(EpisodeParameters parameters) {
+        return episode(parameters).run();
     }
 
     /**
      * Runs one learning episode and keeps what pictures need: the learner, the training end
-     * points, the goals and the postures answered. Its result equals that of
+     * points, the goals and the postures answered. Its outcome equals that of
      * {@link #run(EpisodeParameters)} with the same parameters, wall times aside.
      *
      * @param parameters the arm, the learner's parameters, the protocol and the seed
@@ -84,7 +84,7 @@ public final class LearningEpisode {
         for (Answer answer : trace.answers()) {
             postures.add(task.posture(answer));
         }
-        return new EpisodeRun(result(parameters, trace.outcome()), trace.learner().learner(), arm,
+        return new EpisodeRun(trace.outcome(), trace.learner().learner(), arm,
                 endPoints, goals, postures);
     }
 
@@ -119,13 +119,5 @@ public final class LearningEpisode {
                 .learningWeight(LearnerConfig.DEFAULT_LEARNING_WEIGHT)
                 .seed(SeededRandom.derive(parameters.seed(), LEARNER_STREAM))
                 .build();
-    }
-
-    private static EpisodeResult result(EpisodeParameters p, EpisodeOutcome o) {
-        LearnerStatistics s = o.learner();
-        return new EpisodeResult(p, o.meanError(), o.medianError(), o.stdError(), o.p95Error(), s.contextsAlive(),
-                s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(),
-                s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits(),
-                o.learningSeconds(), o.exploitationSeconds());
     }
 }

@@ -8,7 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import io.github.cnl.studies.ArmAxes;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.EpisodeParameters;
-import io.github.cnl.studies.EpisodeResult;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.studies.LearningEpisode;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -64,10 +64,10 @@ class SweepTest {
     @Test
     void rows_holdTheLearnersResultForTheDerivedSeed() throws IOException {
         Row row = RowsCsv.read(reference.resolve("episodes.csv"), plan(2)).rows().get(3);
-        EpisodeResult again = LearningEpisode.run(ArmStudies.parameters(row.cell(), row.seed()));
+        EpisodeOutcome again = LearningEpisode.run(ArmStudies.parameters(row.cell(), row.seed()));
         assertEquals(again.meanError(), row.get("mean_error"));
-        assertEquals(again.contexts(), row.get("contexts"));
-        assertEquals(again.endogenousKept(), row.get("endogenous_kept"));
+        assertEquals(again.learner().contextsAlive(), row.get("contexts"));
+        assertEquals(again.learner().endogenousKept(), row.get("endogenous_kept"));
     }
 
     @Test

@@ -13,6 +13,7 @@ import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.Sweep;
 import io.github.cnl.experiment.TinySweeps;
+import io.github.cnl.tasks.EpisodeOutcome;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -73,7 +74,7 @@ class ComparisonStudyTest {
             long seed = plan.seeds().seed(sweepCell, row.episode());
             assertEquals(seed, row.seed(), "the sweep's seed of the same arm");
             EpisodeParameters p = ArmStudies.parameters(sweepCell, seed);
-            EpisodeResult expected = LearningEpisode.run(p);
+            EpisodeOutcome expected = LearningEpisode.run(p);
             assertEquals(expected.meanError(), row.get("mean_error"), row.toString());
             assertEquals(expected.medianError(), row.get("median_error"));
             assertEquals(expected.stdError(), row.get("std_error"));

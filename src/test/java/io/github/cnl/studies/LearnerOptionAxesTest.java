@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.model.UpdateWeighting;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.Grid;
@@ -14,6 +15,7 @@ import io.github.cnl.experiment.Measures;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.experiment.Study;
 import io.github.cnl.reach.Reacher;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.arm.PlanarArm;
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -49,12 +51,12 @@ class LearnerOptionAxesTest {
         for (double kN : new double[] {0, 8}) {
             Cell c = cell(grid().value(ArmAxes.JOINTS, 3).value(ArmAxes.NEIGHBORHOOD, kN));
             long seed = SEEDS.seed(c, 1);
-            EpisodeResult planar = LearningEpisode.run(ArmStudies.parameters(c, seed));
+            EpisodeOutcome planar = LearningEpisode.run(ArmStudies.parameters(c, seed));
+            LearnerStatistics s = planar.learner();
             Measures row = ArmStudies.sweep().function().run(c, seed);
-            double[] expected = {planar.meanError(), planar.medianError(), planar.stdError(), planar.contexts(),
-                planar.endogenousKept(), planar.endogenousProposed(), planar.meanNeighborhoodSize(),
-                planar.contextsCreated(), planar.contextsDestroyed(), planar.extensions(), planar.goodPredictions(),
-                planar.badPredictions(), planar.failedFits()};
+            double[] expected = {planar.meanError(), planar.medianError(), planar.stdError(), s.contextsAlive(),
+                s.endogenousKept(), s.endogenousProposed(), s.meanNeighborhoodSize(), s.contextsCreated(),
+                s.contextsDestroyed(), s.extensions(), s.goodPredictions(), s.badPredictions(), s.failedFits()};
             List<String> names = List.of("mean_error", "median_error", "std_error", "contexts", "endogenous_kept",
                     "endogenous_proposed", "mean_neighborhood", "created", "destroyed", "extensions", "good", "bad",
                     "failed_fits");

@@ -6,7 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.LearnerConfig;
+import io.github.cnl.core.LearnerStatistics;
 import io.github.cnl.core.SeededRandom;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.SampleSummary;
 import io.github.cnl.tasks.arm.Exploration;
 import io.github.cnl.tasks.arm.GoalError;
@@ -29,22 +31,22 @@ class LearningEpisodeTest {
 
     @Test
     void sameSeed_givesIdenticalResults() {
-        EpisodeResult a = LearningEpisode.run(small(42));
-        EpisodeResult b = LearningEpisode.run(small(42));
+        EpisodeOutcome a = LearningEpisode.run(small(42));
+        EpisodeOutcome b = LearningEpisode.run(small(42));
         assertEquals(a.withoutTimes(), b.withoutTimes());
     }
 
     @Test
     void differentSeeds_giveDifferentResults() {
-        EpisodeResult a = LearningEpisode.run(small(1));
-        EpisodeResult b = LearningEpisode.run(small(2));
+        EpisodeOutcome a = LearningEpisode.run(small(1));
+        EpisodeOutcome b = LearningEpisode.run(small(2));
         assertNotEquals(a.meanError(), b.meanError());
     }
 
     @Test
     void detailedRun_hasTheSameResultAsTheRun() {
         EpisodeParameters p = small(7);
-        assertEquals(LearningEpisode.run(p).withoutTimes(), LearningEpisode.runDetailed(p).result().withoutTimes());
+        assertEquals(LearningEpisode.run(p).withoutTimes(), LearningEpisode.runDetailed(p).outcome().withoutTimes());
     }
 
     @Test
@@ -68,20 +70,21 @@ class LearningEpisodeTest {
             errors[i] = GoalError.normalized(run.goals().get(i), reached.get(i), zone);
         }
         SampleSummary s = SampleSummary.of(errors);
-        assertEquals(s.mean(), run.result().meanError(), 1e-15);
-        assertEquals(s.median(), run.result().medianError(), 1e-15);
-        assertEquals(s.std(), run.result().stdError(), 1e-15);
+        assertEquals(s.mean(), run.outcome().meanError(), 1e-15);
+        assertEquals(s.median(), run.outcome().medianError(), 1e-15);
+        assertEquals(s.std(), run.outcome().stdError(), 1e-15);
     }
 
     @Test
     void errors_areFractionsOfTheDiameter_andCountersAddUp() {
-        EpisodeResult r = LearningEpisode.run(small(3));
+        EpisodeOutcome r = LearningEpisode.run(small(3));
+        LearnerStatistics s = r.learner();
         assertTrue(r.meanError() >= 0 && r.meanError() <= 1, "mean " + r.meanError());
         assertTrue(r.medianError() >= 0 && r.medianError() <= 1, "median " + r.medianError());
         assertTrue(r.stdError() >= 0 && r.stdError() <= 1, "std " + r.stdError());
-        assertTrue(r.contexts() > 0);
-        assertEquals(r.contexts(), r.contextsCreated() - r.contextsDestroyed());
-        assertTrue(r.endogenousKept() <= r.endogenousProposed());
+        assertTrue(s.contextsAlive() > 0);
+        assertEquals(s.contextsAlive(), s.contextsCreated() - s.contextsDestroyed());
+        assertTrue(s.endogenousKept() <= s.endogenousProposed());
         assertTrue(r.learningSeconds() >= 0 && r.exploitationSeconds() >= 0);
     }
 
@@ -105,7 +108,7 @@ class LearningEpisodeTest {
         EpisodeParameters p = EpisodeParameters.builder()
                 .joints(2).precisionRange(0.03).neighborhoodMultiplier(0).trainingCycles(1000)
                 .exploitationCycles(200).seed(11).build();
-        EpisodeResult r = LearningEpisode.run(p);
+        EpisodeOutcome r = LearningEpisode.run(p);
 
         PlanarArm arm = PlanarArm.equalSegments(2, 50);
         ReachableZone zone = arm.reachableZone();

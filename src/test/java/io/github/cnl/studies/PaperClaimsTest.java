@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
+import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.arm.GoalSampling;
 import io.github.cnl.tasks.arm.NearestNeighborInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
@@ -68,9 +69,9 @@ class PaperClaimsTest {
     /** What a comparison needs of one episode: its seed, goal error (%) and counters. */
     private record Outcome(long seed, double errorPercent, double endogenous, double neighborhood) {
 
-        static Outcome of(EpisodeResult r) {
-            return new Outcome(r.parameters().seed(), 100 * r.meanError(), r.endogenousKept(),
-                    r.meanNeighborhoodSize());
+        static Outcome of(EpisodeParameters p, EpisodeOutcome r) {
+            return new Outcome(p.seed(), 100 * r.meanError(), r.learner().endogenousKept(),
+                    r.learner().meanNeighborhoodSize());
         }
     }
 
@@ -115,7 +116,7 @@ class PaperClaimsTest {
         for (int e = 0; e < count; e++) {
             EpisodeParameters p = EpisodeParameters.builder().joints(joints).precisionRange(rho)
                     .neighborhoodMultiplier(kN).trainingCycles(train).seed(seed(e)).build();
-            futures.add(episode("learner " + p, () -> Outcome.of(LearningEpisode.run(p))));
+            futures.add(episode("learner " + p, () -> Outcome.of(p, LearningEpisode.run(p))));
         }
         return new Cell(joints + " joints, ρ " + rho + ", k_N " + kN + ", " + train + " situations", futures);
     }
