@@ -10,21 +10,23 @@ import java.util.Random;
 
 /**
  * A hand-run study (not a test) of the chain's structure that {@link ChainJacobian} fits once over
- * the stored situations, on random serial chains of revolute joints (none of them a bundled robot):
+ * the stored situations, on random serial chains (none of them a bundled robot):
  * for each chain, how often the structure of the whole chain is found (a Jacobian of support 0),
  * how far its Jacobians are from the exact ones at fresh postures (the largest relative error over
  * 50), and how long the first Jacobian takes (the fit, cold for the first chain). Chains have
- * {@code chains.joints} revolute joints (a list: one round per count), random offsets of 0.02 to
+ * {@code chains.joints} joints (a list: one round per count), random offsets of 0.02 to
  * 0.4 m, random frame rotations, axes along x, y or z of their frame, limits of ±1 to ±3.1 rad;
- * the stored positions carry Gaussian noise of {@code chains.noise} metres on each coordinate.
+ * {@code chains.sliding} of the joints, at random places, are prismatic instead (travel of 0.2 to
+ * 0.6 m); the stored positions carry Gaussian noise of {@code chains.noise} metres on each coordinate.
  *
  * <p>Run with {@code mvn -o -q -B test-compile exec:java -Dexec.mainClass=io.github.cnl.reach.ChainStructureStudy
  * -Dexec.classpathScope=test}; options: {@code -Dchains.count=30 -Dchains.joints=6,7
- * -Dchains.postures=1000,3000 -Dchains.seed=1 -Dchains.noise=0}.
+ * -Dchains.postures=1000,3000 -Dchains.seed=1 -Dchains.noise=0 -Dchains.sliding=0}.
  */
 public final class ChainStructureStudy {
 
     private static final double NOISE = Double.parseDouble(System.getProperty("chains.noise", "0"));
+    private static final int SLIDING = Integer.getInteger("chains.sliding", 0);
 
     private ChainStructureStudy() {
     }
@@ -74,9 +76,9 @@ public final class ChainStructureStudy {
         }
         Arrays.sort(worst);
         Arrays.sort(millis);
-        System.out.printf(Locale.ROOT, "%d random chains of %d joints, %d postures, noise %.1e m: whole structure found on %d;"
+        System.out.printf(Locale.ROOT, "%d random chains of %d joints (%d sliding), %d postures, noise %.1e m: whole structure found on %d;"
                 + " worst relative Jacobian error per chain: median %.1e, max %.1e; first Jacobian median %.0f ms,"
-                + " max %.0f ms%n", count, joints, postures, NOISE, found, worst[count / 2], worst[count - 1],
+                + " max %.0f ms%n", count, joints, SLIDING, postures, NOISE, found, worst[count / 2], worst[count - 1],
                 millis[count / 2], millis[count - 1]);
     }
 
@@ -86,6 +88,14 @@ public final class ChainStructureStudy {
             s.append("  <link name=\"l").append(i).append("\"/>\n");
         }
         String[] axes = {"1 0 0", "0 1 0", "0 0 1"};
+        boolean[] slides = new boolean[joints];
+        for (int k = 0; k < Math.min(SLIDING, joints); k++) {
+            int j = r.nextInt(joints);
+            while (slides[j]) {
+                j = (j + 1) % joints;
+            }
+            slides[j] = true;
+        }
         for (int i = 0; i <= joints; i++) {
             double length = 0.02 + 0.38 * r.nextDouble();
             String xyz = String.format(Locale.ROOT, "%.4f %.4f %.4f", 0.3 * length * (r.nextDouble() - 0.5),
@@ -97,11 +107,12 @@ public final class ChainStructureStudy {
             }
             String rpy = String.format(Locale.ROOT, "%.4f %.4f %.4f", 0.8 * (r.nextDouble() - 0.5),
                     0.8 * (r.nextDouble() - 0.5), 0.8 * (r.nextDouble() - 0.5));
-            double lower = -(1 + 2.1 * r.nextDouble());
-            double upper = 1 + 2.1 * r.nextDouble();
-            s.append(String.format(Locale.ROOT, "  <joint name=\"j%d\" type=\"revolute\"><parent link=\"l%d\"/>"
+            double lower = slides[i] ? -0.1 - 0.2 * r.nextDouble() : -(1 + 2.1 * r.nextDouble());
+            double upper = slides[i] ? 0.1 + 0.2 * r.nextDouble() : 1 + 2.1 * r.nextDouble();
+            s.append(String.format(Locale.ROOT, "  <joint name=\"j%d\" type=\"%s\"><parent link=\"l%d\"/>"
                     + "<child link=\"l%d\"/><origin xyz=\"%s\" rpy=\"%s\"/><axis xyz=\"%s\"/>"
-                    + "<limit lower=\"%.3f\" upper=\"%.3f\" effort=\"1\" velocity=\"1\"/></joint>%n", i, i, i + 1, xyz,
+                    + "<limit lower=\"%.3f\" upper=\"%.3f\" effort=\"1\" velocity=\"1\"/></joint>%n", i,
+                    slides[i] ? "prismatic" : "revolute", i, i + 1, xyz,
                     rpy, axes[r.nextInt(3)], lower, upper));
         }
         return s.append("</robot>\n").toString();

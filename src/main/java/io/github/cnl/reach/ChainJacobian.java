@@ -36,8 +36,10 @@ import java.util.Objects;
  * carried there by its own rotations, with support 0: a model of the whole chain, asked again
  * wherever it is needed, as an exact Jacobian is. It is fitted again when the count reaches the
  * next power of two, and is a function of the stored situations alone (the same once a reacher is
- * saved and read again). The local fit answers where it does not explain them. Deterministic; not
- * thread-safe; its scratch is allocated once.
+ * saved and read again). Where no chain of revolute joints explains them exactly, joints are taken
+ * to slide (prismatic: a translation along the axis) one more at a time ({@link #fitWhole}). The
+ * local fit answers where no structure explains them. Deterministic; not thread-safe; its scratch
+ * is allocated once.
  */
 final class ChainJacobian implements JacobianProvider {
 
@@ -84,6 +86,8 @@ final class ChainJacobian implements JacobianProvider {
     private final double[] axisTurn = new double[9];
     private final double[] tip = new double[3];
     private final boolean wholeChain;
+    /** Which joints the structure takes to slide: none but in the trials of {@link #fitWhole}. */
+    private final boolean[] sliding;
     private int wholeCount = -1;
     private ChainLines whole;
 
@@ -111,6 +115,7 @@ final class ChainJacobian implements JacobianProvider {
                     + samples.taskDimension());
         }
         this.n = samples.joints();
+        this.sliding = new boolean[n];
         this.affine = new SampleJacobian(samples, settings);
         this.selection = new NearestSelection(settings.neighbors());
         this.capacity = capacity;
@@ -184,27 +189,88 @@ final class ChainJacobian implements JacobianProvider {
         }
         if (m != wholeCount) {
             wholeCount = m;
-            whole = null;
-            SampleStore first = new SampleStore(n, 3);
-            for (int i = 0; i < m; i++) {
-                first.learn(samples.posture(i), samples.position(i));
-            }
-            int polished = Math.min(m, POLISHED);
-            ChainJacobian local = new ChainJacobian(first, settings, false, Math.max(settings.neighbors(), polished));
-            for (int a = 0; a < ANCHORS && whole == null; a++) {
-                double[] anchor = JointSpace.wrapped(first.posture(a));
-                if (local.fit(anchor, local.affine.at(anchor)) <= MAX_MISS) {
-                    ChainLines lines = new ChainLines(n, local.best, anchor);
-                    if (!(lines.relativeMiss(first, m) <= EXACT_MISS)) {
-                        lines = local.polish(anchor, polished);
-                    }
-                    if (lines.relativeMiss(first, m) <= WHOLE_MISS) {
-                        whole = lines;
+            whole = fitWhole(m);
+        }
+        return whole;
+    }
+
+    /**
+     * {@return the structure of the whole chain over the first m stored situations, or null if none
+     *     explains them: a chain of revolute joints first; unless that one is exact, the joints are
+     *     then taken to slide one more at a time, each time the one whose sliding best explains them
+     *     around the first situation, for as long as that improves, and a structure with sliding
+     *     joints replaces the one before if it misses by less than half as much}
+     *
+     * @param m how many of the first situations, a power of two &ge; twice the neighbours
+     */
+    private ChainLines fitWhole(int m) {
+        SampleStore first = new SampleStore(n, 3);
+        for (int i = 0; i < m; i++) {
+            first.learn(samples.posture(i), samples.position(i));
+        }
+        int polished = Math.min(m, POLISHED);
+        ChainJacobian local = new ChainJacobian(first, settings, false, Math.max(settings.neighbors(), polished));
+        ChainLines lines = local.explaining(m, polished);
+        double missed = lines == null ? Double.POSITIVE_INFINITY : lines.relativeMiss(first, m);
+        double around = local.missAroundFirst(m);
+        for (int round = 0; !(missed <= EXACT_MISS) && round < n; round++) {
+            int slide = -1;
+            for (int j = 0; j < n; j++) {
+                if (!local.sliding[j]) {
+                    local.sliding[j] = true;
+                    double trial = local.missAroundFirst(m);
+                    local.sliding[j] = false;
+                    if (trial < around) {
+                        around = trial;
+                        slide = j;
                     }
                 }
             }
+            if (slide < 0) {
+                break;
+            }
+            local.sliding[slide] = true;
+            ChainLines sliding = local.explaining(m, polished);
+            double miss = sliding == null ? Double.POSITIVE_INFINITY : sliding.relativeMiss(first, m);
+            if (miss < missed / 2) {
+                lines = sliding;
+                missed = miss;
+            }
         }
-        return whole;
+        return lines;
+    }
+
+    /**
+     * {@return the structure fitted around each of the first {@value #ANCHORS} situations in turn
+     *     (fitted again to the first {@code polished} unless it is exact) that first explains all
+     *     {@code m} within {@value #WHOLE_MISS}, or null}
+     *
+     * @param m how many of the first situations it must explain
+     * @param polished how many of them it is fitted again to
+     */
+    private ChainLines explaining(int m, int polished) {
+        for (int a = 0; a < ANCHORS; a++) {
+            double[] anchor = JointSpace.wrapped(samples.posture(a));
+            if (fit(anchor, affine.at(anchor)) <= MAX_MISS) {
+                ChainLines lines = new ChainLines(n, best, anchor, sliding);
+                if (!(lines.relativeMiss(samples, m) <= EXACT_MISS)) {
+                    lines = polish(anchor, polished);
+                }
+                if (lines.relativeMiss(samples, m) <= WHOLE_MISS) {
+                    return lines;
+                }
+            }
+        }
+        return null;
+    }
+
+    /** {@return the relative miss over the first m situations of the structure fitted around the first one, infinite if none} */
+    private double missAroundFirst(int m) {
+        double[] anchor = JointSpace.wrapped(samples.posture(0));
+        double local = fit(anchor, affine.at(anchor));
+        double miss = Double.isFinite(local) ? new ChainLines(n, best, anchor, sliding).relativeMiss(samples, m)
+                : Double.POSITIVE_INFINITY;
+        return Double.isNaN(miss) ? Double.POSITIVE_INFINITY : miss;
     }
 
     /**
@@ -227,7 +293,7 @@ final class ChainJacobian implements JacobianProvider {
         }
         System.arraycopy(best, 0, params, 0, unknowns);
         solve(count);
-        return new ChainLines(n, params, reference);
+        return new ChainLines(n, params, reference, sliding);
     }
 
     /**
@@ -282,6 +348,16 @@ final class ChainJacobian implements JacobianProvider {
             double cy = c[1][j];
             double cz = c[2][j];
             double norm = Math.sqrt(cx * cx + cy * cy + cz * cz);
+            if (sliding[j]) {
+                // a sliding joint moves the tip along its axis: the chord's column is that direction
+                params[6 * j] = norm > 0 ? cx : 1;
+                params[6 * j + 1] = norm > 0 ? cy : 0;
+                params[6 * j + 2] = norm > 0 ? cz : 0;
+                params[6 * j + 3] = 0;
+                params[6 * j + 4] = 0;
+                params[6 * j + 5] = 0;
+                continue;
+            }
             double[] u;
             double[] v;
             if (norm > 0) {
@@ -374,7 +450,7 @@ final class ChainJacobian implements JacobianProvider {
         double s = 0;
         double[] y = tip;
         for (int k = 0; k < count; k++) {
-            ChainLines.position(p, n, deltas[k], y);
+            ChainLines.position(p, n, sliding, deltas[k], y);
             for (int c = 0; c < 3; c++) {
                 double e = y[c] - targets[k][c];
                 s += weights[k] * e * e;
@@ -396,9 +472,19 @@ final class ChainJacobian implements JacobianProvider {
         points[n][2] = p[6 * n + 2];
         for (int j = n - 1; j >= 0; j--) {
             double[] w = unitAxis(p, j);
+            double[] r = rotations[j];
+            if (sliding[j]) {
+                Arrays.fill(r, 0);
+                r[0] = 1;
+                r[4] = 1;
+                r[8] = 1;
+                for (int c = 0; c < 3; c++) {
+                    points[j][c] = points[j + 1][c] + delta[j] * w[c];
+                }
+                continue;
+            }
             double c = Math.cos(delta[j]);
             double s = Math.sin(delta[j]);
-            double[] r = rotations[j];
             double t = 1 - c;
             r[0] = c + w[0] * w[0] * t;
             r[1] = w[0] * w[1] * t - w[2] * s;
@@ -435,6 +521,17 @@ final class ChainJacobian implements JacobianProvider {
             double raw2 = p[6 * j + 2];
             double length = Math.sqrt(raw0 * raw0 + raw1 * raw1 + raw2 * raw2);
             double[] w = {raw0 / length, raw1 / length, raw2 / length};
+            if (sliding[j]) {
+                // d(z + δ ŵ)/dω = δ (I - ŵŵᵀ) / |ω|; the point does not enter
+                for (int a = 0; a < 3; a++) {
+                    for (int b = 0; b < 3; b++) {
+                        local[6 * a + b] = delta[j] * ((a == b ? 1 : 0) - w[a] * w[b]) / length;
+                        local[6 * a + 3 + b] = 0;
+                    }
+                }
+                blockColumns(prefix[j], j);
+                continue;
+            }
             double c = Math.cos(delta[j]);
             double s = Math.sin(delta[j]);
             double vx = points[j + 1][0] - p[6 * j + 3];
@@ -476,19 +573,23 @@ final class ChainJacobian implements JacobianProvider {
                     local[6 * a + 3 + b] = (a == b ? 1 : 0) - r[3 * a + b];
                 }
             }
-            double[] q = prefix[j];
-            for (int a = 0; a < 3; a++) {
-                for (int col = 0; col < 6; col++) {
-                    block[a * unknowns + 6 * j + col] = q[3 * a] * local[col] + q[3 * a + 1] * local[6 + col]
-                            + q[3 * a + 2] * local[12 + col];
-                }
-            }
+            blockColumns(prefix[j], j);
         }
         // d y / d x_a = Q_n
         double[] qn = prefix[n];
         for (int a = 0; a < 3; a++) {
             for (int b = 0; b < 3; b++) {
                 block[a * unknowns + 6 * n + b] = qn[3 * a + b];
+            }
+        }
+    }
+
+    /** Writes joint j's six columns of {@link #block}: Q<sub>j</sub> times {@link #local}. */
+    private void blockColumns(double[] q, int j) {
+        for (int a = 0; a < 3; a++) {
+            for (int col = 0; col < 6; col++) {
+                block[a * unknowns + 6 * j + col] = q[3 * a] * local[col] + q[3 * a + 1] * local[6 + col]
+                        + q[3 * a + 2] * local[12 + col];
             }
         }
     }

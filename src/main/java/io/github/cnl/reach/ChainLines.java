@@ -1,18 +1,20 @@
 package io.github.cnl.reach;
 
 /**
- * The structure of a serial chain of revolute joints as {@link ChainJacobian} fits it: joint j's
- * axis line (ω<sub>j</sub>, p<sub>j</sub>) at a reference posture θ<sub>a</sub> and the tip
- * x<sub>a</sub> there, so that the tip at any posture is x(θ<sub>a</sub> + δ) =
+ * The structure of a serial chain as {@link ChainJacobian} fits it: joint j's axis line
+ * (ω<sub>j</sub>, p<sub>j</sub>) at a reference posture θ<sub>a</sub> and the tip x<sub>a</sub>
+ * there, so that the tip at any posture is x(θ<sub>a</sub> + δ) =
  * T<sub>1</sub>(δ<sub>1</sub>) ··· T<sub>n</sub>(δ<sub>n</sub>) x<sub>a</sub>, T<sub>j</sub>(δ) the
- * rotation by δ about line j (the product of exponentials with θ<sub>a</sub> as reference). The
- * parameters are flat, 6n + 3 of them: for each joint its axis ω<sub>j</sub> (any length, read as
- * its direction) and a point p<sub>j</sub> of its line, then x<sub>a</sub>. Not thread-safe (its
+ * rotation by δ about line j, or for a sliding joint the translation by δ along ω<sub>j</sub>
+ * (the product of exponentials with θ<sub>a</sub> as reference). The parameters are flat, 6n + 3
+ * of them: for each joint its axis ω<sub>j</sub> (any length, read as its direction) and a point
+ * p<sub>j</sub> of its line (unused for a sliding joint), then x<sub>a</sub>. Not thread-safe (its
  * scratch is its own).
  */
 final class ChainLines {
 
     private final int n;
+    private final boolean[] sliding;
     private final double[] params;
     private final double[] reference;
     private final double[] delta;
@@ -25,14 +27,16 @@ final class ChainLines {
      * @param n the number of joints
      * @param params the 6n + 3 parameters (copied)
      * @param reference the reference posture θ<sub>a</sub>, n angles wrapped into [−π, π) (copied)
+     * @param sliding which joints slide instead of turning, n flags (copied)
      */
-    ChainLines(int n, double[] params, double[] reference) {
+    ChainLines(int n, double[] params, double[] reference, boolean[] sliding) {
         if (params.length != 6 * n + 3 || reference.length != n) {
             throw new IllegalArgumentException("a chain of " + n + " joints has " + (6 * n + 3)
                     + " parameters and a reference of " + n + " angles, got " + params.length + " and "
                     + reference.length);
         }
         this.n = n;
+        this.sliding = sliding.clone();
         this.params = params.clone();
         this.reference = reference.clone();
         this.delta = new double[n];
@@ -45,10 +49,11 @@ final class ChainLines {
      *
      * @param p the 6n + 3 parameters
      * @param n the number of joints
-     * @param delta the n joint offsets, radians
+     * @param sliding which joints slide, n flags
+     * @param delta the n joint offsets (radians, or the task's length unit for a sliding joint)
      * @param out receives the 3 coordinates
      */
-    static void position(double[] p, int n, double[] delta, double[] out) {
+    static void position(double[] p, int n, boolean[] sliding, double[] delta, double[] out) {
         double y0 = p[6 * n];
         double y1 = p[6 * n + 1];
         double y2 = p[6 * n + 2];
@@ -60,6 +65,12 @@ final class ChainLines {
             wx /= length;
             wy /= length;
             wz /= length;
+            if (sliding[j]) {
+                y0 += delta[j] * wx;
+                y1 += delta[j] * wy;
+                y2 += delta[j] * wz;
+                continue;
+            }
             double vx = y0 - p[6 * j + 3];
             double vy = y1 - p[6 * j + 4];
             double vz = y2 - p[6 * j + 5];
@@ -99,7 +110,7 @@ final class ChainLines {
             for (int j = 0; j < n; j++) {
                 delta[j] = JointSpace.wrappedDifference(wrapped[i * n + j], reference[j]);
             }
-            position(params, n, delta, y);
+            position(params, n, sliding, delta, y);
             for (int c = 0; c < 3; c++) {
                 double e = y[c] - positions[3 * i + c];
                 double s = positions[3 * i + c] - mean[c];
@@ -114,7 +125,7 @@ final class ChainLines {
      * {@return the Jacobian of the structure's tip at a posture, 3 × n: column j is
      *     Q<sub>j</sub> (ω<sub>j</sub> × (z<sub>j</sub> − p<sub>j</sub>)), z<sub>j</sub> the point
      *     T<sub>j</sub> ··· T<sub>n</sub> x<sub>a</sub> and Q<sub>j</sub> the rotation of
-     *     T<sub>1</sub> ··· T<sub>j−1</sub>}
+     *     T<sub>1</sub> ··· T<sub>j−1</sub>; Q<sub>j</sub> ω<sub>j</sub> for a sliding joint}
      *
      * @param posture n angles in radians
      */
@@ -127,8 +138,15 @@ final class ChainLines {
         points[n][1] = params[6 * n + 1];
         points[n][2] = params[6 * n + 2];
         for (int j = n - 1; j >= 0; j--) {
-            double[] r = rotation(j, delta[j]);
+            double[] r = rotation(j, sliding[j] ? 0 : delta[j]);
             rotations[j] = r;
+            if (sliding[j]) {
+                double[] w = axis(j);
+                for (int c = 0; c < 3; c++) {
+                    points[j][c] = points[j + 1][c] + delta[j] * w[c];
+                }
+                continue;
+            }
             double vx = points[j + 1][0] - params[6 * j + 3];
             double vy = points[j + 1][1] - params[6 * j + 4];
             double vz = points[j + 1][2] - params[6 * j + 5];
@@ -146,9 +164,9 @@ final class ChainLines {
             double rx = points[j][0] - params[6 * j + 3];
             double ry = points[j][1] - params[6 * j + 4];
             double rz = points[j][2] - params[6 * j + 5];
-            double cx = w[1] * rz - w[2] * ry;
-            double cy = w[2] * rx - w[0] * rz;
-            double cz = w[0] * ry - w[1] * rx;
+            double cx = sliding[j] ? w[0] : w[1] * rz - w[2] * ry;
+            double cy = sliding[j] ? w[1] : w[2] * rx - w[0] * rz;
+            double cz = sliding[j] ? w[2] : w[0] * ry - w[1] * rx;
             for (int a = 0; a < 3; a++) {
                 jacobian[a][j] = prefix[3 * a] * cx + prefix[3 * a + 1] * cy + prefix[3 * a + 2] * cz;
             }

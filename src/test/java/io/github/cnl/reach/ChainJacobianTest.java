@@ -15,8 +15,9 @@ import org.junit.jupiter.api.Test;
 /**
  * The chain's structure fitted to stored situations: on revolute chains of the tests' own (not the
  * bundled robots) it finds the Jacobian that the local affine fit over the same neighbours misses
- * by half, at stored postures and between them; where the structure does not hold (a sliding
- * joint) it still answers, within the joint limits in the closed loop; fitted once over enough
+ * by half, at stored postures and between them, around each posture when too few situations are
+ * stored; with a sliding joint the structure slides there, and the closed loop keeps within the
+ * joint limits; fitted once over enough
  * situations it is the whole chain's, exact anywhere and answered with support 0, and a function of
  * the stored situations alone (whatever was asked before, refitted as they grow), and found
  * through millimetres of noise; the same data
@@ -92,6 +93,24 @@ class ChainJacobianTest {
     }
 
     @Test
+    void belowTwiceTheNeighbours_theStructureIsFittedAroundEachPosture_andBeatsTheAffineFit() {
+        ChainTask task = TestChains.task("offset7");
+        SampleStore store = stored(task, 120, 19);
+        ChainJacobian structured = new ChainJacobian(store, FitSettings.SAMPLES_DEFAULT);
+        SampleJacobian affine = new SampleJacobian(store, FitSettings.SAMPLES_DEFAULT);
+        double chainError = 0;
+        double affineError = 0;
+        for (int t = 0; t < 10; t++) {
+            double[] q = store.posture(t * 11);
+            LocalJacobian j = structured.at(q);
+            assertTrue(j.support() > 0, "a fit around the posture, not the whole chain's");
+            chainError += relative(j.matrix(), task.chain().jacobian(q));
+            affineError += relative(affine.at(q).matrix(), task.chain().jacobian(q));
+        }
+        assertTrue(chainError < 0.5 * affineError, "structure " + chainError + ", affine " + affineError);
+    }
+
+    @Test
     void theWholeChainsStructure_dependsOnTheStoredSituationsOnly_andIsRefittedAsTheyGrow() {
         ChainTask task = TestChains.task("offset7");
         SampleStore a = stored(task, 200, 13);
@@ -114,7 +133,7 @@ class ChainJacobianTest {
     }
 
     @Test
-    void withASlidingJoint_stillAnswers_andTheClosedLoopKeepsWithinTheLimits() {
+    void withASlidingJoint_theStructureSlidesThere_andTheClosedLoopKeepsWithinTheLimits() {
         ChainTask task = TestChains.task("slider5");
         KinematicChain chain = task.chain();
         Reacher reacher = Reacher.builder(chain.joints(), 3).jacobians(Reacher.JacobianSource.CHAIN)
@@ -124,8 +143,14 @@ class ChainJacobianTest {
             double[] q = postures.next();
             reacher.learn(q, chain.position(q));
         }
-        assertTrue(new ChainJacobian(stored(task, 800, 5), FitSettings.SAMPLES_DEFAULT)
-                .at(postures.next()).support() > 0, "a sliding joint is no revolute chain's structure");
+        ChainJacobian structured = new ChainJacobian(stored(task, 800, 5), FitSettings.SAMPLES_DEFAULT);
+        for (int t = 0; t < 10; t++) {
+            double[] q = postures.next();
+            LocalJacobian j = structured.at(q);
+            assertEquals(0, j.support(), "the structure with its third joint sliding explains the situations");
+            double e = relative(j.matrix(), chain.jacobian(q));
+            assertTrue(e < 1e-5, "relative error " + e + " at posture " + t);
+        }
         boolean[] inside = {true};
         ClosedLoop loop = reacher.closedLoop(q -> {
             inside[0] &= chain.jointLimits().contains(q);
