@@ -483,18 +483,7 @@ final class ChainJacobian implements JacobianProvider {
                 }
                 continue;
             }
-            double c = Math.cos(delta[j]);
-            double s = Math.sin(delta[j]);
-            double t = 1 - c;
-            r[0] = c + w[0] * w[0] * t;
-            r[1] = w[0] * w[1] * t - w[2] * s;
-            r[2] = w[0] * w[2] * t + w[1] * s;
-            r[3] = w[1] * w[0] * t + w[2] * s;
-            r[4] = c + w[1] * w[1] * t;
-            r[5] = w[1] * w[2] * t - w[0] * s;
-            r[6] = w[2] * w[0] * t - w[1] * s;
-            r[7] = w[2] * w[1] * t + w[0] * s;
-            r[8] = c + w[2] * w[2] * t;
+            ChainLines.rotation(w, delta[j], r);
             double vx = points[j + 1][0] - p[6 * j + 3];
             double vy = points[j + 1][1] - p[6 * j + 4];
             double vz = points[j + 1][2] - p[6 * j + 5];

@@ -20,7 +20,6 @@ final class ChainLines {
     private final double[] delta;
     private final double[][] points;
     private final double[] prefix = new double[9];
-    private final double[] rotation = new double[9];
     private final double[] next = new double[9];
 
     /**
@@ -183,11 +182,22 @@ final class ChainLines {
 
     /** {@return the rotation matrix, row-major, by {@code angle} about joint j's axis} */
     private double[] rotation(int j, double angle) {
-        double[] w = axis(j);
+        double[] r = new double[9];
+        rotation(axis(j), angle, r);
+        return r;
+    }
+
+    /**
+     * Writes the rotation matrix by an angle about a unit axis, row-major (Rodrigues' formula).
+     *
+     * @param w the unit axis
+     * @param angle radians
+     * @param r receives the 9 entries
+     */
+    static void rotation(double[] w, double angle, double[] r) {
         double c = Math.cos(angle);
         double s = Math.sin(angle);
         double t = 1 - c;
-        double[] r = rotation.clone();
         r[0] = c + w[0] * w[0] * t;
         r[1] = w[0] * w[1] * t - w[2] * s;
         r[2] = w[0] * w[2] * t + w[1] * s;
@@ -197,7 +207,6 @@ final class ChainLines {
         r[6] = w[2] * w[0] * t - w[1] * s;
         r[7] = w[2] * w[1] * t + w[0] * s;
         r[8] = c + w[2] * w[2] * t;
-        return r;
     }
 
     private double[] axis(int j) {
