@@ -1,27 +1,21 @@
 package io.github.cnl.studies;
 
-import io.github.cnl.core.SeededRandom;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.Measures;
 import io.github.cnl.reach.ClosedLoop;
-import io.github.cnl.reach.ForwardModel;
 import io.github.cnl.reach.JacobianExploitation;
 import io.github.cnl.reach.ReachResult;
-import io.github.cnl.reach.ReachSettings;
 import io.github.cnl.reach.ReachableSet;
 import io.github.cnl.reach.Reacher;
 import io.github.cnl.reach.ReacherFile;
 import io.github.cnl.reach.ReacherModel;
 import io.github.cnl.tasks.Episode;
-import io.github.cnl.tasks.VectorSource;
 import io.github.cnl.tasks.arm.ArmKinematics;
-import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.KinematicDampedLeastSquares;
 import io.github.cnl.tasks.arm.KinematicTask;
 import io.github.cnl.tasks.arm.LearnerInverseModel;
 import io.github.cnl.tasks.arm.PlanarArm;
 import io.github.cnl.tasks.arm.Point2;
-import io.github.cnl.tasks.arm.TrainingSet;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
@@ -30,9 +24,10 @@ import java.util.function.DoubleFunction;
 /**
  * The exploitation through learnt Jacobians: damped least squares on local Jacobians of a forward
  * model learnt by context agents, on the planar or the spatial arm or a robot's chain. A sweep
- * cell's episode takes the postures and goals of the paper's episode of the same seed (for
- * the planar arm {@link ComparisonEpisode#of}, for the spatial arm the streams of
- * {@link Episode}: exploration from {@code derive(seed, 1)}, goals from {@code derive(seed, 2)}),
+ * cell's episode takes the postures and goals every method of a comparison sees with the same seed
+ * ({@link AnswerData#of}: for the planar arm those of {@link ComparisonEpisode#of}, for another task
+ * the streams of {@link Episode}: exploration from {@code derive(seed, 1)}, goals from
+ * {@code derive(seed, 2)}),
  * learnt by a {@link Reacher} whose forward model is seeded from stream {@value #FORWARD_STREAM} of
  * the episode seed and whose inverse learner is the paper's with the cell's parameters (seeded as
  * the paper's learner of that episode); with {@link ArmAxes#ATTEMPTS} 0 each goal is answered by
@@ -86,7 +81,7 @@ final class JacobianSweepEpisode implements ExploitationMethod {
     @Override
     public Measures runSaving(Cell cell, long seed, Consumer<LearntModel> learnt) {
         Answered a = answer(cell, seed);
-        ReacherModel model = new ReacherModel(a.reacher, a.data.task);
+        ReacherModel model = new ReacherModel(a.reacher, a.task);
         learnt.accept(file -> ReacherFile.write(file, model));
         return a.measures;
     }
@@ -103,13 +98,13 @@ final class JacobianSweepEpisode implements ExploitationMethod {
     @Override
     public ArmPictures.Picture picture(Cell cell, long seed, DoubleFunction<String> subtitle) {
         Answered a = answer(cell, seed);
-        PlanarArm arm = (PlanarArm) a.data.arm;
+        PlanarArm arm = (PlanarArm) a.data.arm();
         List<Point2> ends = new ArrayList<>();
-        for (double[] p : a.data.postures) {
+        for (double[] p : a.data.postures()) {
             ends.add(arm.endEffector(p));
         }
         List<Point2> goals = new ArrayList<>();
-        for (double[] g : a.data.goals) {
+        for (double[] g : a.data.goals()) {
             goals.add(new Point2(g[0], g[1]));
         }
         return new ArmPictures.Picture(arm, a.reacher.inverseLearner().orElseThrow().snapshot(), ends, goals,
@@ -117,21 +112,23 @@ final class JacobianSweepEpisode implements ExploitationMethod {
     }
 
     private static Answered answer(Cell cell, long seed) {
-        Data data = cell.get(ArmAxes.TASK) == ArmTaskKind.PLANAR ? planar(cell, seed) : spatial(cell, seed);
-        ArmKinematics arm = data.arm;
-        Reacher reacher = reacher(cell, arm, ReachingInverseModel.lengthScale(cell, data.task), seed);
+        AnswerData data = AnswerData.of(cell, seed);
+        KinematicTask task = data.task() != null ? data.task() : ArmStudies.parameters(cell, seed).task();
+        ArmKinematics arm = data.arm();
+        Reacher reacher = reacher(cell, arm, ReachingInverseModel.lengthScale(cell, task), seed);
         long t0 = System.nanoTime();
-        for (double[] p : data.postures) {
+        for (double[] p : data.postures()) {
             reacher.learn(p, arm.position(p));
         }
         long t1 = System.nanoTime();
         ReachableSet reachable = ReachableSet.of(arm);
-        double[] errors = new double[data.goals.size()];
+        double[][] goals = data.goals();
+        double[] errors = new double[goals.length];
         List<double[]> postures = new ArrayList<>(errors.length);
         if (cell.get(ArmAxes.ATTEMPTS) == 0) {
             JacobianExploitation open = reacher.openLoop();
             for (int i = 0; i < errors.length; i++) {
-                double[] goal = data.goals.get(i);
+                double[] goal = goals[i];
                 double[] posture = open.solve(goal);
                 postures.add(posture);
                 errors[i] = KinematicDampedLeastSquares.distance(goal, arm.position(posture)) / reachable.diameter();
@@ -139,18 +136,19 @@ final class JacobianSweepEpisode implements ExploitationMethod {
         } else {
             ClosedLoop loop = reacher.closedLoop(arm::position, reachable);
             for (int i = 0; i < errors.length; i++) {
-                ReachResult result = loop.reach(data.goals.get(i));
+                ReachResult result = loop.reach(goals[i]);
                 postures.add(result.posture());
                 errors[i] = result.finalError();
             }
         }
         long t2 = System.nanoTime();
-        return new Answered(data, reacher, postures, ArmStudies.measures(errors, ArmStudies.metresPerShare(data.task),
+        return new Answered(data, task, reacher, postures, ArmStudies.measures(errors, data.metresPerShare(),
                 reacher.inverseLearner().orElseThrow().statistics(), (t1 - t0) * 1e-9, (t2 - t1) * 1e-9));
     }
 
-    /** A cell's episode answered: its data, its reacher, the postures answered and the measures. */
-    private record Answered(Data data, Reacher reacher, List<double[]> postures, Measures measures) {
+    /** A cell's episode answered: its data, its task, its reacher, the postures answered and the measures. */
+    private record Answered(AnswerData data, KinematicTask task, Reacher reacher, List<double[]> postures,
+            Measures measures) {
     }
 
     /**
@@ -176,39 +174,5 @@ final class JacobianSweepEpisode implements ExploitationMethod {
                         .build());
         arm.limits().ifPresent(b::limits);
         return b.build();
-    }
-
-    private static Data planar(Cell cell, long seed) {
-        ComparisonEpisode episode = ComparisonEpisode.of(cell, seed);
-        TrainingSet training = episode.training();
-        List<double[]> postures = new ArrayList<>(training.size());
-        for (int i = 0; i < training.size(); i++) {
-            postures.add(training.posture(i));
-        }
-        List<double[]> goals = new ArrayList<>(episode.goals().size());
-        for (Point2 g : episode.goals()) {
-            goals.add(new double[] {g.x(), g.y()});
-        }
-        return new Data(ArmStudies.parameters(cell, seed).task(), episode.arm(), postures, goals);
-    }
-
-    private static Data spatial(Cell cell, long seed) {
-        KinematicTask task = ArmStudies.kinematicTask(cell);
-        VectorSource exploration = task.exploration(new SeededRandom(SeededRandom.derive(seed,
-                Episode.EXPLORATION_STREAM)));
-        VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, Episode.GOAL_STREAM)));
-        List<double[]> postures = new ArrayList<>();
-        for (int i = 0; i < cell.get(ArmAxes.TRAIN); i++) {
-            postures.add(exploration.next());
-        }
-        List<double[]> goals = new ArrayList<>();
-        for (int i = 0; i < cell.get(ArmAxes.EXPLOIT); i++) {
-            goals.add(goalSource.next());
-        }
-        return new Data(task, task.arm(), postures, goals);
-    }
-
-    /** The task, its arm, the training postures and the goals of one episode. */
-    private record Data(KinematicTask task, ArmKinematics arm, List<double[]> postures, List<double[]> goals) {
     }
 }
