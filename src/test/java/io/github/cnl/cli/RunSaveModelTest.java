@@ -92,4 +92,16 @@ class RunSaveModelTest {
         assertTrue(err.toString().contains("--save-model"), err.toString());
         assertEquals(1, err.toString().strip().lines().count(), err.toString());
     }
+
+    @Test
+    void run_saveModel_ofARobotsPaperLearner_isAUsageErrorBeforeAnyEpisode(@TempDir Path dir) {
+        StringWriter err = new StringWriter();
+        Path models = dir.resolve("models");
+        int code = execute(new StringWriter(), err, "run", "--task", "urdf", "--urdf", "ur5e", "--train", "50",
+                "--exploit", "5", "--episodes", "1", "--save-model", models.toString());
+        assertEquals(2, code, err.toString());
+        assertTrue(err.toString().contains("--save-model with --task urdf saves the reacher of --exploitation"
+                + " jacobian"), err.toString());
+        assertFalse(Files.exists(models));
+    }
 }
