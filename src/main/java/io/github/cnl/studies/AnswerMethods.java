@@ -46,7 +46,7 @@ public final class AnswerMethods {
     /** The sweep's exploitation through learnt Jacobians, open loop or closed loop by {@link ArmAxes#ATTEMPTS}. */
     public static final ExploitationMethod JACOBIAN_EXPLOITATION = new JacobianSweepEpisode();
     /** The authors' original implementation's exploitation, planar arm only. */
-    public static final ExploitationMethod ORIGINAL_EXPLOITATION = new OriginalSweepEpisode();
+    public static final ExploitationMethod ORIGINAL_EXPLOITATION = new OriginalExploitation();
 
     private static final AnswerMethods BUILT_IN = builder().register(NEAREST_NEIGHBOUR)
             .register(DAMPED_LEAST_SQUARES).register(LEARNER_WITHOUT_COOPERATION).register(LEARNER_BEST_NEIGHBORHOOD)

@@ -70,7 +70,7 @@ public final class LearningEpisode {
      */
     static EpisodeRun runDetailed(Episode episode, EpisodeParameters parameters) {
         EpisodeTrace trace = episode.trace();
-        ArmTask task = parameters.task();
+        ArmTask task = (ArmTask) episode.task();
         PlanarArm arm = PlanarArm.equalSegments(parameters.joints(), parameters.armLength());
         List<Point2> endPoints = new ArrayList<>(parameters.trainingCycles());
         for (double[] posture : trace.samples()) {

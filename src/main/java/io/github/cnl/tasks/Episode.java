@@ -11,7 +11,8 @@ import java.util.Objects;
  * One learning episode of any task: a learner configuration, a task, a protocol and a seed.
  * {@link #run()} trains a {@link TaskLearner} on {@code protocol.learningCycles()} samples of the
  * task's exploration, then asks it for {@code protocol.exploitationCycles()} goals of the task's
- * goal sampling, each answered once (open loop) and scored by {@link LearningTask#error}.
+ * goal sampling, each answered once (open loop, {@link LearningTask#answer}) and scored by
+ * {@link LearningTask#error}.
  *
  * <p>Every random stream derives from the seed s: the exploration draws from
  * {@code new SeededRandom(SeededRandom.derive(s, 1))}, the goals from {@code derive(s, 2)}, and the
@@ -133,7 +134,7 @@ public record Episode(LearnerConfig learner, LearningTask task, Protocol protoco
         long exploitStart = System.nanoTime();
         for (int cycle = 0; cycle < count; cycle++) {
             double[] goal = goalSource.next();
-            Answer answer = taskLearner.answer(task.query(goal));
+            Answer answer = task.answer(taskLearner, task.query(goal));
             errors[cycle] = task.error(goal, answer);
             if (detailed) {
                 goals.add(goal);

@@ -86,6 +86,19 @@ public interface LearningTask {
     Query query(double[] goal);
 
     /**
+     * {@return how a learner answers a query of this task: {@link TaskLearner#answer}, its own
+     *     answer, by default}
+     *
+     * @param learner a learner trained on the task
+     * @param query a query of this task ({@link #query})
+     * @throws IllegalArgumentException if the query does not fit the learner
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    default Answer answer(TaskLearner learner, Query query) {
+        return learner.answer(query);
+    }
+
+    /**
      * Scores an answer: how far it falls from the goal, in the task's own normalisation (for an
      * arm, the distance from the goal to where the answered posture puts the end effector, divided
      * by the diameter of the reachable zone).

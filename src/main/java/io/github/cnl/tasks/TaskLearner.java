@@ -93,6 +93,21 @@ public final class TaskLearner {
     }
 
     /**
+     * {@return the completed perceptions and the m predicted outputs of the context that the
+     *     authors' original implementation chooses ({@link ContextLearner#exploitAsOriginal}: the
+     *     perceptions not given keep the stale values of the last situation learnt)}
+     *
+     * @param query the perceptions given
+     * @throws IllegalArgumentException if an index of the query is not a perception
+     * @throws IllegalStateException if nothing was learnt yet
+     */
+    public Answer answerAsOriginal(Query query) {
+        Objects.requireNonNull(query, "query");
+        Exploitation e = learner.exploitAsOriginal(query.givenIndices(), query.givenValues());
+        return new Answer(e.perceptions(), e.predictions());
+    }
+
+    /**
      * {@return the m predicted outputs}
      *
      * @param perceptions n finite values (not modified)

@@ -7,9 +7,12 @@ import io.github.cnl.tasks.DescriptionReader;
 import io.github.cnl.tasks.LearningTask;
 import io.github.cnl.tasks.Query;
 import io.github.cnl.tasks.TaskDescription;
+import io.github.cnl.tasks.TaskLearner;
 import io.github.cnl.tasks.VectorSource;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.random.RandomGenerator;
 
@@ -31,7 +34,8 @@ import java.util.random.RandomGenerator;
  * <p>Description keys: {@code task} ({@code planar} or {@code spatial}), {@code joints},
  * {@code armLength} (default 50), {@code angleUnit} ({@code centiradian}, the default, or
  * {@code radian}), and for the planar arm {@code goals} ({@code area}, the default, or
- * {@code radius}).
+ * {@code radius}) and {@code answerRule} ({@code original} for {@link AnswerRule#ORIGINAL}; absent
+ * for the paper's rule, the default).
  */
 public final class ArmTask implements KinematicTask {
 
@@ -50,18 +54,26 @@ public final class ArmTask implements KinematicTask {
     public static final double MIN_ARM_LENGTH = 1 / MAX_ARM_LENGTH;
 
     private static final String[] AXES = {"x", "y", "z"};
+    private static final String ANSWER_RULE = "answerRule";
 
     private final ArmKinematics arm;
     private final ReachableRegion reach;
     private final AngleUnit unit;
     private final TaskDescription description;
+    private final AnswerRule rule;
     private final int[] goalIndices;
 
     private ArmTask(ArmKinematics arm, ReachableRegion reach, AngleUnit unit, TaskDescription description) {
+        this(arm, reach, unit, description, AnswerRule.PAPER);
+    }
+
+    private ArmTask(ArmKinematics arm, ReachableRegion reach, AngleUnit unit, TaskDescription description,
+            AnswerRule rule) {
         this.arm = arm;
         this.reach = reach;
         this.unit = unit;
         this.description = description;
+        this.rule = rule;
         this.goalIndices = new int[arm.taskDimension()];
         for (int i = 0; i < goalIndices.length; i++) {
             goalIndices[i] = i;
@@ -101,6 +113,38 @@ public final class ArmTask implements KinematicTask {
      */
     public static ArmTask planar(int joints) {
         return planar(joints, PlanarArm.DEFAULT_TOTAL_LENGTH, AngleUnit.CENTIRADIAN, GoalSampling.AREA);
+    }
+
+    /**
+     * {@return this planar task answered by a rule: its learner's answers ({@link #answer}) and the
+     *     postures they stand for ({@link #posture}) follow the rule; this task itself for the paper's
+     *     rule}
+     *
+     * @param rule how a learner answers a goal
+     * @throws IllegalArgumentException if the rule is the original implementation's and the task is
+     *     not a planar arm's (that rule is the planar arm's only)
+     */
+    public ArmTask withAnswerRule(AnswerRule rule) {
+        Objects.requireNonNull(rule, "rule");
+        if (rule == this.rule) {
+            return this;
+        }
+        if (!PLANAR.equals(description.task())) {
+            throw new IllegalArgumentException("the original implementation's answer rule is the planar arm's only,"
+                    + " got task=" + description.task());
+        }
+        Map<String, String> entries = new LinkedHashMap<>(description.entries());
+        if (rule == AnswerRule.PAPER) {
+            entries.remove(ANSWER_RULE);
+        } else {
+            entries.put(ANSWER_RULE, DescriptionReader.name(rule));
+        }
+        return new ArmTask(arm, reach, unit, new TaskDescription(entries), rule);
+    }
+
+    /** {@return how its learner answers a goal: the paper's rule unless {@link #withAnswerRule} said otherwise} */
+    public AnswerRule answerRule() {
+        return rule;
     }
 
     /**
@@ -149,8 +193,9 @@ public final class ArmTask implements KinematicTask {
             double length = r.positive("armLength", PlanarArm.DEFAULT_TOTAL_LENGTH);
             AngleUnit unit = r.choice("angleUnit", AngleUnit.class, AngleUnit.CENTIRADIAN);
             GoalSampling goals = r.choice("goals", GoalSampling.class, GoalSampling.AREA);
+            AnswerRule rule = r.choice(ANSWER_RULE, AnswerRule.class, AnswerRule.PAPER);
             r.finish();
-            task = planar(joints, length, unit, goals);
+            task = planar(joints, length, unit, goals).withAnswerRule(rule);
         } else if (SPATIAL.equals(kind)) {
             int joints = r.integer("joints", SpatialReach.MIN_JOINTS, SpatialReach.MAX_JOINTS);
             double length = r.positive("armLength", SpatialArm.DEFAULT_TOTAL_LENGTH);
@@ -306,6 +351,15 @@ public final class ArmTask implements KinematicTask {
         return new Query(goalIndices, goal);
     }
 
+    /**
+     * {@return the learner's answer by the task's rule: its own ({@link TaskLearner#answer}) by the
+     *     paper's, {@link TaskLearner#answerAsOriginal} by the original implementation's}
+     */
+    @Override
+    public Answer answer(TaskLearner learner, Query query) {
+        return rule == AnswerRule.ORIGINAL ? learner.answerAsOriginal(query) : learner.answer(query);
+    }
+
     @Override
     public double error(double[] goal, Answer answer) {
         checkGoal(goal);
@@ -314,7 +368,9 @@ public final class ArmTask implements KinematicTask {
 
     /**
      * The posture an answer stands for: θ<sub>1</sub>..θ<sub>n−1</sub> from its completed
-     * perceptions d..d+n−2 and θ<sub>n</sub> from its output, converted to radians (not wrapped).
+     * perceptions d..d+n−2 and θ<sub>n</sub> from its output, converted to radians (not wrapped);
+     * by the original implementation's rule, a θ<sub>n</sub> outside [−π, π) is decoded to π, as
+     * the original decodes it.
      *
      * @param answer the learner's answer to a query of this task
      * @return a new array of the joint angles θ<sub>1</sub>..θ<sub>n</sub>, in radians
@@ -346,6 +402,9 @@ public final class ArmTask implements KinematicTask {
             throw new IllegalArgumentException("answer output 0 must be finite, got " + o[0]);
         }
         posture[n - 1] = unit.toRadians(o[0]);
+        if (rule == AnswerRule.ORIGINAL) {
+            posture[n - 1] = InverseKinematicsTask.originalAngle(posture[n - 1]);
+        }
         return posture;
     }
 

@@ -129,6 +129,26 @@ class ArmTaskTest {
     }
 
     @Test
+    void theOriginalRule_decodesALastAngleOutOfRangeToPi_isDescribed_andIsThePlanarArmsOnly() {
+        ArmTask paper = ArmTask.planar(3);
+        assertEquals(paper, paper.withAnswerRule(AnswerRule.PAPER));
+        ArmTask original = paper.withAnswerRule(AnswerRule.ORIGINAL);
+        assertEquals(AnswerRule.ORIGINAL, original.answerRule());
+        assertEquals("original", original.description().get("answerRule"));
+        assertFalse(original.equals(paper), "another rule, another task");
+        assertEquals(original, ArmTask.fromDescription(original.description()));
+        assertEquals(paper, original.withAnswerRule(AnswerRule.PAPER));
+        Answer outside = new Answer(new double[] {1, 2, 10, 20}, new double[] {400});
+        assertEquals(4.0, paper.posture(outside)[2], 1e-12, "the paper's rule reads the angle as it is");
+        assertEquals(Math.PI, original.posture(outside)[2], "the original decodes it to pi");
+        Answer inside = new Answer(new double[] {1, 2, 10, 20}, new double[] {30});
+        assertArrayEquals(paper.posture(inside), original.posture(inside));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> ArmTask.spatial(4).withAnswerRule(AnswerRule.ORIGINAL));
+        assertTrue(e.getMessage().contains("planar arm's only"), e.getMessage());
+    }
+
+    @Test
     void descriptions_rebuildEqualTasks() {
         ArmTask planar = ArmTask.planar(6, 50, AngleUnit.CENTIRADIAN, GoalSampling.RADIUS);
         assertEquals("task=planar, joints=6, armLength=50, angleUnit=centiradian, goals=radius",
