@@ -115,6 +115,9 @@ public final class CnlCommand implements Callable<Integer> {
             if (sub instanceof AxisOptions.Command command) {
                 AxisOptions.add(spec, command);
             }
+            if (sub instanceof DemoCommand demo) {
+                demo.describeExploitations(spec);
+            }
             cl.addSubcommand(new CommandLine(spec));
         }
         cl.setCaseInsensitiveEnumValuesAllowed(true);

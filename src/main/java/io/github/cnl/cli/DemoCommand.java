@@ -18,6 +18,7 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Model.OptionSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
@@ -46,9 +47,8 @@ public final class DemoCommand implements Callable<Integer> {
             description = "planar (the paper's arm, 3 joints) or spatial (the 3-D arm, 4 joints) (default: planar).")
     String task = "planar";
 
-    @Option(names = "--exploitation", paramLabel = "VALUE",
-            description = "paper (the paper's exploitation), jacobian (through learnt Jacobians) or"
-                    + " original (the authors' implementation's exploitation, planar arm) (default: paper).")
+    /** Described by the registry's exploitations ({@link #describeExploitations}). */
+    @Option(names = "--exploitation", paramLabel = "VALUE", description = "How goals are answered.")
     String exploitation = "paper";
 
     @Option(names = "--attempts", paramLabel = "VALUE",
@@ -71,6 +71,19 @@ public final class DemoCommand implements Callable<Integer> {
     public DemoCommand(AnswerMethods methods, Optional<FigureWriter> figures) {
         this.methods = Objects.requireNonNull(methods, "methods");
         this.figures = Objects.requireNonNull(figures, "figures");
+    }
+
+    /**
+     * Describes {@code --exploitation} by the registry's exploitations, as {@code sweep} does: their
+     * names and what each does, the first registered being the default.
+     *
+     * @param spec the demo's command specification, made from this instance
+     */
+    void describeExploitations(CommandSpec spec) {
+        OptionSpec option = spec.findOption("--exploitation");
+        spec.remove(option);
+        spec.addOption(option.toBuilder().description(methods.exploitationAxis().description() + " (default: "
+                + methods.exploitationAxis().format(methods.exploitationAxis().defaultValue()) + ").").build());
     }
 
     /** {@return the demo's plan: 3 joints, k_N 0 and 8, ρ 0.03, 3 episodes per cell, seed 0} */
