@@ -6,19 +6,17 @@ import io.github.cnl.tasks.Episode;
 import io.github.cnl.tasks.EpisodeOutcome;
 import io.github.cnl.tasks.EpisodeTrace;
 import io.github.cnl.tasks.Protocol;
-import io.github.cnl.tasks.arm.AnswerRule;
+import io.github.cnl.tasks.arm.AngleUnit;
+import io.github.cnl.tasks.arm.ArmTask;
 import io.github.cnl.tasks.arm.KinematicTask;
-import io.github.cnl.tasks.arm.LearnerInverseModel;
-import io.github.cnl.tasks.arm.PlanarArm;
 import java.util.List;
 import java.util.Objects;
 
 /**
  * The context learner, open loop: without cooperation (k_N = 0) or with the best k_N of the arm
- * ({@link ArmAxes#BEST_NEIGHBORHOOD}). On the planar arm a {@link LearnerInverseModel} answering by the
- * rule of the cell's exploitation ({@link ExploitationMethod#learnerRule()}: the paper's or the
- * original's); on another arm the
- * task-generic {@link Episode} of the same postures and goals (the paper's rule).
+ * ({@link ArmAxes#BEST_NEIGHBORHOOD}), run as the task-generic {@link Episode} of the episode data's
+ * postures and goals, on every arm; on the planar arm it answers by the rule of the cell's
+ * exploitation ({@link ExploitationMethod#learnerRule()}: the paper's or the original's).
  */
 final class LearnerMethod implements AnswerMethod {
 
@@ -58,34 +56,33 @@ final class LearnerMethod implements AnswerMethod {
 
     @Override
     public AnsweredGoals evaluate(Cell cell, AnswerData data) {
-        if (data.planar() != null) {
-            return data.planar().answer(model(cell, data.planar().arm(), data.seed()));
-        }
-        KinematicTask task = data.task();
         int goals = cell.get(ArmAxes.EXPLOIT);
-        EpisodeTrace trace = new Episode(learnerConfig(cell, task, neighborhood(cell, task.arm().joints())),
-                task, new Protocol(cell.get(ArmAxes.TRAIN), goals, 1), data.seed()).trace();
+        EpisodeTrace trace = episode(cell, data).trace();
         EpisodeOutcome o = trace.outcome();
         return new AnsweredGoals(trace.errors(), o.learningSeconds(), o.exploitationSeconds() * 1e3 / goals);
     }
 
     /**
-     * {@return the planar arm's untrained learner of this method, answering by the cell's exploitation's rule}
+     * {@return the task-generic episode of this method on the episode data: the cell's learner with
+     *     this method's k_N, the data's task (for the planar arm its task answered by the rule of the
+     *     cell's exploitation, {@link ExploitationMethod#learnerRule()}: the paper's or the
+     *     original's), the data's counts and seed, so that it learns and answers the data's postures
+     *     and goals}
      *
      * @param cell the comparison's cell
-     * @param arm the planar arm
-     * @param episodeSeed the episode's seed (the learner takes {@link LearnerInverseModel#learnerSeed})
+     * @param data the episode data
      */
-    LearnerInverseModel model(Cell cell, PlanarArm arm, long episodeSeed) {
-        AnswerRule rule = AnswerMethods.exploitationOf(cell).learnerRule().orElseThrow();
-        return new LearnerInverseModel(name, arm, new LearnerInverseModel.Parameters(cell.get(ArmAxes.PRECISION),
-                neighborhood(cell, arm.joints()), cell.get(ArmAxes.ERROR_MARGIN), cell.get(ArmAxes.ENDOGENOUS_WEIGHT),
-                LearnerInverseModel.learnerSeed(episodeSeed)), rule, config -> ArmStudies.withOptions(config, cell));
+    Episode episode(Cell cell, AnswerData data) {
+        KinematicTask task = data.planar() != null ? ArmTask.planar(data.planar().arm().joints(),
+                cell.get(ArmAxes.ARM_LENGTH), AngleUnit.CENTIRADIAN, cell.get(ArmAxes.GOALS))
+                .withAnswerRule(AnswerMethods.exploitationOf(cell).learnerRule().orElseThrow()) : data.task();
+        return new Episode(learnerConfig(cell, task, neighborhood(cell, task.arm().joints())), task,
+                new Protocol(cell.get(ArmAxes.TRAIN), cell.get(ArmAxes.EXPLOIT), 1), data.seed());
     }
 
     /**
      * @param cell a cell with the learner's values
-     * @param task the task, not the planar arm's
+     * @param task the task
      * @param neighborhood the learner's k_N
      * @return the learner's configuration (its seed is set by {@link Episode})
      */

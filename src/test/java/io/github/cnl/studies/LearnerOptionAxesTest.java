@@ -88,10 +88,9 @@ class LearnerOptionAxesTest {
                 .value(ArmAxes.METHOD, AnswerMethods.LEARNER_WITHOUT_COOPERATION)
                 .value(ArmAxes.UPDATE_WEIGHTING, UpdateWeighting.ROW_WEIGHTS).value(ArmAxes.NEIGHBORHOOD_CAP, 7)
                 .build().cells().get(0);
-        var model = ((LearnerMethod) c.get(ArmAxes.METHOD)).model(c,
-                io.github.cnl.tasks.arm.PlanarArm.equalSegments(2, 50), 3);
-        assertEquals(UpdateWeighting.ROW_WEIGHTS, model.config().updateWeighting());
-        assertEquals(7, model.config().neighborhoodCap());
+        var episode = ((LearnerMethod) c.get(ArmAxes.METHOD)).episode(c, AnswerData.of(c, 3));
+        assertEquals(UpdateWeighting.ROW_WEIGHTS, episode.learner().updateWeighting());
+        assertEquals(7, episode.learner().neighborhoodCap());
     }
 
     @Test
