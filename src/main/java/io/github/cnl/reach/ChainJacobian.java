@@ -3,6 +3,7 @@ package io.github.cnl.reach;
 import io.github.cnl.core.model.Cholesky;
 import java.util.Arrays;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * A provider that fits the structure of a serial chain of revolute joints to the stored situations
@@ -171,6 +172,14 @@ final class ChainJacobian implements JacobianProvider {
             jacobian[2][j] = w[0] * ry - w[1] * rx;
         }
         return new LocalJacobian(jacobian, Math.max(MIN_SUPPORT, chord.support() * miss));
+    }
+
+    /** {@return the whole chain's structure's tip at the posture, where it explains the stored situations ({@link #wholeChain()})} */
+    @Override
+    public Optional<double[]> position(double[] posture) {
+        Vectors.check(posture, n, "posture");
+        ChainLines lines = wholeChain();
+        return lines == null ? Optional.empty() : Optional.of(lines.position(posture));
     }
 
     /**

@@ -86,6 +86,20 @@ final class ChainLines {
     }
 
     /**
+     * {@return the tip the structure predicts at a posture}
+     *
+     * @param posture n angles in radians (and lengths for sliding joints)
+     */
+    double[] position(double[] posture) {
+        for (int j = 0; j < n; j++) {
+            delta[j] = JointSpace.wrappedDifference(posture[j], reference[j]);
+        }
+        double[] y = new double[3];
+        position(params, n, sliding, delta, y);
+        return y;
+    }
+
+    /**
      * {@return the relative miss of the structure over the first {@code count} stored situations:
      *     the RMS distance from each observed position to the predicted one, over the RMS distance
      *     of the observed positions from their mean; infinite if they do not spread}

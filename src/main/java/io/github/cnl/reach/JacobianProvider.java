@@ -1,5 +1,7 @@
 package io.github.cnl.reach;
 
+import java.util.Optional;
+
 /**
  * Where the reaching methods get the Jacobian of the forward model θ → x from: the exact one of
  * the arm ({@link ExactJacobian}, for tests), a local fit over the stored situations
@@ -23,4 +25,16 @@ public interface JacobianProvider {
      * @throws IllegalStateException if the provider has no data yet
      */
     LocalJacobian at(double[] posture);
+
+    /**
+     * {@return where its model puts the end effector at a posture, if it holds a model of the whole
+     *     joint space (its Jacobians then have support 0); empty by default}
+     *
+     * @param posture n finite joint angles in radians (not modified)
+     * @throws IllegalArgumentException if the posture is malformed
+     * @throws IllegalStateException if the provider has no data yet
+     */
+    default Optional<double[]> position(double[] posture) {
+        return Optional.empty();
+    }
 }

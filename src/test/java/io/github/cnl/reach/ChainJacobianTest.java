@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
  * joint limits; fitted once over enough
  * situations it is the whole chain's, exact anywhere and answered with support 0, and a function of
  * the stored situations alone (whatever was asked before, refitted as they grow), and found
- * through millimetres of noise; the same data
+ * through millimetres of noise, and the open loop solves on it as on an exact model; the same data
  * give the same answer; a task of other than 3 coordinates is refused.
  */
 class ChainJacobianTest {
@@ -108,6 +108,34 @@ class ChainJacobianTest {
             affineError += relative(affine.at(q).matrix(), task.chain().jacobian(q));
         }
         assertTrue(chainError < 0.5 * affineError, "structure " + chainError + ", affine " + affineError);
+    }
+
+    @Test
+    void withTheWholeChainsStructure_theOpenLoopSolvesOnTheModel_toWithinAMicrometre() {
+        ChainTask task = TestChains.task("offset7");
+        KinematicChain chain = task.chain();
+        Reacher chained = Reacher.builder(chain.joints(), 3).jacobians(Reacher.JacobianSource.CHAIN)
+                .limits(chain.jointLimits()).build();
+        Reacher local = Reacher.builder(chain.joints(), 3).jacobians(Reacher.JacobianSource.SAMPLES)
+                .limits(chain.jointLimits()).build();
+        VectorSource postures = task.exploration(new SeededRandom(20));
+        for (int i = 0; i < 1000; i++) {
+            double[] q = postures.next();
+            chained.learn(q, chain.position(q));
+            local.learn(q, chain.position(q));
+        }
+        VectorSource goals = task.goals(new SeededRandom(21));
+        int solved = 0;
+        int solvedLocally = 0;
+        for (int g = 0; g < 20; g++) {
+            double[] goal = goals.next();
+            double[] q = chained.openLoop().solve(goal);
+            assertTrue(chain.jointLimits().contains(q), "within the limits");
+            solved += Vectors.distance(goal, chain.position(q)) < 1e-6 ? 1 : 0;
+            solvedLocally += Vectors.distance(goal, chain.position(local.openLoop().solve(goal))) < 1e-6 ? 1 : 0;
+        }
+        assertTrue(solved >= 18, solved + " of 20 goals within a micrometre");
+        assertEquals(0, solvedLocally, "one step on a local fit does not get there");
     }
 
     @Test
