@@ -36,7 +36,9 @@ import java.util.Locale;
  * {@code -Drobots.names=iiwa14,panda,ur5e -Drobots.parts=fk,dls,loop -Drobots.postures=3000
  * -Drobots.goals=1000 -Drobots.loopGoals=200 -Drobots.seed=0 -Drobots.provider=chain|samples|contexts
  * -Drobots.damping=0.1 -Drobots.errorScale=2.5 -Drobots.candidates=3 (lists of dampings and error scales are swept) -Drobots.margin=0.01 -Drobots.seconds=60} (the closed
- * loop stops at the first goal past that many seconds per robot).
+ * loop stops at the first goal past that many seconds per robot) {@code -Drobots.noise=0} (Gaussian
+ * noise, metres, on every observed position, babbled or executed: the true errors of the open loop
+ * and of the closed loop's final posture are then printed too).
  */
 public final class RobotReachBenchmark {
 
@@ -161,16 +163,18 @@ public final class RobotReachBenchmark {
         }
         Reacher reacher = b.build();
         double[][][] data = babble(task, count, seed);
+        double noise = Double.parseDouble(System.getProperty("robots.noise", "0"));
+        java.util.Random sensor = new java.util.Random(SeededRandom.derive(seed, 9));
         long l0 = System.nanoTime();
         for (int i = 0; i < count; i++) {
-            reacher.learn(data[0][i], data[1][i]);
+            reacher.learn(data[0][i], observed(data[1][i], noise, sensor));
         }
         long l1 = System.nanoTime();
         JointLimits limits = chain.jointLimits();
         boolean[] inside = {true};
         ClosedLoop loop = reacher.closedLoop(q -> {
             inside[0] &= limits.contains(q);
-            return chain.position(q);
+            return observed(chain.position(q), noise, sensor);
         }, new ReachableShell(3, 0, chain.totalLength()));
         VectorSource openGoals = task.goals(new SeededRandom(SeededRandom.derive(seed, 3)));
         double[][] open = new double[goals][];
@@ -193,14 +197,21 @@ public final class RobotReachBenchmark {
         VectorSource goalSource = task.goals(new SeededRandom(SeededRandom.derive(seed, 2)));
         int[] ks = {1, 2, 3, 5, 10, 20};
         double[][] after = new double[ks.length][goals];
+        double[] trueFinal = new double[goals];
+        double[] trueOpen = new double[goals];
         int done = 0;
         long t0 = System.nanoTime();
         for (int g = 0; g < goals && (System.nanoTime() - t0) / 1e9 < seconds; g++) {
-            ReachResult r = loop.reach(goalSource.next());
+            double[] goal = goalSource.next();
+            if (noise > 0) {
+                trueOpen[g] = distance(goal, chain.position(reacher.openLoop().solve(goal)));
+            }
+            ReachResult r = loop.reach(goal);
             double[] e = r.errors();
             for (int k = 0; k < ks.length; k++) {
                 after[k][g] = e[ks[k] - 1] * diameter;
             }
+            trueFinal[g] = distance(goal, chain.position(r.posture()));
             done++;
         }
         long t1 = System.nanoTime();
@@ -217,6 +228,32 @@ public final class RobotReachBenchmark {
                 chain.robot(), provider, settings.damping(), settings.errorScale(), settings.candidates(), count, done, s,
                 (l1 - l0) / 1e9, (f1 - f0) / 1e6, (o1 - o0) / 1e6 / (3.0 * goals), Double.isFinite(openSink) ? "ok" : "-",
                 (t1 - t0) / 1e6 / done, inside[0]);
+        if (noise > 0) {
+            SolveRates open1 = SolveRates.of(java.util.Arrays.copyOf(trueOpen, done));
+            SolveRates last = SolveRates.of(java.util.Arrays.copyOf(trueFinal, done));
+            System.out.printf(Locale.ROOT, "%s: with %.1e m of noise on every observed position, the true errors:"
+                    + " open loop %.1f %% / %.1f %% within 1 mm / 5 mm (median %.1e m), the closed loop's best"
+                    + " observed posture after 20 executions %.1f %% / %.1f %% (median %.1e m)%n", chain.robot(), noise,
+                    100 * open1.solved1mm(), 100 * open1.solved5mm(), open1.medianErrorM(), 100 * last.solved1mm(),
+                    100 * last.solved5mm(), last.medianErrorM());
+        }
+    }
+
+    private static double[] observed(double[] position, double noise, java.util.Random sensor) {
+        if (noise > 0) {
+            for (int c = 0; c < position.length; c++) {
+                position[c] += noise * sensor.nextGaussian();
+            }
+        }
+        return position;
+    }
+
+    private static double distance(double[] a, double[] b) {
+        double s = 0;
+        for (int c = 0; c < a.length; c++) {
+            s += (a[c] - b[c]) * (a[c] - b[c]);
+        }
+        return Math.sqrt(s);
     }
 
     private static double share(double[] errors, double within) {
