@@ -44,7 +44,7 @@ public final class AnswerMethods {
     /** The paper's exploitation, the sweep's default: the task-generic episode of the cell. */
     public static final ExploitationMethod PAPER_EXPLOITATION = new PaperExploitation();
     /** The sweep's exploitation through learnt Jacobians, open loop or closed loop by {@link ArmAxes#ATTEMPTS}. */
-    public static final ExploitationMethod JACOBIAN_EXPLOITATION = new JacobianSweepEpisode();
+    public static final ExploitationMethod JACOBIAN_EXPLOITATION = new LearntJacobianExploitation();
     /** The authors' original implementation's exploitation, planar arm only. */
     public static final ExploitationMethod ORIGINAL_EXPLOITATION = new OriginalExploitation();
 

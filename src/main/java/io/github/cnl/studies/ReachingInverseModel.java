@@ -17,7 +17,7 @@ import java.util.Objects;
 
 /**
  * A comparison's method that reaches through learnt Jacobians ({@link Reacher}): the forward model's
- * learner seeded from stream {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed;
+ * learner seeded from stream {@value LearntJacobianExploitation#FORWARD_STREAM} of the episode seed;
  * with 0 attempts it answers by the open loop and executes nothing, with A &ge; 1 it runs the closed
  * loop (each execution learnt) and answers the best executed posture. Not thread-safe.
  */
@@ -62,7 +62,7 @@ final class ReachingInverseModel implements InverseModel {
      * @param cell the comparison's cell: its {@link ArmAxes#UPDATE_WEIGHTING} and
      *     {@link ArmAxes#NEIGHBORHOOD_CAP} are the forward model's learner's
      * @return a reacher whose forward model is seeded from stream
-     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, with the default
+     *     {@value LearntJacobianExploitation#FORWARD_STREAM} of the episode seed, with the default
      *     reach settings and max(1, attempts) attempts
      */
     static Reacher reacher(ArmKinematics arm, double lengthScale, int attempts, long episodeSeed, Cell cell) {
@@ -105,7 +105,7 @@ final class ReachingInverseModel implements InverseModel {
      *     the learners take
      * @return the builder of every Jacobian method's reacher: the Jacobians from the cell's
      *     {@link ArmAxes#JACOBIANS}, the forward model (for {@code contexts}) seeded from stream
-     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, the cell's learner
+     *     {@value LearntJacobianExploitation#FORWARD_STREAM} of the episode seed, the cell's learner
      *     options
      */
     static Reacher.Builder builder(ArmKinematics arm, double lengthScale, long episodeSeed, Cell cell) {
@@ -118,7 +118,7 @@ final class ReachingInverseModel implements InverseModel {
 
     /**
      * {@return the forward model's settings: the defaults, seeded from stream
-     *     {@value JacobianSweepEpisode#FORWARD_STREAM} of the episode seed, the error margin
+     *     {@value LearntJacobianExploitation#FORWARD_STREAM} of the episode seed, the error margin
      *     scaled by {@code lengthScale}}
      *
      * @param lengthScale the arm's length over {@value #PAPER_LENGTH}
@@ -126,7 +126,7 @@ final class ReachingInverseModel implements InverseModel {
      */
     static ForwardModel.Settings forwardModel(double lengthScale, long episodeSeed) {
         ForwardModel.Settings d = ForwardModel.Settings.defaults(
-                SeededRandom.derive(episodeSeed, JacobianSweepEpisode.FORWARD_STREAM));
+                SeededRandom.derive(episodeSeed, LearntJacobianExploitation.FORWARD_STREAM));
         return lengthScale == 1 ? d : new ForwardModel.Settings(d.precisionRange(), d.neighborhoodMultiplier(),
                 d.errorMargin() * lengthScale, d.unit(), d.seed());
     }

@@ -117,13 +117,13 @@ class LearnerOptionAxesTest {
         Cell paper = cell(grid().value(ArmAxes.EXPLOITATION, AnswerMethods.JACOBIAN_EXPLOITATION));
         Study sweep = ArmStudies.sweep();
         sweep.function().check(options);
-        Reacher reacher = JacobianSweepEpisode.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
+        Reacher reacher = LearntJacobianExploitation.reacher(options, PlanarArm.equalSegments(2, 50), 1, 5);
         for (LearnerConfig config : List.of(reacher.forwardModel().orElseThrow().config(),
                 reacher.inverseLearner().orElseThrow().config())) {
             assertEquals(UpdateWeighting.ROW_WEIGHTS, config.updateWeighting());
             assertEquals(1, config.neighborhoodCap());
         }
-        Reacher plain = JacobianSweepEpisode.reacher(paper, PlanarArm.equalSegments(2, 50), 1, 5);
+        Reacher plain = LearntJacobianExploitation.reacher(paper, PlanarArm.equalSegments(2, 50), 1, 5);
         assertEquals(LearnerConfig.NO_NEIGHBORHOOD_CAP, plain.forwardModel().orElseThrow().config().neighborhoodCap());
         long seed = SEEDS.seed(options, 0);
         assertEquals(SEEDS.seed(paper, 0), seed, "a paired comparison: the same postures and goals");
