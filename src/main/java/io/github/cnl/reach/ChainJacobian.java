@@ -38,7 +38,8 @@ import java.util.Optional;
  * wherever it is needed, as an exact Jacobian is. It is fitted again when the count reaches the
  * next power of two, and is a function of the stored situations alone (the same once a reacher is
  * saved and read again). Where no chain of revolute joints explains them exactly, joints are taken
- * to slide (prismatic: a translation along the axis) one more at a time ({@link #fitWhole}). The
+ * to slide (prismatic: a translation along the axis) one more at a time ({@link #fitWhole}), up to
+ * {@value #MAX_SLIDING} of them in a chain of at most {@value #MAX_SLIDING_CHAIN} joints. The
  * local fit answers where no structure explains them. Deterministic; not thread-safe; its scratch
  * is allocated once.
  */
@@ -57,6 +58,10 @@ final class ChainJacobian implements JacobianProvider {
     static final double EXACT_MISS = 1e-6;
     /** The situations the whole chain's structure is fitted around, in turn, until one explains them all. */
     static final int ANCHORS = 4;
+    /** The most joints taken to slide. */
+    static final int MAX_SLIDING = 3;
+    /** The most joints of a chain whose joints are tried as sliding ones (each round fits the structure n times). */
+    static final int MAX_SLIDING_CHAIN = 12;
     /** How many of the first situations the whole chain's structure is fitted to again, with equal weights. */
     static final int POLISHED = 1024;
     private static final int ITERATIONS = 60;
@@ -206,7 +211,8 @@ final class ChainJacobian implements JacobianProvider {
     /**
      * {@return the structure of the whole chain over the first m stored situations, or null if none
      *     explains them: a chain of revolute joints first; unless that one is exact, the joints are
-     *     then taken to slide one more at a time, each time the one whose sliding best explains them
+     *     then taken to slide one more at a time (at most {@value #MAX_SLIDING}, in a chain of at
+     *     most {@value #MAX_SLIDING_CHAIN} joints), each time the one whose sliding best explains them
      *     around the first situation, for as long as that improves, and a structure with sliding
      *     joints replaces the one before if it misses by less than half as much}
      *
@@ -222,7 +228,8 @@ final class ChainJacobian implements JacobianProvider {
         ChainLines lines = local.explaining(m, polished);
         double missed = lines == null ? Double.POSITIVE_INFINITY : lines.relativeMiss(first, m);
         double around = local.missAroundFirst(m);
-        for (int round = 0; !(missed <= EXACT_MISS) && round < n; round++) {
+        int rounds = n <= MAX_SLIDING_CHAIN ? Math.min(n, MAX_SLIDING) : 0;
+        for (int round = 0; !(missed <= EXACT_MISS) && round < rounds; round++) {
             int slide = -1;
             for (int j = 0; j < n; j++) {
                 if (!local.sliding[j]) {
