@@ -157,6 +157,7 @@ final class ChainJacobian implements JacobianProvider {
      */
     @Override
     public LocalJacobian at(double[] posture) {
+        Vectors.check(posture, n, "posture");
         ChainLines whole = wholeChain();
         if (whole != null) {
             return new LocalJacobian(whole.jacobian(posture), 0);

@@ -158,6 +158,10 @@ class ChainJacobianTest {
         LocalJacobian later = asked.at(q);
         assertEquals(new ChainJacobian(b, FitSettings.SAMPLES_DEFAULT).at(q), later);
         assertEquals(0, later.support());
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> asked.at(new double[3]));
+        assertEquals("posture must hold 7 values, got 3", e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> asked.position(new double[] {0, 0, 0, 0, 0, 0, Double.NaN}));
+        assertEquals(later, asked.at(q), "a refused posture changes nothing");
     }
 
     @Test
