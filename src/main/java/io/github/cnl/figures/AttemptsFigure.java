@@ -5,11 +5,8 @@ import java.awt.Color;
 import java.awt.Paint;
 import java.awt.geom.Line2D;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeMap;
-import java.util.TreeSet;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.LegendItem;
 import org.jfree.chart.LegendItemCollection;
@@ -53,8 +50,6 @@ final class AttemptsFigure {
     }
 
     /** The values of one marker series: a method at one number of joints, by attempts. */
-    private record Key(String method, double joints) {
-    }
 
     /**
      * @param all a comparison's rows
@@ -71,43 +66,25 @@ final class AttemptsFigure {
             throw new IllegalArgumentException("the attempts figure needs rows of two or more attempt counts k >= 1,"
                     + " got " + ComparisonRow.attemptCounts(rows));
         }
-        List<Double> joints = ComparisonRow.joints(rows);
-        TreeSet<String> methodSet = new TreeSet<>((a, b) -> ComparisonFigure.Line.ORDER.compare(
-                new ComparisonFigure.Line(a, 0), new ComparisonFigure.Line(b, 0)));
-        rows.forEach(r -> methodSet.add(r.method()));
-        List<String> methods = List.copyOf(methodSet);
-        Map<Key, Map<Integer, List<Double>>> points = new LinkedHashMap<>();
-        for (String method : methods) {
-            for (double n : joints) {
-                points.put(new Key(method, n), new TreeMap<>());
-            }
-        }
-        for (ComparisonRow r : rows) {
-            points.get(new Key(r.method(), r.joints())).computeIfAbsent(r.attempts(), k -> new ArrayList<>())
-                    .add(r.errorPercent());
-        }
-        points.values().removeIf(Map::isEmpty);
+        ExecutionPoints grouped = ExecutionPoints.of(rows, ComparisonRow::joints, ComparisonRow::errorPercent);
+        List<Double> joints = grouped.groups();
+        List<String> methods = grouped.methods();
+        List<ExecutionPoints.Line> lines = grouped.lines();
         List<Double> means = new ArrayList<>();
-        points.values().forEach(byK -> byK.values().forEach(v -> means.add(Spread.of(v).mean())));
+        lines.forEach(l -> l.byAttempts().values().forEach(v -> means.add(Spread.of(v).mean())));
         ErrorScale scale = ErrorScale.fit(means);
         YIntervalSeriesCollection data = new YIntervalSeriesCollection();
-        List<Key> keys = new ArrayList<>(points.keySet());
-        List<String> atZero = methods.stream().filter(m -> keys.stream().anyMatch(k -> k.method().equals(m)
-                && points.get(k).containsKey(0))).toList();
-        ExecutionsAxis layout = new ExecutionsAxis(joints.size(), atZero.size());
-        double zeroCentre = layout.zeroCentre();
+        double zeroCentre = grouped.layout().zeroCentre();
         double lowestX = Double.POSITIVE_INFINITY;
         int fewest = Integer.MAX_VALUE;
         int most = 0;
         boolean openLoop = false;
-        for (Key key : keys) {
-            String name = key.method() + "/" + Columns.number(key.joints());
+        for (ExecutionPoints.Line line : lines) {
+            String name = line.method() + "/" + Columns.number(line.group());
             YIntervalSeries series = new YIntervalSeries(name, false, true);
-            int group = joints.indexOf(key.joints());
-            for (Map.Entry<Integer, List<Double>> p : points.get(key).entrySet()) {
+            for (Map.Entry<Integer, List<Double>> p : line.byAttempts().entrySet()) {
                 Spread spread = Spread.of(p.getValue());
-                double x = p.getKey() == 0 ? layout.atZero(atZero.indexOf(key.method()), group)
-                        : layout.atK(p.getKey(), group);
+                double x = grouped.x(line, p.getKey());
                 scale.add(series, x, spread);
                 lowestX = Math.min(lowestX, x);
                 fewest = Math.min(fewest, spread.count());
@@ -127,8 +104,8 @@ final class AttemptsFigure {
                 + ComparisonFigure.episodes(fewest, most)
                 + "\nclosed loop: every attempt executed and its landing learnt"
                 + (openLoop ? "; markers at 0: the methods that do not execute" : "");
-        return Drawing.render(data, keys.stream().map(k -> methods.indexOf(k.method())).toList(),
-                keys.stream().map(k -> joints.indexOf(k.joints())).toList(), keys.stream().map(k -> !points.get(k)
+        return Drawing.render(data, lines.stream().map(l -> methods.indexOf(l.method())).toList(),
+                lines.stream().map(l -> joints.indexOf(l.group())).toList(), lines.stream().map(l -> !l.byAttempts()
                         .containsKey(0)).toList(), methods, joints, ticks, lowestX, scale, subtitle);
     }
 

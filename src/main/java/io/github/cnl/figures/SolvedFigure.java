@@ -5,11 +5,8 @@ import java.awt.Color;
 import java.awt.Paint;
 import java.awt.geom.Line2D;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeMap;
-import java.util.TreeSet;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.LegendItem;
 import org.jfree.chart.LegendItemCollection;
@@ -82,8 +79,6 @@ final class SolvedFigure {
     }
 
     /** A series' rows, before they are placed. */
-    private record Key(String method, double train) {
-    }
 
     /**
      * {@return the series drawn, methods in the figures' order, then by learning situations}
@@ -98,42 +93,16 @@ final class SolvedFigure {
                     + " joint count (a robot's chain), got " + measured.size() + " such rows of joints "
                     + ComparisonRow.joints(measured));
         }
-        List<String> methods = methods(measured);
-        List<Double> trains = ComparisonRow.trains(measured);
-        Map<Key, Map<Integer, List<Double>>> values = new LinkedHashMap<>();
-        for (String method : methods) {
-            for (double t : trains) {
-                values.put(new Key(method, t), new TreeMap<>());
-            }
-        }
-        for (ComparisonRow r : measured) {
-            values.get(new Key(r.method(), r.train())).computeIfAbsent(r.attempts(), k -> new ArrayList<>())
-                    .add(100 * r.solved1mm());
-        }
-        values.values().removeIf(Map::isEmpty);
-        List<String> atZero = methods.stream().filter(m -> values.entrySet().stream().anyMatch(e -> e.getKey()
-                .method().equals(m) && e.getValue().containsKey(0))).toList();
-        ExecutionsAxis layout = new ExecutionsAxis(trains.size(), atZero.size());
-        double zeroCentre = layout.zeroCentre();
+        ExecutionPoints grouped = ExecutionPoints.of(measured, ComparisonRow::train, r -> 100 * r.solved1mm());
         List<Series> series = new ArrayList<>();
-        for (Map.Entry<Key, Map<Integer, List<Double>>> e : values.entrySet()) {
-            int train = trains.indexOf(e.getKey().train());
+        for (ExecutionPoints.Line line : grouped.lines()) {
             List<Point> points = new ArrayList<>();
-            for (Map.Entry<Integer, List<Double>> p : e.getValue().entrySet()) {
-                double x = p.getKey() == 0 ? layout.atZero(atZero.indexOf(e.getKey().method()), train)
-                        : layout.atK(p.getKey(), train);
-                points.add(new Point(p.getKey(), x, Spread.of(p.getValue())));
+            for (Map.Entry<Integer, List<Double>> p : line.byAttempts().entrySet()) {
+                points.add(new Point(p.getKey(), grouped.x(line, p.getKey()), Spread.of(p.getValue())));
             }
-            series.add(new Series(e.getKey().method(), e.getKey().train(), List.copyOf(points)));
+            series.add(new Series(line.method(), line.group(), List.copyOf(points)));
         }
         return List.copyOf(series);
-    }
-
-    private static List<String> methods(List<ComparisonRow> rows) {
-        TreeSet<String> methods = new TreeSet<>((a, b) -> ComparisonFigure.Line.ORDER.compare(
-                new ComparisonFigure.Line(a, 0), new ComparisonFigure.Line(b, 0)));
-        rows.forEach(r -> methods.add(r.method()));
-        return List.copyOf(methods);
     }
 
     /**
@@ -146,7 +115,7 @@ final class SolvedFigure {
         PngFiles.headless();
         List<Series> series = series(rows);
         List<ComparisonRow> measured = ComparisonRow.measured(rows);
-        List<String> methods = methods(measured);
+        List<String> methods = ExecutionPoints.methodOrder(measured);
         List<Double> trains = ComparisonRow.trains(measured);
         YIntervalSeriesCollection data = new YIntervalSeriesCollection();
         double lowestX = Double.POSITIVE_INFINITY;
