@@ -3,13 +3,11 @@ package io.github.cnl.cli;
 import io.github.cnl.experiment.Cell;
 import io.github.cnl.experiment.DirectoryLock;
 import io.github.cnl.experiment.EpisodeFunction;
-import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.OutputDirectory;
 import io.github.cnl.experiment.Plan;
 import io.github.cnl.experiment.PlannedEpisode;
 import io.github.cnl.experiment.ResultTable;
 import io.github.cnl.experiment.Row;
-import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.ShardSpec;
 import io.github.cnl.experiment.StudyDirectory;
 import io.github.cnl.experiment.SweepRunner;
@@ -29,7 +27,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -43,7 +40,7 @@ import picocli.CommandLine.Spec;
         description = "Runs --episodes learning episodes of one configuration and prints one line per "
                 + "episode and their mean and standard deviation. Errors are in percent of the reachable "
                 + "zone's diameter. Seeds are those 'cnl sweep' gives the same cell.")
-final class RunCommand implements Callable<Integer>, AxisOptions.Command {
+final class RunCommand implements Callable<Integer>, SweepAxisCommand {
 
     @Spec
     CommandSpec spec;
@@ -74,18 +71,8 @@ final class RunCommand implements Callable<Integer>, AxisOptions.Command {
     }
 
     @Override
-    public Schema schema() {
-        return ArmStudies.sweepSchema(methods);
-    }
-
-    @Override
-    public Grid.Builder defaults() {
-        return ArmStudies.sweepGrid(methods);
-    }
-
-    @Override
-    public Grid.Builder completed(Grid.Builder grid, Set<String> given) {
-        return ArmStudies.withRobotValues(grid, given);
+    public AnswerMethods methods() {
+        return methods;
     }
 
     @Override

@@ -1,14 +1,11 @@
 package io.github.cnl.cli;
 
-import io.github.cnl.experiment.Grid;
 import io.github.cnl.experiment.Plan;
-import io.github.cnl.experiment.Schema;
 import io.github.cnl.experiment.SeedPlan;
 import io.github.cnl.studies.ArmStudies;
 import io.github.cnl.studies.AnswerMethods;
 import java.nio.file.Path;
 import java.util.Objects;
-import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -28,7 +25,7 @@ import picocli.CommandLine.Spec;
             "Lists: comma-separated values or ranges start:end:step, e.g. --joints 2,3,6 --neighborhood 0:16:2.",
             "Only --joints, --arm-length and --task (when spatial) enter the seeds: cells that differ in the other"
                 + " options learn the same postures and answer the same goals."})
-final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
+final class SweepCommand implements Callable<Integer>, SweepAxisCommand {
 
     @Spec
     CommandSpec spec;
@@ -61,18 +58,8 @@ final class SweepCommand implements Callable<Integer>, AxisOptions.Command {
     }
 
     @Override
-    public Schema schema() {
-        return ArmStudies.sweepSchema(methods);
-    }
-
-    @Override
-    public Grid.Builder defaults() {
-        return ArmStudies.sweepGrid(methods);
-    }
-
-    @Override
-    public Grid.Builder completed(Grid.Builder grid, Set<String> given) {
-        return ArmStudies.withRobotValues(grid, given);
+    public AnswerMethods methods() {
+        return methods;
     }
 
     /** Runs the sweep; returns 0 when done. */
