@@ -1,10 +1,14 @@
 package io.github.cnl.tasks.arm;
 
 import io.github.cnl.core.ContextLearner;
+import io.github.cnl.tasks.Answer;
+import io.github.cnl.tasks.Query;
+import io.github.cnl.tasks.TaskLearner;
 
 /**
- * How a context learner trained on an {@link InverseKinematicsTask} answers a goal: the paper's rule
- * (the default) or the authors' original implementation's. Both give the goal's (x, y) as
+ * How a context learner trained on an {@link InverseKinematicsTask} (or on a planar {@link ArmTask},
+ * {@link ArmTask#withAnswerRule}) answers a goal: the paper's rule (the default) or the authors'
+ * original implementation's. Both give the goal's (x, y) as
  * sub-perceptions, take θ<sub>1</sub>..θ<sub>n−1</sub> from the centres of the answering context's
  * ranges and θ<sub>n</sub> from its model; they differ in which context answers and in how the
  * predicted θ<sub>n</sub> is decoded.
@@ -20,6 +24,16 @@ public enum AnswerRule {
         double[] posture(ContextLearner learner, InverseKinematicsTask task, Point2 goal) {
             return task.posture(learner.exploit(InverseKinematicsTask.goalIndices(), task.goal(goal)));
         }
+
+        @Override
+        Answer answer(TaskLearner learner, Query query) {
+            return learner.answer(query);
+        }
+
+        @Override
+        double lastAngle(double radians) {
+            return radians;
+        }
     },
     /**
      * The original implementation's: {@link ContextLearner#exploitAsOriginal}, where the angle
@@ -33,6 +47,16 @@ public enum AnswerRule {
             return task.postureAsOriginal(learner.exploitAsOriginal(InverseKinematicsTask.goalIndices(),
                     task.goal(goal)));
         }
+
+        @Override
+        Answer answer(TaskLearner learner, Query query) {
+            return learner.answerAsOriginal(query);
+        }
+
+        @Override
+        double lastAngle(double radians) {
+            return InverseKinematicsTask.originalAngle(radians);
+        }
     };
 
     /**
@@ -42,4 +66,17 @@ public enum AnswerRule {
      * @return the posture answered, in radians
      */
     abstract double[] posture(ContextLearner learner, InverseKinematicsTask task, Point2 goal);
+
+    /**
+     * @param learner a task learner trained on an arm task
+     * @param query the arm task's query of a goal
+     * @return the learner's answer by this rule ({@link ArmTask#answer})
+     */
+    abstract Answer answer(TaskLearner learner, Query query);
+
+    /**
+     * @param radians a predicted last angle, in radians
+     * @return the last angle of the posture it stands for by this rule ({@link ArmTask#posture})
+     */
+    abstract double lastAngle(double radians);
 }

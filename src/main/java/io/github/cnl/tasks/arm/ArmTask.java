@@ -357,7 +357,7 @@ public final class ArmTask implements KinematicTask {
      */
     @Override
     public Answer answer(TaskLearner learner, Query query) {
-        return rule == AnswerRule.ORIGINAL ? learner.answerAsOriginal(query) : learner.answer(query);
+        return rule.answer(learner, query);
     }
 
     @Override
@@ -401,10 +401,7 @@ public final class ArmTask implements KinematicTask {
         if (!Double.isFinite(o[0])) {
             throw new IllegalArgumentException("answer output 0 must be finite, got " + o[0]);
         }
-        posture[n - 1] = unit.toRadians(o[0]);
-        if (rule == AnswerRule.ORIGINAL) {
-            posture[n - 1] = InverseKinematicsTask.originalAngle(posture[n - 1]);
-        }
+        posture[n - 1] = rule.lastAngle(unit.toRadians(o[0]));
         return posture;
     }
 
