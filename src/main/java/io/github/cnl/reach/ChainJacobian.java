@@ -226,8 +226,9 @@ final class ChainJacobian implements JacobianProvider {
         }
         int polished = Math.min(m, POLISHED);
         ChainJacobian local = new ChainJacobian(first, settings, false, Math.max(settings.neighbors(), polished));
-        ChainLines lines = local.explaining(m, polished);
-        double missed = lines == null ? Double.POSITIVE_INFINITY : lines.relativeMiss(first, m);
+        Fitted revolute = local.explaining(m, polished);
+        ChainLines lines = revolute == null ? null : revolute.lines();
+        double missed = revolute == null ? Double.POSITIVE_INFINITY : revolute.miss();
         double around = local.missAroundFirst(m);
         int rounds = n <= MAX_SLIDING_CHAIN ? Math.min(n, MAX_SLIDING) : 0;
         for (int round = 0; !(missed <= EXACT_MISS) && round < rounds; round++) {
@@ -247,11 +248,10 @@ final class ChainJacobian implements JacobianProvider {
                 break;
             }
             local.sliding[slide] = true;
-            ChainLines sliding = local.explaining(m, polished);
-            double miss = sliding == null ? Double.POSITIVE_INFINITY : sliding.relativeMiss(first, m);
-            if (miss < missed / 2) {
-                lines = sliding;
-                missed = miss;
+            Fitted sliding = local.explaining(m, polished);
+            if (sliding != null && sliding.miss() < missed / 2) {
+                lines = sliding.lines();
+                missed = sliding.miss();
             }
         }
         return lines;
@@ -260,25 +260,31 @@ final class ChainJacobian implements JacobianProvider {
     /**
      * {@return the structure fitted around each of the first {@value #ANCHORS} situations in turn
      *     (fitted again to the first {@code polished} unless it is exact) that first explains all
-     *     {@code m} within {@value #WHOLE_MISS}, or null}
+     *     {@code m} within {@value #WHOLE_MISS}, with its relative miss over them, or null}
      *
      * @param m how many of the first situations it must explain
      * @param polished how many of them it is fitted again to
      */
-    private ChainLines explaining(int m, int polished) {
+    private Fitted explaining(int m, int polished) {
         for (int a = 0; a < ANCHORS; a++) {
             double[] anchor = JointSpace.wrapped(samples.posture(a));
             if (fit(anchor, affine.at(anchor)) <= MAX_MISS) {
                 ChainLines lines = new ChainLines(n, best, anchor, sliding);
-                if (!(lines.relativeMiss(samples, m) <= EXACT_MISS)) {
+                double miss = lines.relativeMiss(samples, m);
+                if (!(miss <= EXACT_MISS)) {
                     lines = polish(anchor, polished);
+                    miss = lines.relativeMiss(samples, m);
                 }
-                if (lines.relativeMiss(samples, m) <= WHOLE_MISS) {
-                    return lines;
+                if (miss <= WHOLE_MISS) {
+                    return new Fitted(lines, miss);
                 }
             }
         }
         return null;
+    }
+
+    /** A structure and its relative miss over the situations it explains. */
+    private record Fitted(ChainLines lines, double miss) {
     }
 
     /** {@return the relative miss over the first m situations of the structure fitted around the first one, infinite if none} */
