@@ -169,7 +169,7 @@ final class ChainJacobian implements JacobianProvider {
         }
         double[][] jacobian = new double[3][n];
         for (int j = 0; j < n; j++) {
-            double[] w = unitAxis(best, j);
+            double[] w = ChainLines.unitAxis(best, j);
             double rx = best[6 * n] - best[6 * j + 3];
             double ry = best[6 * n + 1] - best[6 * j + 4];
             double rz = best[6 * n + 2] - best[6 * j + 5];
@@ -489,31 +489,8 @@ final class ChainJacobian implements JacobianProvider {
      * Q<sub>j</sub> = R<sub>1</sub> ··· R<sub>j−1</sub>.
      */
     private void derivatives(double[] p, double[] delta, double[] out) {
-        // points[j] = the point before T_j is applied (points[n] = x_a), rotations[j] = R_j
-        points[n][0] = p[6 * n];
-        points[n][1] = p[6 * n + 1];
-        points[n][2] = p[6 * n + 2];
-        for (int j = n - 1; j >= 0; j--) {
-            double[] w = unitAxis(p, j);
-            double[] r = rotations[j];
-            if (sliding[j]) {
-                Arrays.fill(r, 0);
-                r[0] = 1;
-                r[4] = 1;
-                r[8] = 1;
-                for (int c = 0; c < 3; c++) {
-                    points[j][c] = points[j + 1][c] + delta[j] * w[c];
-                }
-                continue;
-            }
-            ChainLines.rotation(w, delta[j], r);
-            double vx = points[j + 1][0] - p[6 * j + 3];
-            double vy = points[j + 1][1] - p[6 * j + 4];
-            double vz = points[j + 1][2] - p[6 * j + 5];
-            points[j][0] = p[6 * j + 3] + r[0] * vx + r[1] * vy + r[2] * vz;
-            points[j][1] = p[6 * j + 4] + r[3] * vx + r[4] * vy + r[5] * vz;
-            points[j][2] = p[6 * j + 5] + r[6] * vx + r[7] * vy + r[8] * vz;
-        }
+        // points[j] = T_j ... T_n x_a (points[n] = x_a), rotations[j] = R_j
+        ChainLines.carry(p, n, sliding, delta, rotations, points);
         out[0] = points[0][0];
         out[1] = points[0][1];
         out[2] = points[0][2];
@@ -612,14 +589,6 @@ final class ChainJacobian implements JacobianProvider {
                 out[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
             }
         }
-    }
-
-    private double[] unitAxis(double[] p, int j) {
-        double x = p[6 * j];
-        double y = p[6 * j + 1];
-        double z = p[6 * j + 2];
-        double length = Math.sqrt(x * x + y * y + z * z);
-        return new double[] {x / length, y / length, z / length};
     }
 
     private static double[] cross(double[] a, double[] b) {

@@ -1,5 +1,7 @@
 package io.github.cnl.reach;
 
+import java.util.Arrays;
+
 /**
  * The structure of a serial chain as {@link ChainJacobian} fits it: joint j's axis line
  * (ω<sub>j</sub>, p<sub>j</sub>) at a reference posture θ<sub>a</sub> and the tip x<sub>a</sub>
@@ -19,6 +21,7 @@ final class ChainLines {
     private final double[] reference;
     private final double[] delta;
     private final double[][] points;
+    private final double[][] rotations;
     private final double[] prefix = new double[9];
     private final double[] next = new double[9];
 
@@ -40,6 +43,7 @@ final class ChainLines {
         this.reference = reference.clone();
         this.delta = new double[n];
         this.points = new double[n + 1][3];
+        this.rotations = new double[n][9];
     }
 
     /**
@@ -146,34 +150,14 @@ final class ChainLines {
         for (int j = 0; j < n; j++) {
             delta[j] = JointSpace.wrappedDifference(posture[j], reference[j]);
         }
-        double[][] rotations = new double[n][];
-        points[n][0] = params[6 * n];
-        points[n][1] = params[6 * n + 1];
-        points[n][2] = params[6 * n + 2];
-        for (int j = n - 1; j >= 0; j--) {
-            double[] r = rotation(j, sliding[j] ? 0 : delta[j]);
-            rotations[j] = r;
-            if (sliding[j]) {
-                double[] w = axis(j);
-                for (int c = 0; c < 3; c++) {
-                    points[j][c] = points[j + 1][c] + delta[j] * w[c];
-                }
-                continue;
-            }
-            double vx = points[j + 1][0] - params[6 * j + 3];
-            double vy = points[j + 1][1] - params[6 * j + 4];
-            double vz = points[j + 1][2] - params[6 * j + 5];
-            points[j][0] = params[6 * j + 3] + r[0] * vx + r[1] * vy + r[2] * vz;
-            points[j][1] = params[6 * j + 4] + r[3] * vx + r[4] * vy + r[5] * vz;
-            points[j][2] = params[6 * j + 5] + r[6] * vx + r[7] * vy + r[8] * vz;
-        }
+        carry(params, n, sliding, delta, rotations, points);
         double[][] jacobian = new double[3][n];
-        java.util.Arrays.fill(prefix, 0);
+        Arrays.fill(prefix, 0);
         prefix[0] = 1;
         prefix[4] = 1;
         prefix[8] = 1;
         for (int j = 0; j < n; j++) {
-            double[] w = axis(j);
+            double[] w = unitAxis(params, j);
             double rx = points[j][0] - params[6 * j + 3];
             double ry = points[j][1] - params[6 * j + 4];
             double rz = points[j][2] - params[6 * j + 5];
@@ -194,11 +178,43 @@ final class ChainLines {
         return jacobian;
     }
 
-    /** {@return the rotation matrix, row-major, by {@code angle} about joint j's axis} */
-    private double[] rotation(int j, double angle) {
-        double[] r = new double[9];
-        rotation(axis(j), angle, r);
-        return r;
+    /**
+     * Carries the tip through the joints, T<sub>n</sub> first: {@code points[j]} becomes
+     * T<sub>j</sub> ··· T<sub>n</sub> x<sub>a</sub> ({@code points[n]} = x<sub>a</sub>) and
+     * {@code rotations[j]} the rotation R<sub>j</sub> of T<sub>j</sub> (the identity for a sliding joint).
+     *
+     * @param p the 6n + 3 parameters
+     * @param n the number of joints
+     * @param sliding which joints slide, n flags
+     * @param delta the n joint offsets
+     * @param rotations receives the n rotations, 9 entries each, row-major
+     * @param points receives the n + 1 points, 3 coordinates each
+     */
+    static void carry(double[] p, int n, boolean[] sliding, double[] delta, double[][] rotations, double[][] points) {
+        points[n][0] = p[6 * n];
+        points[n][1] = p[6 * n + 1];
+        points[n][2] = p[6 * n + 2];
+        for (int j = n - 1; j >= 0; j--) {
+            double[] w = unitAxis(p, j);
+            double[] r = rotations[j];
+            if (sliding[j]) {
+                Arrays.fill(r, 0);
+                r[0] = 1;
+                r[4] = 1;
+                r[8] = 1;
+                for (int c = 0; c < 3; c++) {
+                    points[j][c] = points[j + 1][c] + delta[j] * w[c];
+                }
+                continue;
+            }
+            rotation(w, delta[j], r);
+            double vx = points[j + 1][0] - p[6 * j + 3];
+            double vy = points[j + 1][1] - p[6 * j + 4];
+            double vz = points[j + 1][2] - p[6 * j + 5];
+            points[j][0] = p[6 * j + 3] + r[0] * vx + r[1] * vy + r[2] * vz;
+            points[j][1] = p[6 * j + 4] + r[3] * vx + r[4] * vy + r[5] * vz;
+            points[j][2] = p[6 * j + 5] + r[6] * vx + r[7] * vy + r[8] * vz;
+        }
     }
 
     /**
@@ -223,10 +239,16 @@ final class ChainLines {
         r[8] = c + w[2] * w[2] * t;
     }
 
-    private double[] axis(int j) {
-        double x = params[6 * j];
-        double y = params[6 * j + 1];
-        double z = params[6 * j + 2];
+    /**
+     * {@return joint j's axis ω<sub>j</sub> of the parameters, as a unit vector}
+     *
+     * @param p the 6n + 3 parameters
+     * @param j a joint
+     */
+    static double[] unitAxis(double[] p, int j) {
+        double x = p[6 * j];
+        double y = p[6 * j + 1];
+        double z = p[6 * j + 2];
         double length = Math.sqrt(x * x + y * y + z * z);
         return new double[] {x / length, y / length, z / length};
     }
